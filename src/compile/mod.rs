@@ -1,0 +1,354 @@
+//! Spec + ASTs -> compiled formats, envs and tasks. Every static check
+//! lives here; anything that compiles can run without a spec error.
+
+mod flow;
+mod format;
+pub mod names;
+mod task;
+
+pub use format::CompiledFormat;
+pub use task::{CompiledTask, PlanNode};
+
+use crate::env::Vocab;
+use crate::error::{Diagnostic, Error, Result};
+use crate::lang::{LangError, char_offset};
+use crate::source::Span;
+use crate::spec::types::{EnvSpec, PlannerSpec, SpecKind, SuiteSpec};
+use crate::spec::yaml::Node;
+use crate::spec::{Loaded, Loader, Spanned, normalize};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// A loaded env with its vocabulary.
+#[derive(Clone, Debug)]
+pub struct CompiledEnv {
+    /// The spec (with any task overrides merged).
+    pub spec: EnvSpec,
+    /// Its vocabulary.
+    pub vocab: Arc<Vocab>,
+    /// Where it came from.
+    pub path: PathBuf,
+}
+
+/// A loaded suite with its tasks resolved to paths.
+#[derive(Clone, Debug)]
+pub struct CompiledSuite {
+    /// The spec.
+    pub spec: SuiteSpec,
+    /// Where it came from.
+    pub path: PathBuf,
+    /// (family, task path) in order.
+    pub tasks: Vec<(String, PathBuf)>,
+    /// The planner file, if named.
+    pub planner: Option<PathBuf>,
+}
+
+/// Compiles spec files; caches formats, keeps all sources for diagnostics.
+#[derive(Debug, Default)]
+pub struct Compiler {
+    /// The loader and its sources.
+    pub loader: Loader,
+    formats: HashMap<PathBuf, Arc<CompiledFormat>>,
+}
+
+impl Compiler {
+    /// A fresh compiler.
+    pub fn new() -> Compiler {
+        Compiler::default()
+    }
+
+    /// A diagnostic at a span.
+    pub(crate) fn diag(&self, span: Span, msg: impl Into<String>) -> Diagnostic {
+        Diagnostic::at(&self.loader.sources, span, msg)
+    }
+
+    /// A diagnostic for an error inside an embedded string.
+    pub(crate) fn lang_diag(&self, scalar: Span, value: &str, e: LangError) -> Diagnostic {
+        let range = (char_offset(value, e.span.0), char_offset(value, e.span.1));
+        let span = self.loader.sources.span_in_scalar(scalar, value, range);
+        let d = self.diag(span, e.message);
+        match e.hint {
+            Some(h) => d.with_hint(h),
+            None => d,
+        }
+    }
+
+    /// Same, for a spanned string.
+    pub(crate) fn lang_diag_s(&self, s: &Spanned<String>, e: LangError) -> Diagnostic {
+        self.lang_diag(s.span, &s.value, e)
+    }
+
+    /// Loads an env, with a task's `overrides:` node merged in.
+    pub fn compile_env(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        overrides: Option<&Node>,
+    ) -> Result<CompiledEnv> {
+        let loaded: Loaded<EnvSpec> = self.loader.load_env_with(path, from, overrides)?;
+        let mut diags = vec![];
+        let spec = loaded.spec;
+        let vocab = Vocab::new(&spec);
+        for (kname, kind) in &spec.vocabulary.kinds {
+            if kind.colored && spec.vocabulary.colors.is_empty() {
+                let span = node_at(&loaded.node, &["vocabulary", "kinds", kname])
+                    .map(|n| n.span)
+                    .unwrap_or(loaded.node.span);
+                diags.push(
+                    self.diag(
+                        span,
+                        format!("kind `{kname}` is colored but the env has no colors"),
+                    )
+                    .with_hint("add `colors:` to the vocabulary or set `colored: false`"),
+                );
+            }
+        }
+        for (name, o) in &spec.vocabulary.objects {
+            if let Some(k) = &o.kind
+                && !spec.vocabulary.kinds.contains_key(k)
+            {
+                let span = node_at(&loaded.node, &["vocabulary", "objects", name, "kind"])
+                    .map(|n| n.span)
+                    .unwrap_or(loaded.node.span);
+                let valid: Vec<&str> = spec.vocabulary.kinds.keys().map(String::as_str).collect();
+                diags.push(self.loader.unknown_name(span, "object kind", k, &valid));
+            }
+            if let Some(c) = &o.color
+                && !spec.vocabulary.colors.contains_key(c)
+                && !spec.vocabulary.colors.is_empty()
+            {
+                let span = node_at(&loaded.node, &["vocabulary", "objects", name, "color"])
+                    .map(|n| n.span)
+                    .unwrap_or(loaded.node.span);
+                let valid: Vec<&str> = spec.vocabulary.colors.keys().map(String::as_str).collect();
+                diags.push(self.loader.unknown_name(span, "color", c, &valid));
+            }
+        }
+        let skill_names: Vec<&str> = spec.skills.keys().map(String::as_str).collect();
+        for (field, rates) in [("failure_rate", &spec.policy.failure_rate)] {
+            for (skill, rate) in rates {
+                let span = node_at(&loaded.node, &["policy", field, skill])
+                    .map(|n| n.span)
+                    .unwrap_or(loaded.node.span);
+                if skill != "all" && !spec.skills.contains_key(skill) {
+                    let mut valid = skill_names.clone();
+                    valid.push("all");
+                    diags.push(self.loader.unknown_name(span, "skill", skill, &valid));
+                }
+                if !(0.0..=1.0).contains(rate) {
+                    diags.push(
+                        self.diag(span, format!("a rate is a probability, found {rate}"))
+                            .with_hint("use a number from 0 to 1"),
+                    );
+                }
+            }
+        }
+        for (i, d) in spec.policy.disturbances.iter().enumerate() {
+            let base =
+                node_at(&loaded.node, &["policy", "disturbances"]).and_then(|n| match &n.value {
+                    crate::spec::yaml::NodeValue::Seq(items) => items.get(i).map(|x| x.span),
+                    _ => None,
+                });
+            let span = base.unwrap_or(loaded.node.span);
+            if !(0.0..=1.0).contains(&d.rate) {
+                diags.push(
+                    self.diag(span, format!("a rate is a probability, found {}", d.rate))
+                        .with_hint("use a number from 0 to 1"),
+                );
+            }
+            for s in &d.after {
+                if !spec.skills.contains_key(s) {
+                    diags.push(self.loader.unknown_name(span, "skill", s, &skill_names));
+                }
+            }
+        }
+        if let Some(s) = &spec.perception.success {
+            for (name, p) in [
+                ("false_positive", s.false_positive),
+                ("false_negative", s.false_negative),
+            ] {
+                if !(0.0..=1.0).contains(&p) {
+                    let span = node_at(&loaded.node, &["perception", "success", name])
+                        .map(|n| n.span)
+                        .unwrap_or(loaded.node.span);
+                    diags.push(self.diag(span, format!("`{name}` is a probability, found {p}")));
+                }
+            }
+        }
+        if !diags.is_empty() {
+            return Err(Error::spec(diags));
+        }
+        Ok(CompiledEnv {
+            spec,
+            vocab: Arc::new(vocab),
+            path: normalize(path),
+        })
+    }
+
+    /// Loads a planner spec.
+    pub fn load_planner(&mut self, path: &Path, from: Option<Span>) -> Result<PlannerSpec> {
+        Ok(self
+            .loader
+            .load::<PlannerSpec>(path, from, SpecKind::Planner)?
+            .spec)
+    }
+
+    /// Loads a suite and checks that its files exist and are tasks and a planner.
+    pub fn compile_suite(&mut self, path: &Path) -> Result<CompiledSuite> {
+        let loaded: Loaded<SuiteSpec> = self.loader.load(path, None, SpecKind::Suite)?;
+        let spec = loaded.spec;
+        let mut diags = vec![];
+        let mut tasks = vec![];
+        for (family, files) in &spec.families {
+            for f in files {
+                let p = self.loader.resolve_spanned(f);
+                match self.compile_task_from(&p, Some(f.span)) {
+                    Ok(_) => tasks.push((family.clone(), p)),
+                    Err(e) => diags.extend(e.diagnostics().iter().cloned()),
+                }
+            }
+        }
+        let channels = ["objects", "success", "scene", "human"];
+        for v in spec.variants.values() {
+            for ch in v.feedback.iter().flatten() {
+                if !channels.contains(&ch.value.as_str()) {
+                    diags.push(self.loader.unknown_name(
+                        ch.span,
+                        "feedback channel",
+                        &ch.value,
+                        &channels,
+                    ));
+                }
+            }
+        }
+        let planner = match &spec.planner {
+            Some(p) => {
+                let path = self.loader.resolve_spanned(p);
+                if let Err(e) = self.load_planner(&path, Some(p.span)) {
+                    diags.extend(e.diagnostics().iter().cloned());
+                }
+                Some(path)
+            }
+            None => None,
+        };
+        if spec.seeds == 0 {
+            let span = node_at(&loaded.node, &["seeds"])
+                .map(|n| n.span)
+                .unwrap_or(loaded.node.span);
+            diags.push(self.diag(span, "a suite needs at least one seed"));
+        }
+        if !diags.is_empty() {
+            return Err(Error::spec(diags));
+        }
+        Ok(CompiledSuite {
+            spec,
+            path: normalize(path),
+            tasks,
+            planner,
+        })
+    }
+
+    /// Loads and compiles any spec file; returns its kind.
+    pub fn check_file(&mut self, path: &Path) -> Result<SpecKind> {
+        let (file, node) = self.loader.node(path, None)?;
+        let kind = self.loader.kind_of(file, &node)?;
+        match kind {
+            SpecKind::Env => {
+                self.compile_env(path, None, None)?;
+            }
+            SpecKind::Format => {
+                self.compile_format(path, None)?;
+            }
+            SpecKind::Task => {
+                self.compile_task(path)?;
+            }
+            SpecKind::Planner => {
+                self.load_planner(path, None)?;
+            }
+            SpecKind::Suite => {
+                self.compile_suite(path)?;
+            }
+        }
+        Ok(kind)
+    }
+}
+
+/// The YAML spec files under the given paths (directories recursively, sorted).
+pub fn spec_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
+        let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+            .map_err(|e| Error::io(dir.display(), e))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .collect();
+        entries.sort();
+        for p in entries {
+            if p.is_dir() {
+                walk(&p, out)?;
+            } else if matches!(p.extension().and_then(|e| e.to_str()), Some("yaml" | "yml")) {
+                out.push(p);
+            }
+        }
+        Ok(())
+    }
+    let mut out = vec![];
+    for p in paths {
+        if p.is_dir() {
+            walk(p, &mut out)?;
+        } else if p.exists() {
+            out.push(p.clone());
+        } else {
+            return Err(Error::input(format!(
+                "{}: no such file or directory",
+                p.display()
+            )));
+        }
+    }
+    Ok(out)
+}
+
+/// Checks every spec under `paths`: (number of files that compiled, diagnostics).
+pub fn check_paths(paths: &[PathBuf]) -> Result<(usize, Vec<Diagnostic>)> {
+    let files = spec_files(paths)?;
+    let mut c = Compiler::new();
+    let mut ok = 0;
+    let mut diags: Vec<Diagnostic> = vec![];
+    for f in &files {
+        match c.check_file(f) {
+            Ok(_) => ok += 1,
+            Err(e) if e.diagnostics().is_empty() => diags.push(Diagnostic::plain(
+                e.to_string().trim_start_matches("error: ").to_string(),
+            )),
+            Err(e) => {
+                for d in e.diagnostics() {
+                    if !diags.contains(d) {
+                        diags.push(d.clone());
+                    }
+                }
+            }
+        }
+    }
+    Ok((ok, diags))
+}
+
+/// The node at a path of map keys.
+pub(crate) fn node_at<'a>(node: &'a Node, path: &[&str]) -> Option<&'a Node> {
+    let mut cur = node;
+    for k in path {
+        cur = cur.get(k)?;
+    }
+    Some(cur)
+}
+
+/// The key node of the last element of a path of map keys.
+pub(crate) fn key_at<'a>(node: &'a Node, path: &[&str]) -> Option<&'a Node> {
+    let (last, init) = path.split_last()?;
+    let parent = node_at(node, init)?;
+    match &parent.value {
+        crate::spec::yaml::NodeValue::Map(entries) => entries
+            .iter()
+            .find(|(k, _)| k.as_str() == Some(last))
+            .map(|(k, _)| k),
+        _ => None,
+    }
+}

@@ -1,0 +1,259 @@
+//! Static checks of expressions: every name is defined, every function
+//! exists with the right number of arguments, string literals that name
+//! vocabulary things (objects, categories, locations, ...) name real ones,
+//! and comparisons of an event's `form` use forms the kind has.
+
+use crate::env::{Param, Signature, Vocab};
+use crate::error::names_hint;
+use crate::lang::LangError;
+use crate::lang::eval::BUILTINS;
+use crate::lang::expr::{CmpOp, Expr, ExprKind, Lit};
+use std::collections::HashMap;
+
+/// What an expression may refer to.
+#[derive(Clone, Debug, Default)]
+pub struct NameScope<'a> {
+    /// Known names.
+    pub vars: Vec<String>,
+    /// Known functions.
+    pub funcs: Vec<Signature>,
+    /// Colored kinds usable as `kind(color)` functions.
+    pub kind_funcs: Vec<String>,
+    /// Names that are records, with their fields (event kinds).
+    pub records: HashMap<String, Vec<String>>,
+    /// Forms of record kinds, for checking `x.form == "..."`.
+    pub forms: HashMap<String, Vec<String>>,
+    /// The vocabulary, for checking literal names.
+    pub vocab: Option<&'a Vocab>,
+}
+
+/// Checks an expression; returns every problem found.
+pub fn check(e: &Expr, scope: &NameScope) -> Vec<LangError> {
+    let mut errs = vec![];
+    walk(e, scope, &mut vec![], &mut errs);
+    errs
+}
+
+fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<LangError>) {
+    match &e.kind {
+        ExprKind::Lit(_) => {}
+        ExprKind::Var(n) => {
+            let known = locals.contains(n)
+                || scope.vars.contains(n)
+                || scope
+                    .funcs
+                    .iter()
+                    .any(|f| f.name == n && f.params.len() == f.optional);
+            if !known {
+                let mut valid: Vec<&str> = scope.vars.iter().map(String::as_str).collect();
+                valid.extend(locals.iter().map(String::as_str));
+                errs.push(
+                    LangError::new(format!("unknown name `{n}`"), e.span)
+                        .hint(names_hint(n, "names", &valid)),
+                );
+            }
+        }
+        ExprKind::Field(base, field) => {
+            walk(base, scope, locals, errs);
+            if let ExprKind::Var(n) = &base.kind
+                && !locals.contains(n)
+                && let Some(fields) = scope.records.get(n)
+                && !fields.contains(field)
+            {
+                let valid: Vec<&str> = fields.iter().map(String::as_str).collect();
+                errs.push(
+                    LangError::new(format!("`{n}` events have no field `{field}`"), e.span)
+                        .hint(names_hint(field, "fields", &valid)),
+                );
+            }
+        }
+        ExprKind::Index(a, b) => {
+            walk(a, scope, locals, errs);
+            walk(b, scope, locals, errs);
+        }
+        ExprKind::Call(name, args) => {
+            for a in args {
+                walk(a, scope, locals, errs);
+            }
+            let sig: Option<(usize, usize, Vec<Param>)> =
+                if let Some((_, n)) = BUILTINS.iter().find(|(b, _)| b == name) {
+                    Some((*n, *n, vec![Param::Any; *n]))
+                } else if let Some(s) = scope.funcs.iter().find(|f| f.name == name) {
+                    Some((
+                        s.params.len() - s.optional,
+                        s.params.len(),
+                        s.params.to_vec(),
+                    ))
+                } else if scope.kind_funcs.contains(name) {
+                    Some((1, 1, vec![Param::Color]))
+                } else {
+                    None
+                };
+            match sig {
+                None => {
+                    let mut valid: Vec<&str> = scope.funcs.iter().map(|f| f.name).collect();
+                    valid.extend(BUILTINS.iter().map(|(b, _)| *b));
+                    valid.extend(scope.kind_funcs.iter().map(String::as_str));
+                    errs.push(
+                        LangError::new(format!("unknown function `{name}`"), e.span)
+                            .hint(names_hint(name, "functions", &valid)),
+                    );
+                }
+                Some((lo, hi, params)) => {
+                    if args.len() < lo || args.len() > hi {
+                        let n = if lo == hi {
+                            format!("{lo}")
+                        } else {
+                            format!("{lo} to {hi}")
+                        };
+                        errs.push(LangError::new(
+                            format!(
+                                "`{name}` takes {n} argument{}, found {}",
+                                if hi == 1 { "" } else { "s" },
+                                args.len()
+                            ),
+                            e.span,
+                        ));
+                    }
+                    for (a, p) in args.iter().zip(params) {
+                        if let ExprKind::Lit(Lit::Str(s)) = &a.kind {
+                            check_literal(s, p, a.span, scope, errs);
+                        }
+                    }
+                }
+            }
+        }
+        ExprKind::List(items) | ExprKind::And(items) | ExprKind::Or(items) => {
+            for a in items {
+                walk(a, scope, locals, errs);
+            }
+        }
+        ExprKind::Not(a) => walk(a, scope, locals, errs),
+        ExprKind::Cmp(op, a, b) => {
+            walk(a, scope, locals, errs);
+            walk(b, scope, locals, errs);
+            if let ExprKind::Field(base, f) = &a.kind
+                && f == "form"
+                && let ExprKind::Var(k) = &base.kind
+                && let Some(forms) = scope.forms.get(k)
+            {
+                let lits: Vec<&Expr> = match (&b.kind, op) {
+                    (ExprKind::Lit(Lit::Str(_)), CmpOp::Eq | CmpOp::Ne) => vec![b],
+                    (ExprKind::List(items), CmpOp::In | CmpOp::NotIn) => items.iter().collect(),
+                    _ => vec![],
+                };
+                for l in lits {
+                    if let ExprKind::Lit(Lit::Str(s)) = &l.kind
+                        && !forms.contains(s)
+                    {
+                        let valid: Vec<&str> = forms.iter().map(String::as_str).collect();
+                        errs.push(
+                            LangError::new(format!("`{k}` has no form `{s}`"), l.span)
+                                .hint(names_hint(s, "forms", &valid)),
+                        );
+                    }
+                }
+            }
+        }
+        ExprKind::Arith(_, a, b) => {
+            walk(a, scope, locals, errs);
+            walk(b, scope, locals, errs);
+        }
+        ExprKind::Quant {
+            var, domain, body, ..
+        } => {
+            walk(domain, scope, locals, errs);
+            locals.push(var.clone());
+            walk(body, scope, locals, errs);
+            locals.pop();
+        }
+    }
+}
+
+fn check_literal(
+    s: &str,
+    p: Param,
+    span: (usize, usize),
+    scope: &NameScope,
+    errs: &mut Vec<LangError>,
+) {
+    let Some(v) = scope.vocab else { return };
+    let (what, valid): (&str, Vec<&str>) = match p {
+        Param::Any => return,
+        Param::Kind => ("object kind", v.kinds.keys().map(String::as_str).collect()),
+        Param::Category => (
+            "category",
+            v.categories.iter().map(String::as_str).collect(),
+        ),
+        Param::Location => ("location", v.locations.keys().map(String::as_str).collect()),
+        Param::Object => ("object", v.objects.keys().map(String::as_str).collect()),
+        Param::Place => (
+            "object, location or drawer",
+            v.objects
+                .keys()
+                .chain(v.locations.keys())
+                .chain(v.drawers.iter())
+                .map(String::as_str)
+                .collect(),
+        ),
+        Param::Drawer => ("drawer", v.drawers.iter().map(String::as_str).collect()),
+        Param::Color => ("color", v.colors.keys().map(String::as_str).collect()),
+        Param::Tag => ("location tag", v.tags.iter().map(String::as_str).collect()),
+    };
+    if !valid.iter().any(|x| x.eq_ignore_ascii_case(s)) {
+        let shown: Vec<&str> = if valid.len() > 24 {
+            vec![]
+        } else {
+            valid.clone()
+        };
+        let hint = match crate::error::did_you_mean(s, valid.iter().copied()) {
+            Some(d) if shown.is_empty() => d,
+            _ => names_hint(s, "names", &shown),
+        };
+        let article = if what.starts_with(['a', 'e', 'i', 'o', 'u']) {
+            "an"
+        } else {
+            "a"
+        };
+        errs.push(
+            LangError::new(format!("`{s}` is not {article} {what} of this env"), span).hint(hint),
+        );
+    }
+}
+
+/// String literals inside list literals of a scene draw must name vocabulary objects.
+pub fn check_drawn_literals(e: &Expr, vocab: &Vocab) -> Vec<LangError> {
+    let mut errs = vec![];
+    e.walk(&mut |x| {
+        if let ExprKind::List(items) = &x.kind {
+            for i in items {
+                if let ExprKind::Lit(Lit::Str(s)) = &i.kind
+                    && !vocab.objects.contains_key(s)
+                {
+                    let valid: Vec<&str> = vocab.objects.keys().map(String::as_str).collect();
+                    let hint = match crate::error::did_you_mean(s, valid.iter().copied()) {
+                        Some(d) => d,
+                        None if valid.len() <= 24 => names_hint(s, "objects", &valid),
+                        None => "draws list objects of the env's vocabulary".into(),
+                    };
+                    errs.push(
+                        LangError::new(format!("`{s}` is not an object of this env"), i.span)
+                            .hint(hint),
+                    );
+                }
+            }
+        }
+    });
+    errs
+}
+
+/// True if the expression only reads `channels.*` and literals (so it folds at compile time).
+pub fn is_constant(e: &Expr) -> bool {
+    let mut ok = true;
+    e.walk(&mut |x| match &x.kind {
+        ExprKind::Var(n) if n != "channels" => ok = false,
+        ExprKind::Call(..) | ExprKind::Quant { .. } | ExprKind::Index(..) => ok = false,
+        _ => {}
+    });
+    ok
+}

@@ -1,0 +1,405 @@
+//! Scene sampling: a task's draws, start facts, requirement and instruction
+//! slots, evaluated from one seed. Positions are the backend's job.
+
+use super::Vocab;
+use super::world::{Support, World};
+use crate::lang::LangError;
+use crate::lang::eval::{self, Scope, Value};
+use crate::lang::expr::{Expr, ExprKind};
+use indexmap::IndexMap;
+use rand::seq::{IndexedRandom, SliceRandom};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use std::sync::Arc;
+
+/// How many times a scene is redrawn before `require` is declared unsatisfiable.
+pub const MAX_ATTEMPTS: u32 = 1000;
+
+/// A task's compiled scene sampler.
+#[derive(Clone, Debug, Default)]
+pub struct Sampler {
+    /// Named draws, in order.
+    pub draws: Vec<(String, Expr)>,
+    /// Start facts.
+    pub start: Vec<Expr>,
+    /// Redraw until this holds.
+    pub require: Option<Expr>,
+    /// Instruction slots, in order.
+    pub slots: Vec<(String, Expr)>,
+}
+
+/// A fact that holds at the start of an episode.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Fact {
+    /// `on(a, b)`: a rests on object b, or at location b.
+    On(String, String),
+    /// `in(a, b)`: a is inside container or drawer b.
+    In(String, String),
+    /// `at(a, loc)`: a is at a location.
+    At(String, String),
+}
+
+/// A sampled scene.
+#[derive(Clone, Debug, Serialize)]
+pub struct Scene {
+    /// Scene objects, in draw order.
+    pub objects: Vec<String>,
+    /// Start facts.
+    pub facts: Vec<Fact>,
+    /// Drawn sets and instruction slots.
+    pub names: IndexMap<String, Value>,
+    /// Draws needed to satisfy `require`.
+    pub attempts: u32,
+}
+
+/// A sampling failure, located in the expression that caused it.
+#[derive(Debug)]
+pub struct SampleError {
+    /// Which spec field (`draw.blocks`, `start[0]`, `require`, `slots.pick`).
+    pub field: String,
+    /// What went wrong.
+    pub error: LangError,
+}
+
+struct SamplerScope<'a> {
+    vocab: &'a Vocab,
+    rng: &'a mut ChaCha8Rng,
+    names: &'a IndexMap<String, Value>,
+}
+
+impl Scope for SamplerScope<'_> {
+    fn var(&self, name: &str) -> Option<Value> {
+        if let Some(v) = self.names.get(name) {
+            return Some(v.clone());
+        }
+        match name {
+            "objects" => Some(Value::List(
+                self.vocab
+                    .objects
+                    .keys()
+                    .map(|o| Value::Obj(o.clone()))
+                    .collect(),
+            )),
+            "locations" => Some(Value::List(
+                self.vocab
+                    .locations
+                    .keys()
+                    .map(|l| Value::Loc(l.clone()))
+                    .collect(),
+            )),
+            "colors" => Some(Value::List(
+                self.vocab
+                    .colors
+                    .keys()
+                    .map(|c| Value::Str(c.clone()))
+                    .collect(),
+            )),
+            _ => None,
+        }
+    }
+
+    fn call(&mut self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
+        let arg_name = |i: usize| {
+            args.get(i)
+                .and_then(|v| v.as_name())
+                .unwrap_or("")
+                .to_string()
+        };
+        Some(match (name, args) {
+            ("of_kind", [_]) => {
+                let k = arg_name(0);
+                Ok(Value::List(
+                    self.vocab
+                        .objects
+                        .values()
+                        .filter(|o| o.kind.as_deref() == Some(k.as_str()))
+                        .map(|o| Value::Obj(o.name.clone()))
+                        .collect(),
+                ))
+            }
+            ("in_category", [_]) => {
+                let c = arg_name(0);
+                Ok(Value::List(
+                    self.vocab
+                        .objects
+                        .values()
+                        .filter(|o| o.categories.contains(&c))
+                        .map(|o| Value::Obj(o.name.clone()))
+                        .collect(),
+                ))
+            }
+            ("tagged", [_]) => {
+                let t = arg_name(0);
+                Ok(Value::List(
+                    self.vocab
+                        .locations
+                        .iter()
+                        .filter(|(_, l)| l.tags.contains(&t))
+                        .map(|(n, _)| Value::Loc(n.clone()))
+                        .collect(),
+                ))
+            }
+            ("color", [_]) => Ok(self
+                .vocab
+                .objects
+                .get(&arg_name(0))
+                .and_then(|o| o.color.clone())
+                .map(Value::Str)
+                .unwrap_or(Value::None)),
+            ("colors_of", [Value::List(l)]) => Ok(Value::List(
+                l.iter()
+                    .filter_map(|o| {
+                        o.as_name()
+                            .and_then(|n| self.vocab.objects.get(n))
+                            .and_then(|o| o.color.clone())
+                    })
+                    .map(Value::Str)
+                    .collect(),
+            )),
+            ("colored", [_, Value::List(colors)]) => {
+                let k = arg_name(0);
+                Ok(Value::List(
+                    colors
+                        .iter()
+                        .filter_map(|c| c.as_name())
+                        .map(|c| format!("{c} {k}"))
+                        .filter(|n| self.vocab.objects.contains_key(n))
+                        .map(Value::Obj)
+                        .collect(),
+                ))
+            }
+            ("choice", [Value::List(l)]) => match l.choose(self.rng) {
+                Some(v) => Ok(v.clone()),
+                None => Err("choice() from an empty list".into()),
+            },
+            ("shuffle", [Value::List(l)]) => {
+                let mut l = l.clone();
+                l.shuffle(self.rng);
+                Ok(Value::List(l))
+            }
+            ("sample", [Value::List(l), Value::Int(n)]) => self.sample(l, *n, *n),
+            ("sample", [Value::List(l), Value::Int(lo), Value::Int(hi)]) => {
+                self.sample(l, *lo, *hi)
+            }
+            ("choice" | "shuffle" | "sample", _) => Err(format!(
+                "{name}() needs a list first (and counts for sample)"
+            )),
+            _ => return None,
+        })
+    }
+}
+
+impl SamplerScope<'_> {
+    fn sample(&mut self, l: &[Value], lo: i64, hi: i64) -> Result<Value, String> {
+        if lo < 0 || hi < lo {
+            return Err(format!("sample() needs 0 <= min <= max, got {lo}, {hi}"));
+        }
+        if lo as usize > l.len() {
+            return Err(format!("cannot sample {lo} from a list of {}", l.len()));
+        }
+        let hi = (hi as usize).min(l.len());
+        let n = self.rng.random_range(lo as usize..=hi);
+        Ok(Value::List(
+            l.choose_multiple(self.rng, n).cloned().collect(),
+        ))
+    }
+}
+
+/// Draws a scene from a seed.
+pub fn sample(sampler: &Sampler, vocab: &Vocab, seed: u64) -> Result<Scene, SampleError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for attempt in 1..=MAX_ATTEMPTS {
+        let mut names: IndexMap<String, Value> = IndexMap::new();
+        let mut objects: Vec<String> = vec![];
+        for (name, expr) in &sampler.draws {
+            let v = {
+                let mut scope = SamplerScope {
+                    vocab,
+                    rng: &mut rng,
+                    names: &names,
+                };
+                eval::eval(expr, &mut scope).map_err(|error| SampleError {
+                    field: format!("scene.draw.{name}"),
+                    error,
+                })?
+            };
+            let list = match &v {
+                Value::List(l) => l.clone(),
+                Value::Obj(_) => vec![v.clone()],
+                other => {
+                    return Err(SampleError {
+                        field: format!("scene.draw.{name}"),
+                        error: LangError::new(
+                            format!("a draw gives objects, this gives {}", other.type_name()),
+                            expr.span,
+                        ),
+                    });
+                }
+            };
+            let list: Vec<Value> = list
+                .into_iter()
+                .map(|v| match v {
+                    Value::Str(s) if vocab.objects.contains_key(&s) => Value::Obj(s),
+                    other => other,
+                })
+                .collect();
+            for item in &list {
+                match item {
+                    Value::Obj(o) if !objects.contains(o) => objects.push(o.clone()),
+                    Value::Obj(_) => {}
+                    other => {
+                        return Err(SampleError {
+                            field: format!("scene.draw.{name}"),
+                            error: LangError::new(
+                                format!(
+                                    "a draw gives objects, this list holds {}",
+                                    other.type_name()
+                                ),
+                                expr.span,
+                            ),
+                        });
+                    }
+                }
+            }
+            names.insert(name.clone(), Value::List(list));
+        }
+        let mut facts = vec![];
+        for (i, expr) in sampler.start.iter().enumerate() {
+            let mut scope = SamplerScope {
+                vocab,
+                rng: &mut rng,
+                names: &names,
+            };
+            apply_fact(expr, &mut scope, &mut vec![], &mut facts).map_err(|error| SampleError {
+                field: format!("scene.start[{i}]"),
+                error,
+            })?;
+        }
+        if let Some(req) = &sampler.require {
+            let mut scope = SamplerScope {
+                vocab,
+                rng: &mut rng,
+                names: &names,
+            };
+            let ok = eval::eval(req, &mut scope).map_err(|error| SampleError {
+                field: "scene.require".into(),
+                error,
+            })?;
+            if !ok.truthy() {
+                continue;
+            }
+        }
+        for (name, expr) in &sampler.slots {
+            let v = {
+                let mut scope = SamplerScope {
+                    vocab,
+                    rng: &mut rng,
+                    names: &names,
+                };
+                eval::eval(expr, &mut scope).map_err(|error| SampleError {
+                    field: format!("slots.{name}"),
+                    error,
+                })?
+            };
+            names.insert(name.clone(), v);
+        }
+        return Ok(Scene {
+            objects,
+            facts,
+            names,
+            attempts: attempt,
+        });
+    }
+    Err(SampleError {
+        field: "scene.require".into(),
+        error: LangError::new(
+            format!("no scene satisfied `require` in {MAX_ATTEMPTS} draws"),
+            sampler.require.as_ref().map(|r| r.span).unwrap_or((0, 0)),
+        ),
+    })
+}
+
+/// Is this expression a valid start fact? (checked at compile time)
+pub fn fact_shape_ok(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::Call(f, args) => matches!(f.as_str(), "on" | "in" | "at") && args.len() == 2,
+        ExprKind::And(items) => items.iter().all(fact_shape_ok),
+        ExprKind::Quant {
+            all: true, body, ..
+        } => fact_shape_ok(body),
+        _ => false,
+    }
+}
+
+fn apply_fact(
+    e: &Expr,
+    scope: &mut SamplerScope,
+    locals: &mut Vec<(String, Value)>,
+    out: &mut Vec<Fact>,
+) -> Result<(), LangError> {
+    match &e.kind {
+        ExprKind::Call(f, args) if args.len() == 2 => {
+            let a = eval::eval_with(&args[0], scope, locals)?;
+            let b = eval::eval_with(&args[1], scope, locals)?;
+            let (Some(a), Some(b)) = (a.as_name(), b.as_name()) else {
+                return Err(LangError::new(
+                    "a start fact relates two named things",
+                    e.span,
+                ));
+            };
+            let (a, b) = (a.to_string(), b.to_string());
+            out.push(match f.as_str() {
+                "on" => Fact::On(a, b),
+                "in" => Fact::In(a, b),
+                _ => Fact::At(a, b),
+            });
+            Ok(())
+        }
+        ExprKind::And(items) => items
+            .iter()
+            .try_for_each(|i| apply_fact(i, scope, locals, out)),
+        ExprKind::Quant {
+            var, domain, body, ..
+        } => {
+            let d = eval::eval_with(domain, scope, locals)?;
+            let Value::List(items) = d else {
+                return Err(LangError::new("`all` needs a list", domain.span));
+            };
+            for item in items {
+                locals.push((var.clone(), item));
+                let r = apply_fact(body, scope, locals, out);
+                locals.pop();
+                r?;
+            }
+            Ok(())
+        }
+        _ => Err(LangError::new(
+            "a start fact is on(a, b), in(a, b), at(a, location), `and`, or `all x in s: ...`",
+            e.span,
+        )),
+    }
+}
+
+impl Scene {
+    /// The world this scene starts in.
+    pub fn world(&self, vocab: Arc<Vocab>) -> World {
+        let mut w = World::new(vocab, &self.objects);
+        for f in &self.facts {
+            let (a, support) = match f {
+                Fact::On(a, b) | Fact::At(a, b) if w.is_location(b) => {
+                    (a, Support::Location(b.clone()))
+                }
+                Fact::On(a, b) | Fact::At(a, b) => (a, Support::Object(b.clone())),
+                Fact::In(a, b) if w.is_location(b) => (a, Support::Location(b.clone())),
+                Fact::In(a, b) => (a, Support::Inside(b.clone())),
+            };
+            if let Some(o) = w.object_mut(a) {
+                o.support = support;
+            }
+        }
+        w.names = self.names.clone();
+        w
+    }
+}

@@ -1,0 +1,392 @@
+//! The symbolic world state shared by every backend: which objects are in
+//! the scene, what rests on or in what, where the robot is and what it holds.
+//! The kitchen runs on it directly; the tabletop derives it from physics.
+
+use super::{ObjInfo, Vocab};
+use crate::lang::eval::{Scope, Value};
+use indexmap::IndexMap;
+use serde::Serialize;
+use std::sync::Arc;
+
+/// What an object rests on.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "on", content = "name")]
+pub enum Support {
+    /// The table or floor, nowhere in particular.
+    Table,
+    /// A named location.
+    Location(String),
+    /// On top of another object.
+    Object(String),
+    /// Inside a container or drawer.
+    Inside(String),
+    /// In the robot's gripper.
+    Held,
+}
+
+/// An object in the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Placed {
+    /// Vocabulary facts about it.
+    pub info: ObjInfo,
+    /// What it rests on.
+    pub support: Support,
+}
+
+/// The world state.
+#[derive(Clone, Debug)]
+pub struct World {
+    /// The env's vocabulary.
+    pub vocab: Arc<Vocab>,
+    /// Scene objects, in scene order.
+    pub objects: Vec<Placed>,
+    /// The object in the gripper.
+    pub held: Option<String>,
+    /// Where the robot is (kitchen).
+    pub robot: Option<String>,
+    /// Open drawers.
+    pub open: Vec<String>,
+    /// Task names: drawn sets and instruction slots.
+    pub names: IndexMap<String, Value>,
+}
+
+impl World {
+    /// A world with these objects, all on the table.
+    pub fn new(vocab: Arc<Vocab>, objects: &[String]) -> World {
+        let objects = objects
+            .iter()
+            .filter_map(|n| vocab.objects.get(n))
+            .map(|info| Placed {
+                info: info.clone(),
+                support: Support::Table,
+            })
+            .collect();
+        World {
+            vocab,
+            objects,
+            held: None,
+            robot: None,
+            open: vec![],
+            names: IndexMap::new(),
+        }
+    }
+
+    /// A scene object by name (case-insensitive).
+    pub fn object(&self, name: &str) -> Option<&Placed> {
+        self.objects
+            .iter()
+            .find(|o| o.info.name.eq_ignore_ascii_case(name))
+    }
+
+    /// A scene object by name, mutably.
+    pub fn object_mut(&mut self, name: &str) -> Option<&mut Placed> {
+        self.objects
+            .iter_mut()
+            .find(|o| o.info.name.eq_ignore_ascii_case(name))
+    }
+
+    /// True if the name is a vocabulary location.
+    pub fn is_location(&self, name: &str) -> bool {
+        self.vocab
+            .locations
+            .keys()
+            .any(|l| l.eq_ignore_ascii_case(name))
+    }
+
+    /// Objects resting directly on or in `name`.
+    pub fn above(&self, name: &str) -> impl Iterator<Item = &Placed> {
+        let name = name.to_string();
+        self.objects.iter().filter(move |o| match &o.support {
+            Support::Object(b) | Support::Inside(b) => b.eq_ignore_ascii_case(&name),
+            _ => false,
+        })
+    }
+
+    /// The location an object ultimately rests at (following what it is on).
+    pub fn base_location(&self, name: &str) -> Option<String> {
+        let mut cur = self.object(name)?;
+        for _ in 0..=self.objects.len() {
+            match &cur.support {
+                Support::Location(l) => return Some(l.clone()),
+                Support::Object(b) | Support::Inside(b) => match self.object(b) {
+                    Some(o) => cur = o,
+                    None => return self.drawer_location(b),
+                },
+                Support::Held => return self.robot.clone(),
+                Support::Table => return None,
+            }
+        }
+        None
+    }
+
+    fn drawer_location(&self, drawer: &str) -> Option<String> {
+        self.vocab
+            .locations
+            .iter()
+            .find(|(_, l)| l.drawers.iter().any(|d| d.eq_ignore_ascii_case(drawer)))
+            .map(|(n, _)| n.clone())
+    }
+
+    /// `a` rests on or in `b` (an object, drawer or location).
+    pub fn on(&self, a: &str, b: &str) -> bool {
+        let Some(o) = self.object(a) else {
+            return false;
+        };
+        match &o.support {
+            Support::Object(x) | Support::Inside(x) if x.eq_ignore_ascii_case(b) => true,
+            _ if self.is_location(b) => self
+                .base_location(a)
+                .is_some_and(|l| l.eq_ignore_ascii_case(b)),
+            _ => false,
+        }
+    }
+
+    /// The objects form a single tower (each on the next), in any order.
+    pub fn stacked(&self, names: &[String]) -> bool {
+        if names.len() < 2 {
+            return !names.is_empty();
+        }
+        let in_set = |n: &str| names.iter().any(|m| m.eq_ignore_ascii_case(n));
+        let mut bottoms = 0;
+        for n in names {
+            match self.object(n).map(|o| &o.support) {
+                Some(Support::Object(b)) if in_set(b) => {}
+                Some(_) => bottoms += 1,
+                None => return false,
+            }
+        }
+        // Exactly one bottom and no object carrying two of the set makes one chain.
+        bottoms == 1
+            && names
+                .iter()
+                .all(|n| self.above(n).filter(|o| in_set(&o.info.name)).count() <= 1)
+    }
+
+    /// The lowest of a set of objects (one not resting on another of the set).
+    pub fn bottom(&self, names: &[String]) -> Option<String> {
+        let in_set = |n: &str| names.iter().any(|m| m.eq_ignore_ascii_case(n));
+        names
+            .iter()
+            .find(|n| !matches!(self.object(n).map(|o| &o.support), Some(Support::Object(b)) if in_set(b)))
+            .cloned()
+    }
+
+    /// Scene objects of a kind.
+    pub fn of_kind(&self, kind: &str) -> Vec<Value> {
+        self.objects
+            .iter()
+            .filter(|o| o.info.kind.as_deref() == Some(kind))
+            .map(|o| Value::Obj(o.info.name.clone()))
+            .collect()
+    }
+
+    /// Names of objects that a top-down camera sees: not covered by a block-like object.
+    pub fn uncovered(&self) -> Vec<String> {
+        self.objects
+            .iter()
+            .filter(|o| o.support != Support::Held)
+            .filter(|o| {
+                let container = o
+                    .info
+                    .kind
+                    .as_ref()
+                    .and_then(|k| self.vocab.kinds.get(k))
+                    .and_then(|k| k.shape)
+                    .is_some_and(|s| {
+                        matches!(
+                            s,
+                            crate::spec::types::Shape::Bowl | crate::spec::types::Shape::Plate
+                        )
+                    });
+                container || self.above(&o.info.name).next().is_none()
+            })
+            .map(|o| o.info.name.clone())
+            .collect()
+    }
+
+    /// Objects at the robot's location (kitchen scene feedback).
+    pub fn at_robot(&self) -> Vec<String> {
+        let Some(here) = &self.robot else {
+            return vec![];
+        };
+        self.objects
+            .iter()
+            .filter(|o| o.support != Support::Held)
+            .filter(|o| {
+                self.base_location(&o.info.name)
+                    .is_some_and(|l| l.eq_ignore_ascii_case(here))
+            })
+            .map(|o| o.info.name.clone())
+            .collect()
+    }
+}
+
+fn names_of(v: &Value) -> Option<Vec<String>> {
+    v.as_list().map(|l| {
+        l.iter()
+            .filter_map(|x| x.as_name().map(str::to_string))
+            .collect()
+    })
+}
+
+impl Scope for World {
+    fn var(&self, name: &str) -> Option<Value> {
+        if let Some(v) = self.names.get(name) {
+            return Some(v.clone());
+        }
+        match name {
+            "objects" => Some(Value::List(
+                self.objects
+                    .iter()
+                    .map(|o| Value::Obj(o.info.name.clone()))
+                    .collect(),
+            )),
+            "locations" => Some(Value::List(
+                self.vocab
+                    .locations
+                    .keys()
+                    .map(|l| Value::Loc(l.clone()))
+                    .collect(),
+            )),
+            "held" => Some(self.held.clone().map(Value::Obj).unwrap_or(Value::None)),
+            "robot" => Some(self.robot.clone().map(Value::Loc).unwrap_or(Value::None)),
+            _ => self
+                .vocab
+                .kinds
+                .keys()
+                .find(|k| Vocab::plural(k) == name)
+                .map(|k| Value::List(self.of_kind(k))),
+        }
+    }
+
+    fn call(&mut self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
+        let n = |i: usize| args.get(i).and_then(|v| v.as_name()).unwrap_or("");
+        Some(Ok(match (name, args.len()) {
+            ("on" | "in", 2) => Value::Bool(self.on(n(0), n(1))),
+            ("at", 2) => Value::Bool(
+                self.base_location(n(0))
+                    .is_some_and(|l| l.eq_ignore_ascii_case(n(1))),
+            ),
+            ("stacked", 1) => match names_of(&args[0]) {
+                Some(list) => Value::Bool(self.stacked(&list)),
+                None => {
+                    return Some(Err(format!(
+                        "stacked() needs a list, found {}",
+                        args[0].type_name()
+                    )));
+                }
+            },
+            ("bottom", 1) => match names_of(&args[0]) {
+                Some(list) => self.bottom(&list).map(Value::Obj).unwrap_or(Value::None),
+                None => {
+                    return Some(Err(format!(
+                        "bottom() needs a list, found {}",
+                        args[0].type_name()
+                    )));
+                }
+            },
+            ("is", 2) => Value::Bool(
+                self.vocab
+                    .objects
+                    .get(n(0))
+                    .is_some_and(|o| o.categories.iter().any(|c| c.eq_ignore_ascii_case(n(1)))),
+            ),
+            ("color", 1) => self
+                .vocab
+                .objects
+                .get(n(0))
+                .and_then(|o| o.color.clone())
+                .map(Value::Str)
+                .unwrap_or(Value::None),
+            ("kind", 1) => self
+                .vocab
+                .objects
+                .get(n(0))
+                .and_then(|o| o.kind.clone())
+                .map(Value::Str)
+                .unwrap_or(Value::None),
+            ("location_of", 1) => self
+                .base_location(n(0))
+                .map(Value::Loc)
+                .unwrap_or(Value::None),
+            ("open", 1) => Value::Bool(self.open.iter().any(|d| d.eq_ignore_ascii_case(n(0)))),
+            ("tagged", 1) => Value::List(
+                self.vocab
+                    .locations
+                    .iter()
+                    .filter(|(_, l)| l.tags.iter().any(|t| t == n(0)))
+                    .map(|(k, _)| Value::Loc(k.clone()))
+                    .collect(),
+            ),
+            (kind, 1) if self.vocab.kinds.get(kind).is_some_and(|k| k.colored) => {
+                let obj = format!("{} {kind}", n(0));
+                if self.vocab.objects.contains_key(&obj) {
+                    Value::Obj(obj)
+                } else {
+                    Value::None
+                }
+            }
+            _ => return None,
+        }))
+    }
+}
+
+/// What a perception model remembers between observations.
+#[derive(Clone, Debug, Default)]
+pub struct Memory {
+    /// Every object reported so far, in first-seen order.
+    pub seen: Vec<String>,
+}
+
+impl Memory {
+    /// Records a detection and returns (visible, occluded): occluded objects
+    /// were seen before and are not visible now.
+    pub fn observe(&mut self, visible: Vec<String>) -> (Vec<String>, Vec<String>) {
+        for v in &visible {
+            if !self.seen.contains(v) {
+                self.seen.push(v.clone());
+            }
+        }
+        let occluded = self
+            .seen
+            .iter()
+            .filter(|s| !visible.contains(s))
+            .cloned()
+            .collect();
+        (visible, occluded)
+    }
+}
+
+/// Fields of a tabletop `objects` event from a list of visible objects.
+pub fn object_fields(
+    world: &World,
+    visible: &[String],
+    occluded: &[String],
+) -> serde_json::Map<String, serde_json::Value> {
+    let mut data = serde_json::Map::new();
+    data.insert(
+        "objects".into(),
+        visible
+            .iter()
+            .chain(occluded)
+            .cloned()
+            .collect::<Vec<_>>()
+            .into(),
+    );
+    data.insert("visible".into(), visible.to_vec().into());
+    data.insert("occluded".into(), occluded.to_vec().into());
+    for (kind, spec) in &world.vocab.kinds {
+        let of_kind: Vec<&ObjInfo> = visible
+            .iter()
+            .filter_map(|v| world.vocab.objects.get(v))
+            .filter(|o| o.kind.as_deref() == Some(kind))
+            .collect();
+        let items: Vec<String> = if spec.colored {
+            of_kind.iter().filter_map(|o| o.color.clone()).collect()
+        } else {
+            of_kind.iter().map(|o| o.name.clone()).collect()
+        };
+        data.insert(Vocab::plural(kind), items.into());
+    }
+    data
+}

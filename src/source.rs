@@ -1,0 +1,243 @@
+//! Source files and positions: every span a user can be pointed at lives here.
+//!
+//! Spans are byte ranges into one loaded file. Embedded languages (flow,
+//! patterns, expressions) live inside YAML scalars; [`Sources::locate_in_scalar`]
+//! maps an offset inside a scalar's decoded value back to the file.
+
+use std::path::{Path, PathBuf};
+
+/// Index of a file in [`Sources`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct FileId(pub u32);
+
+/// How a YAML scalar was written; needed to map offsets inside its value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ScalarStyle {
+    /// Not a scalar, or a plain scalar.
+    #[default]
+    Plain,
+    /// `'...'`
+    SingleQuoted,
+    /// `"..."`
+    DoubleQuoted,
+    /// `|` block.
+    Literal,
+    /// `>` block.
+    Folded,
+}
+
+/// A byte range in one source file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Span {
+    /// The file.
+    pub file: FileId,
+    /// Byte offset of the first byte.
+    pub start: usize,
+    /// Byte offset one past the last byte.
+    pub end: usize,
+    /// The scalar style of the node the span covers.
+    pub style: ScalarStyle,
+}
+
+impl Span {
+    /// A span covering `start..end` of `file`.
+    pub fn new(file: FileId, start: usize, end: usize) -> Span {
+        Span {
+            file,
+            start,
+            end,
+            style: ScalarStyle::Plain,
+        }
+    }
+}
+
+/// One loaded file.
+#[derive(Debug)]
+pub struct SourceFile {
+    /// The path as the user should see it.
+    pub path: PathBuf,
+    /// The file's text.
+    pub text: String,
+    line_starts: Vec<usize>,
+}
+
+impl SourceFile {
+    fn new(path: PathBuf, text: String) -> SourceFile {
+        let mut line_starts = vec![0];
+        line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+        SourceFile {
+            path,
+            text,
+            line_starts,
+        }
+    }
+
+    /// 1-based line and 1-based column (in characters) of a byte offset.
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text.len());
+        let line = match self.line_starts.binary_search(&offset) {
+            Ok(i) => i,
+            Err(i) => i - 1,
+        };
+        let start = self.line_starts[line];
+        let col = self.text[start..floor_char(&self.text, offset)]
+            .chars()
+            .count();
+        (line + 1, col + 1)
+    }
+
+    /// The text of a 1-based line, without its newline.
+    pub fn line_text(&self, line: usize) -> &str {
+        let start = self
+            .line_starts
+            .get(line - 1)
+            .copied()
+            .unwrap_or(self.text.len());
+        let end = self
+            .line_starts
+            .get(line)
+            .map(|e| e - 1)
+            .unwrap_or(self.text.len());
+        self.text[start..end.max(start)].trim_end_matches('\r')
+    }
+
+    /// Byte offset of a character index.
+    pub fn byte_of_char(&self, char_index: usize) -> usize {
+        self.text
+            .char_indices()
+            .nth(char_index)
+            .map(|(b, _)| b)
+            .unwrap_or(self.text.len())
+    }
+}
+
+fn floor_char(s: &str, mut i: usize) -> usize {
+    while i > 0 && !s.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
+}
+
+/// All files loaded in one session, addressed by [`FileId`].
+#[derive(Debug, Default)]
+pub struct Sources {
+    files: Vec<SourceFile>,
+}
+
+impl Sources {
+    /// An empty set of sources.
+    pub fn new() -> Sources {
+        Sources::default()
+    }
+
+    /// Adds a file's text and returns its id.
+    pub fn add(&mut self, path: impl Into<PathBuf>, text: String) -> FileId {
+        let id = FileId(self.files.len() as u32);
+        self.files.push(SourceFile::new(path.into(), text));
+        id
+    }
+
+    /// The id of an already loaded file with this path.
+    pub fn find(&self, path: &Path) -> Option<FileId> {
+        self.files
+            .iter()
+            .position(|f| f.path == path)
+            .map(|i| FileId(i as u32))
+    }
+
+    /// A loaded file.
+    pub fn file(&self, id: FileId) -> &SourceFile {
+        &self.files[id.0 as usize]
+    }
+
+    /// The span in the file of the characters `range` (char offsets) of a
+    /// scalar's decoded value, where `scalar` is the scalar's span.
+    pub fn span_in_scalar(&self, scalar: Span, value: &str, range: (usize, usize)) -> Span {
+        let start = self.locate_in_scalar(scalar, value, range.0);
+        let end = if range.1 > range.0 {
+            self.locate_in_scalar(scalar, value, range.1 - 1) + 1
+        } else {
+            start
+        };
+        let text = &self.file(scalar.file).text;
+        Span::new(scalar.file, start, floor_char(text, end.max(start)))
+    }
+
+    /// Byte offset in the file of the character `offset` (a char index) of
+    /// a scalar's decoded value. Walks source and value side by side,
+    /// skipping quotes, escapes, indentation and folded line breaks.
+    pub fn locate_in_scalar(&self, scalar: Span, value: &str, offset: usize) -> usize {
+        let text = &self.file(scalar.file).text;
+        let src: Vec<(usize, char)> = text[scalar.start.min(text.len())..]
+            .char_indices()
+            .map(|(b, c)| (b + scalar.start, c))
+            .collect();
+        let (line, col) = self.file(scalar.file).line_col(scalar.start);
+        let _ = line;
+        let indent = col - 1;
+        let mut s = 0usize;
+        let quoted = matches!(
+            scalar.style,
+            ScalarStyle::SingleQuoted | ScalarStyle::DoubleQuoted
+        );
+        if quoted {
+            s += 1;
+        }
+        let at = |s: usize| src.get(s).map(|p| p.1);
+        for (i, c) in value.chars().enumerate() {
+            if i == offset {
+                break;
+            }
+            match (scalar.style, at(s)) {
+                (ScalarStyle::DoubleQuoted, Some('\\')) => {
+                    s += match at(s + 1) {
+                        Some('x') => 4,
+                        Some('u') => 6,
+                        Some('U') => 10,
+                        _ => 2,
+                    };
+                    continue;
+                }
+                (ScalarStyle::SingleQuoted, Some('\'')) if at(s + 1) == Some('\'') => {
+                    s += 2;
+                    continue;
+                }
+                _ => {}
+            }
+            if at(s) == Some(c) {
+                s += 1;
+                if c == '\n' {
+                    s = skip_indent(&src, s, scalar.style, indent);
+                }
+            } else if (c == ' ' || c == '\n') && at(s) == Some('\n') {
+                s = skip_indent(&src, s + 1, scalar.style, indent);
+            } else {
+                // Unexpected: skip source whitespace until the character shows up.
+                let mut t = s;
+                while matches!(at(t), Some(' ' | '\t' | '\n')) && at(t) != Some(c) {
+                    t += 1;
+                }
+                s = if at(t) == Some(c) { t + 1 } else { s + 1 };
+            }
+        }
+        src.get(s).map(|p| p.0).unwrap_or(text.len())
+    }
+}
+
+fn skip_indent(src: &[(usize, char)], mut s: usize, style: ScalarStyle, indent: usize) -> usize {
+    match style {
+        ScalarStyle::Literal | ScalarStyle::Folded => {
+            let mut n = 0;
+            while n < indent && src.get(s).map(|p| p.1) == Some(' ') {
+                s += 1;
+                n += 1;
+            }
+        }
+        _ => {
+            while matches!(src.get(s).map(|p| p.1), Some(' ' | '\t')) {
+                s += 1;
+            }
+        }
+    }
+    s
+}

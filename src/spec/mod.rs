@@ -1,0 +1,344 @@
+//! Spec files: loading YAML with positions, `extends:` and file references
+//! resolved relative to the file that wrote them, typed deserialization.
+
+pub mod de;
+pub mod types;
+pub mod yaml;
+
+pub use de::Spanned;
+use types::*;
+use yaml::{Node, NodeValue};
+
+use crate::error::{Diagnostic, Error, Result, names_hint};
+use crate::source::{FileId, Sources, Span};
+use std::collections::HashMap;
+use std::path::{Component, Path, PathBuf};
+
+/// Loads spec files and keeps their sources for diagnostics.
+#[derive(Debug, Default)]
+pub struct Loader {
+    /// Every file read so far.
+    pub sources: Sources,
+    nodes: HashMap<PathBuf, (FileId, Node)>,
+    texts: HashMap<PathBuf, FileId>,
+}
+
+/// A loaded spec: its typed value, its file and its resolved YAML.
+#[derive(Clone, Debug)]
+pub struct Loaded<T> {
+    /// The typed spec.
+    pub spec: T,
+    /// The file it was loaded from (after `extends:`, the child).
+    pub file: FileId,
+    /// The merged YAML tree.
+    pub node: Node,
+}
+
+/// Cleans `a/b/../c` into `a/c` without touching the file system.
+pub fn normalize(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in path.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                let last = out.components().next_back();
+                if matches!(last, Some(Component::Normal(_))) {
+                    out.pop();
+                } else {
+                    out.push("..");
+                }
+            }
+            other => out.push(other),
+        }
+    }
+    if out.as_os_str().is_empty() {
+        out.push(".");
+    }
+    out
+}
+
+impl Loader {
+    /// A loader with nothing loaded.
+    pub fn new() -> Loader {
+        Loader::default()
+    }
+
+    fn diag(&self, span: Span, msg: impl Into<String>) -> Diagnostic {
+        Diagnostic::at(&self.sources, span, msg)
+    }
+
+    /// Reads a text file (prefixes, templates) and returns its id.
+    pub fn read_text(&mut self, path: &Path, from: Option<Span>) -> Result<FileId> {
+        let path = normalize(path);
+        if let Some(&id) = self.texts.get(&path) {
+            return Ok(id);
+        }
+        let text = std::fs::read_to_string(&path).map_err(|e| self.missing(&path, from, e))?;
+        let id = self.sources.add(path.clone(), text);
+        self.texts.insert(path, id);
+        Ok(id)
+    }
+
+    fn missing(&self, path: &Path, from: Option<Span>, e: std::io::Error) -> Error {
+        match from {
+            Some(span) => Error::spec(vec![
+                self.diag(span, format!("cannot read `{}`: {e}", path.display()))
+                    .with_hint("paths are relative to the file that names them"),
+            ]),
+            None => Error::io(path.display(), e),
+        }
+    }
+
+    /// Reads and parses a YAML file, without resolving `extends:`.
+    fn raw(&mut self, path: &Path, from: Option<Span>) -> Result<(FileId, Node)> {
+        let path = normalize(path);
+        if let Some(hit) = self.nodes.get(&path) {
+            return Ok(hit.clone());
+        }
+        let text = std::fs::read_to_string(&path).map_err(|e| self.missing(&path, from, e))?;
+        let id = self.sources.add(path.clone(), text);
+        let node = yaml::parse(&self.sources, id).map_err(|d| Error::spec(vec![d]))?;
+        if !matches!(node.value, NodeValue::Map(_)) && !node.is_null() {
+            return Err(Error::spec(vec![
+                self.diag(
+                    node.span,
+                    format!("a spec file is a map of keys, found {}", node.shape()),
+                )
+                .with_hint("start with `name: ...`"),
+            ]));
+        }
+        self.nodes.insert(path, (id, node.clone()));
+        Ok((id, node))
+    }
+
+    /// Parses a YAML file and resolves its `extends:` chain into one tree.
+    pub fn node(&mut self, path: &Path, from: Option<Span>) -> Result<(FileId, Node)> {
+        let mut chain = vec![];
+        self.node_chain(path, from, &mut chain)
+    }
+
+    fn node_chain(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        chain: &mut Vec<PathBuf>,
+    ) -> Result<(FileId, Node)> {
+        let path = normalize(path);
+        if let Some(pos) = chain.iter().position(|p| *p == path) {
+            let cycle = chain[pos..]
+                .iter()
+                .chain(std::iter::once(&path))
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(" -> ");
+            let span = from.unwrap_or(Span::new(FileId(0), 0, 0));
+            return Err(Error::spec(vec![
+                self.diag(span, format!("`extends:` makes a cycle: {cycle}"))
+                    .with_hint("a file cannot extend itself, directly or through others"),
+            ]));
+        }
+        chain.push(path.clone());
+        let (id, node) = self.raw(&path, from)?;
+        let result = match node.get("extends") {
+            Some(ext) => {
+                let Some(rel) = ext.as_str() else {
+                    return Err(Error::spec(vec![self.diag(
+                        ext.span,
+                        format!("`extends:` takes a file path, found {}", ext.shape()),
+                    )]));
+                };
+                let parent_path = self.resolve(ext.span, rel);
+                let span = ext.span;
+                let (_, parent) = self.node_chain(&parent_path, Some(span), chain)?;
+                (id, merge(parent, remove_key(node, "extends")))
+            }
+            None => (id, node),
+        };
+        chain.pop();
+        Ok(result)
+    }
+
+    /// Resolves a path written in a file relative to that file's directory.
+    pub fn resolve(&self, span: Span, rel: &str) -> PathBuf {
+        let base = self
+            .sources
+            .file(span.file)
+            .path
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_default();
+        normalize(&base.join(rel))
+    }
+
+    /// Resolves a spanned path.
+    pub fn resolve_spanned(&self, s: &Spanned<String>) -> PathBuf {
+        self.resolve(s.span, &s.value)
+    }
+
+    /// Determines the kind of a spec from its `kind:` key or its directory.
+    pub fn kind_of(&self, id: FileId, node: &Node) -> Result<SpecKind> {
+        if let Some(k) = node.get("kind") {
+            return de::from_node::<SpecKind>(k)
+                .map_err(|e| Error::spec(vec![self.de_diag(e, k.span)]));
+        }
+        let path = &self.sources.file(id).path;
+        for comp in path.components().rev().skip(1) {
+            if let Component::Normal(dir) = comp {
+                for kind in SpecKind::ALL {
+                    if dir.to_str() == Some(kind.dir()) {
+                        return Ok(kind);
+                    }
+                }
+            }
+        }
+        let kinds: Vec<&str> = SpecKind::ALL.iter().map(|k| k.name()).collect();
+        Err(Error::spec(vec![
+            self.diag(node.span, "cannot tell what kind of spec this is")
+                .with_hint(format!("add `kind: ...` ({}) or put the file under specs/envs, formats, tasks, planners or suites", kinds.join(", "))),
+        ]))
+    }
+
+    /// Turns a deserialization error into a diagnostic.
+    pub fn de_diag(&self, e: de::DeError, fallback: Span) -> Diagnostic {
+        let d = self.diag(e.span.unwrap_or(fallback), e.message);
+        match e.hint {
+            Some(h) => d.with_hint(h),
+            None => d,
+        }
+    }
+
+    /// Loads a typed spec, checking that the file is of the expected kind.
+    pub fn load<T: for<'de> serde::Deserialize<'de>>(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        want: SpecKind,
+    ) -> Result<Loaded<T>> {
+        let (file, node) = self.node(path, from)?;
+        let kind = self.kind_of(file, &node)?;
+        if kind != want {
+            let span = from.unwrap_or(node.span);
+            return Err(Error::spec(vec![self.diag(
+                span,
+                format!(
+                    "`{}` is a {} spec, expected a {} spec",
+                    normalize(path).display(),
+                    kind.name(),
+                    want.name()
+                ),
+            )]));
+        }
+        let spec =
+            de::from_node::<T>(&node).map_err(|e| Error::spec(vec![self.de_diag(e, node.span)]))?;
+        Ok(Loaded { spec, file, node })
+    }
+
+    /// Loads an env spec with a task's `overrides:` merged over its policy and perception.
+    pub fn load_env_with(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        overrides: Option<&Node>,
+    ) -> Result<Loaded<EnvSpec>> {
+        let (file, node) = self.node(path, from)?;
+        let kind = self.kind_of(file, &node)?;
+        if kind != SpecKind::Env {
+            return Err(Error::spec(vec![self.diag(
+                from.unwrap_or(node.span),
+                format!(
+                    "`{}` is a {} spec, expected an env spec",
+                    normalize(path).display(),
+                    kind.name()
+                ),
+            )]));
+        }
+        let node = match overrides {
+            Some(o) => merge(node, o.clone()),
+            None => node,
+        };
+        let spec = de::from_node::<EnvSpec>(&node)
+            .map_err(|e| Error::spec(vec![self.de_diag(e, node.span)]))?;
+        Ok(Loaded { spec, file, node })
+    }
+
+    /// A diagnostic for a name that is not one of `valid`.
+    pub fn unknown_name(&self, span: Span, what: &str, name: &str, valid: &[&str]) -> Diagnostic {
+        self.diag(span, format!("unknown {what} `{name}`"))
+            .with_hint(names_hint(name, &format!("{what}s"), valid))
+    }
+}
+
+fn remove_key(node: Node, key: &str) -> Node {
+    match node.value {
+        NodeValue::Map(entries) => Node {
+            value: NodeValue::Map(
+                entries
+                    .into_iter()
+                    .filter(|(k, _)| k.as_str() != Some(key))
+                    .collect(),
+            ),
+            span: node.span,
+        },
+        _ => node,
+    }
+}
+
+/// Deep-merges `child` over `base`: maps merge key by key, anything else is replaced.
+pub fn merge(base: Node, child: Node) -> Node {
+    match (base.value, child.value) {
+        (NodeValue::Map(mut b), NodeValue::Map(c)) => {
+            for (k, v) in c {
+                match b
+                    .iter()
+                    .position(|(bk, _)| bk.as_str().is_some() && bk.as_str() == k.as_str())
+                {
+                    Some(i) => {
+                        let (_, old) = b.remove(i);
+                        b.insert(i, (k, merge(old, v)));
+                    }
+                    None => b.push((k, v)),
+                }
+            }
+            Node {
+                value: NodeValue::Map(b),
+                span: child.span,
+            }
+        }
+        (_, value) => Node {
+            value,
+            span: child.span,
+        },
+    }
+}
+
+/// The JSON Schema of one kind of spec file, or of any spec file.
+pub fn schema(kind: Option<SpecKind>) -> serde_json::Value {
+    use schemars::SchemaGenerator;
+    let root = |g: SchemaGenerator, k: SpecKind| match k {
+        SpecKind::Env => g.into_root_schema_for::<EnvSpec>(),
+        SpecKind::Format => g.into_root_schema_for::<FormatSpec>(),
+        SpecKind::Task => g.into_root_schema_for::<TaskSpec>(),
+        SpecKind::Planner => g.into_root_schema_for::<PlannerSpec>(),
+        SpecKind::Suite => g.into_root_schema_for::<SuiteSpec>(),
+    };
+    match kind {
+        Some(k) => serde_json::to_value(root(SchemaGenerator::default(), k)).unwrap_or_default(),
+        None => {
+            let mut g = SchemaGenerator::default();
+            let subs = [
+                g.subschema_for::<EnvSpec>(),
+                g.subschema_for::<FormatSpec>(),
+                g.subschema_for::<TaskSpec>(),
+                g.subschema_for::<PlannerSpec>(),
+                g.subschema_for::<SuiteSpec>(),
+            ];
+            let defs = g.take_definitions(true);
+            serde_json::json!({
+                "$schema": "https://json-schema.org/draft/2020-12/schema",
+                "title": "monologue spec file (env, format, task, planner or suite)",
+                "anyOf": subs,
+                "$defs": defs,
+            })
+        }
+    }
+}

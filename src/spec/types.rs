@@ -1,0 +1,734 @@
+//! The serde types of the five spec file kinds: env, format, task, planner,
+//! suite. Every struct denies unknown keys; strings that hold an embedded
+//! language or a file reference are [`Spanned`] so later stages can point at them.
+
+use super::de::Spanned;
+use indexmap::IndexMap;
+use schemars::JsonSchema;
+use serde::de::{self, MapAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize};
+use std::fmt;
+
+/// Which kind of spec a file is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SpecKind {
+    /// An environment backend with its vocabulary and models.
+    Env,
+    /// A feedback/prompt format.
+    Format,
+    /// A task.
+    Task,
+    /// A planner configuration.
+    Planner,
+    /// An evaluation suite.
+    Suite,
+}
+
+impl SpecKind {
+    /// All kinds, in display order.
+    pub const ALL: [SpecKind; 5] = [
+        SpecKind::Env,
+        SpecKind::Format,
+        SpecKind::Task,
+        SpecKind::Planner,
+        SpecKind::Suite,
+    ];
+
+    /// The kind's name as written in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            SpecKind::Env => "env",
+            SpecKind::Format => "format",
+            SpecKind::Task => "task",
+            SpecKind::Planner => "planner",
+            SpecKind::Suite => "suite",
+        }
+    }
+
+    /// The conventional directory under specs/ for this kind.
+    pub fn dir(self) -> &'static str {
+        match self {
+            SpecKind::Env => "envs",
+            SpecKind::Format => "formats",
+            SpecKind::Task => "tasks",
+            SpecKind::Planner => "planners",
+            SpecKind::Suite => "suites",
+        }
+    }
+}
+
+// ---------------------------------------------------------------- env
+
+/// An environment: backend, vocabulary, skills, policy and perception models.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EnvSpec {
+    /// Always `env` (optional when the file is under `envs/`).
+    pub kind: Option<SpecKind>,
+    /// The environment's name.
+    pub name: String,
+    /// Free text.
+    pub description: Option<String>,
+    /// Which simulator runs it.
+    pub backend: Backend,
+    /// Length unit of every number in the file (only metres are supported).
+    #[serde(default)]
+    pub units: Units,
+    /// Names the planner and the tasks may use.
+    pub vocabulary: Vocabulary,
+    /// The workspace (tabletop).
+    pub workspace: Option<Workspace>,
+    /// Skills: name -> typed arguments.
+    pub skills: IndexMap<String, IndexMap<String, ArgType>>,
+    /// How actions go wrong.
+    #[serde(default)]
+    pub policy: Policy,
+    /// What feedback the robot gets and how noisy it is.
+    #[serde(default)]
+    pub perception: Perception,
+}
+
+/// Environment backends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Backend {
+    /// Physics tabletop (rapier3d).
+    Tabletop,
+    /// Symbolic kitchen (mobile manipulation).
+    Kitchen,
+}
+
+impl Backend {
+    /// The backend's name as written in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Backend::Tabletop => "tabletop",
+            Backend::Kitchen => "kitchen",
+        }
+    }
+}
+
+/// Length units.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Units {
+    /// Metres.
+    #[default]
+    M,
+}
+
+/// The names of things in an environment.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Vocabulary {
+    /// Color name -> RGB (0-255).
+    #[serde(default)]
+    pub colors: IndexMap<String, [u8; 3]>,
+    /// Object kinds; a colored kind makes one object per color ("red block").
+    #[serde(default)]
+    pub kinds: IndexMap<String, ObjectKind>,
+    /// Individually named objects ("apple", "coke").
+    #[serde(default)]
+    pub objects: IndexMap<String, NamedObject>,
+    /// Named locations.
+    #[serde(default)]
+    pub locations: IndexMap<String, LocationSpec>,
+}
+
+/// A kind of object.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectKind {
+    /// One object of this kind per vocabulary color, named "{color} {kind}".
+    #[serde(default)]
+    pub colored: bool,
+    /// Collision shape.
+    pub shape: Option<Shape>,
+    /// Size in metres: [x, y, z] for a box; [diameter, height] for bowls,
+    /// plates, cylinders; [diameter] for spheres.
+    #[serde(default)]
+    pub size: Vec<f64>,
+    /// Mass in kg.
+    pub mass: Option<f64>,
+    /// Fixed to the table (does not move when hit).
+    #[serde(default)]
+    pub fixed: bool,
+    /// Categories every object of this kind belongs to.
+    #[serde(default)]
+    pub categories: Vec<String>,
+}
+
+/// Collision shapes of tabletop objects.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Shape {
+    /// A cuboid.
+    Box,
+    /// An open bowl (several colliders on one body).
+    Bowl,
+    /// A flat plate with a low rim.
+    Plate,
+    /// A sphere.
+    Sphere,
+    /// An upright cylinder.
+    Cylinder,
+}
+
+/// An individually named object.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct NamedObject {
+    /// Its kind, if it has one (physical shape comes from the kind).
+    pub kind: Option<String>,
+    /// Its color, for pictures.
+    pub color: Option<String>,
+    /// Categories ("soda", "snack", "caffeinated", ...).
+    #[serde(default)]
+    pub categories: Vec<String>,
+}
+
+/// A named location.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct LocationSpec {
+    /// Table coordinates (x, y) in metres (tabletop).
+    pub xy: Option<[f64; 2]>,
+    /// Tags such as `corner`, `side`, `counter`.
+    #[serde(default)]
+    pub tags: Vec<String>,
+    /// Drawers at this location (kitchen), e.g. `top drawer`.
+    #[serde(default)]
+    pub drawers: Vec<String>,
+}
+
+/// The tabletop workspace.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Workspace {
+    /// x range of the table top, metres.
+    pub x: [f64; 2],
+    /// y range of the table top, metres.
+    pub y: [f64; 2],
+    /// Spawn margin from the edges, metres.
+    #[serde(default)]
+    pub margin: f64,
+    /// Minimum distance between objects at start, metres.
+    #[serde(default)]
+    pub min_distance: f64,
+    /// Height objects are spawned at, metres.
+    #[serde(default)]
+    pub spawn_z: f64,
+}
+
+/// Types of skill arguments and pattern slots that name things.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ArgType {
+    /// An object name.
+    Object,
+    /// A location name.
+    Location,
+    /// An object or a location.
+    Place,
+    /// A drawer name.
+    Drawer,
+    /// A color name.
+    Color,
+    /// Free text.
+    Str,
+    /// An integer.
+    Int,
+}
+
+impl ArgType {
+    /// The type's name as written in files and patterns.
+    pub fn name(self) -> &'static str {
+        match self {
+            ArgType::Object => "object",
+            ArgType::Location => "location",
+            ArgType::Place => "place",
+            ArgType::Drawer => "drawer",
+            ArgType::Color => "color",
+            ArgType::Str => "str",
+            ArgType::Int => "int",
+        }
+    }
+}
+
+/// How the low-level policy goes wrong.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Policy {
+    /// Planar pick/place noise.
+    pub pick_noise: Option<PickNoise>,
+    /// Probability that a skill fails outright, per skill name (`all` for every skill).
+    #[serde(default)]
+    pub failure_rate: IndexMap<String, f64>,
+    /// Test-time disturbances.
+    #[serde(default)]
+    pub disturbances: Vec<Disturbance>,
+}
+
+/// Planar noise: offset magnitude ~ N(0, sigma), angle uniform, magnitude capped.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PickNoise {
+    /// Standard deviation of the offset magnitude, metres.
+    pub sigma: f64,
+    /// Cap on the offset, in multiples of sigma.
+    #[serde(default = "default_cap")]
+    pub cap: f64,
+}
+
+fn default_cap() -> f64 {
+    1.5
+}
+
+/// A disturbance an adversary applies.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Disturbance {
+    /// What happens.
+    pub event: DisturbanceKind,
+    /// Probability per eligible action.
+    pub rate: f64,
+    /// Only after these skills (all skills when empty).
+    #[serde(default)]
+    pub after: Vec<String>,
+}
+
+/// Kinds of disturbance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DisturbanceKind {
+    /// The held object is knocked out of the gripper.
+    DropHeld,
+    /// An object is moved somewhere else.
+    MoveObject,
+    /// An object is knocked over or off what it stands on.
+    KnockObject,
+}
+
+/// Perception models.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Perception {
+    /// The success detector.
+    pub success: Option<SuccessDetector>,
+    /// The object detector.
+    pub objects: Option<ObjectDetector>,
+}
+
+/// Success detector.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SuccessDetector {
+    /// Planar distance under which a placement counts, metres.
+    pub xy_threshold: Option<f64>,
+    /// Measure the distance from the detected (noisy) centre rather than ground truth.
+    #[serde(default)]
+    pub detected: bool,
+    /// The placed object must end higher than an object it is placed on.
+    #[serde(default)]
+    pub require_higher: bool,
+    /// Probability of reporting success on a failure.
+    #[serde(default)]
+    pub false_positive: f64,
+    /// Probability of reporting failure on a success.
+    #[serde(default)]
+    pub false_negative: f64,
+}
+
+/// Object detector.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectDetector {
+    /// Ground truth or a noisy detector.
+    pub mode: DetectorMode,
+    /// Precision of a noisy detector (fraction of reported objects that exist).
+    pub precision: Option<f64>,
+    /// Recall of a noisy detector (fraction of present objects reported).
+    pub recall: Option<f64>,
+    /// Hide objects a top-down camera cannot see.
+    #[serde(default)]
+    pub occlusion: bool,
+    /// Standard deviation of detected centres, metres.
+    #[serde(default)]
+    pub position_sigma: f64,
+}
+
+/// Object detector modes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DetectorMode {
+    /// Exactly what is there.
+    GroundTruth,
+    /// Misses and hallucinations at the given precision and recall.
+    Noisy,
+}
+
+// ---------------------------------------------------------------- format
+
+/// A format: how an episode becomes text and text becomes events.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FormatSpec {
+    /// Always `format` (optional when the file is under `formats/`).
+    pub kind: Option<SpecKind>,
+    /// Another format file this one varies.
+    pub extends: Option<String>,
+    /// The format's name.
+    pub name: String,
+    /// Free text.
+    pub description: Option<String>,
+    /// Few-shot prefix: a text file in this format (path relative to this file).
+    pub prefix: Option<Spanned<String>>,
+    /// Text that opens a transcript file once (e.g. a greeting).
+    pub prologue: Option<Spanned<String>>,
+    /// A line written before each episode.
+    pub separator: Option<Spanned<String>>,
+    /// The event kind whose line begins a new episode (when there is no separator).
+    pub episode_start: Option<Spanned<String>>,
+    /// Stop sequences for completions.
+    #[serde(default)]
+    pub stop: Vec<String>,
+    /// Prompt template (minijinja); variables: prefix, history, cue, instruction, step.
+    pub prompt: Option<Spanned<String>>,
+    /// The default episode flow for tasks in this format.
+    pub flow: Option<Spanned<String>>,
+    /// What to do with a completion no pattern matches.
+    pub invalid: Option<InvalidPolicy>,
+    /// Event kinds, in the order they are tried when parsing.
+    pub kinds: IndexMap<String, Spanned<KindSpec>>,
+    /// Sentence patterns for sub-goals: relation name -> pattern.
+    #[serde(default)]
+    pub relations: IndexMap<String, Spanned<String>>,
+}
+
+/// Handling of unparseable completions.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct InvalidPolicy {
+    /// How many times to re-ask before the episode ends as `invalid`.
+    #[serde(default)]
+    pub retries: u32,
+    /// The event kind fed back after an invalid completion.
+    pub feedback: Option<Spanned<String>>,
+}
+
+/// One event kind of a format.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct KindSpec {
+    /// For kinds the planner writes: the text rendered before the planner's part.
+    pub cue: Option<Spanned<String>>,
+    /// Text between the cue and the planner's part (default one space).
+    pub join: Option<String>,
+    /// The kind's pattern, when it has a single form.
+    pub pattern: Option<Spanned<String>>,
+    /// Named alternative patterns, tried in order (for actions: one per skill).
+    #[serde(default)]
+    pub forms: IndexMap<String, Spanned<FormSpec>>,
+    /// Written at the end of the current line instead of on its own line.
+    #[serde(default)]
+    pub inline: bool,
+    /// The next event continues this event's last line.
+    #[serde(default)]
+    pub continues: bool,
+    /// Blank lines before the event's line.
+    #[serde(default)]
+    pub blank_before: u32,
+    /// Blank lines after the event's line.
+    #[serde(default)]
+    pub blank_after: u32,
+}
+
+/// One form of an event kind: a pattern, optionally guarded.
+#[derive(Clone, Debug)]
+pub struct FormSpec {
+    /// The pattern.
+    pub pattern: String,
+    /// Where the pattern is, when written as `pattern:` inside a map.
+    pub pattern_span: Option<crate::source::Span>,
+    /// When the system renders this kind, use this form only if the predicate holds.
+    pub when: Option<Spanned<String>>,
+    /// For action kinds, the skill this form expresses (default: the form's name).
+    pub skill: Option<String>,
+}
+
+impl JsonSchema for FormSpec {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "FormSpec".into()
+    }
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "description": "A pattern, or a map with the pattern and an optional guard and skill.",
+            "anyOf": [
+                { "type": "string" },
+                {
+                    "type": "object",
+                    "additionalProperties": false,
+                    "required": ["pattern"],
+                    "properties": {
+                        "pattern": { "type": "string", "description": "The pattern." },
+                        "when": { "type": "string", "description": "When the system renders this kind, use this form only if the predicate holds." },
+                        "skill": { "type": "string", "description": "For action kinds, the skill this form expresses (default: the form's name)." }
+                    }
+                }
+            ]
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for FormSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = FormSpec;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a pattern, or a map with `pattern` and optional `when` and `skill`")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<FormSpec, E> {
+                Ok(FormSpec {
+                    pattern: v.to_string(),
+                    pattern_span: None,
+                    when: None,
+                    skill: None,
+                })
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<FormSpec, A::Error> {
+                const FIELDS: &[&str] = &["pattern", "when", "skill"];
+                let mut pattern: Option<Spanned<String>> = None;
+                let mut when = None;
+                let mut skill = None;
+                while let Some(key) = map.next_key::<String>()? {
+                    match key.as_str() {
+                        "pattern" => pattern = Some(map.next_value()?),
+                        "when" => when = Some(map.next_value()?),
+                        "skill" => skill = Some(map.next_value()?),
+                        other => return Err(de::Error::unknown_field(other, FIELDS)),
+                    }
+                }
+                let pattern = pattern.ok_or_else(|| de::Error::missing_field("pattern"))?;
+                Ok(FormSpec {
+                    pattern: pattern.value,
+                    pattern_span: Some(pattern.span),
+                    when,
+                    skill,
+                })
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+// ---------------------------------------------------------------- task
+
+/// A task: env + format + scene sampler + instruction + goal + flow.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TaskSpec {
+    /// Always `task` (optional when the file is under `tasks/`).
+    pub kind: Option<SpecKind>,
+    /// Another task file this one varies (keys here override it).
+    pub extends: Option<String>,
+    /// The task's name.
+    pub name: String,
+    /// Free text.
+    pub description: Option<String>,
+    /// The env file.
+    pub env: Spanned<String>,
+    /// The format file.
+    pub format: Spanned<String>,
+    /// Feedback channels that are on: objects, success, scene, human.
+    #[serde(default)]
+    pub feedback: Vec<Spanned<String>>,
+    /// Changes to the env's policy and perception for this task.
+    pub overrides: Option<EnvOverrides>,
+    /// How a scene is drawn from the seed.
+    #[serde(default)]
+    pub scene: SceneSpec,
+    /// Instruction slots: name -> expression (may use `choice`, `sample`).
+    #[serde(default)]
+    pub slots: IndexMap<String, Spanned<String>>,
+    /// The instruction, a minijinja template over the slots.
+    pub instruction: Spanned<String>,
+    /// The goal predicate (expr language).
+    pub goal: Spanned<String>,
+    /// Bound on planning steps.
+    pub max_steps: u32,
+    /// The episode flow (defaults to the format's).
+    pub flow: Option<Spanned<String>>,
+    /// A scripted human for this task.
+    pub human: Option<HumanSpec>,
+}
+
+/// Changes a task makes to its env.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EnvOverrides {
+    /// Replaces parts of the env's policy.
+    pub policy: Option<Policy>,
+    /// Replaces parts of the env's perception.
+    pub perception: Option<Perception>,
+}
+
+/// The scene sampler.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SceneSpec {
+    /// Named draws, in order: name -> expression giving a list of objects.
+    #[serde(default)]
+    pub draw: IndexMap<String, Spanned<String>>,
+    /// Facts that hold at the start: `on(a, b)`, `at(a, loc)`, `all x in s: ...`.
+    #[serde(default)]
+    pub start: Vec<Spanned<String>>,
+    /// Redraw until this holds.
+    pub require: Option<Spanned<String>>,
+}
+
+/// A scripted human.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct HumanSpec {
+    /// Answers to the robot's questions, in order.
+    #[serde(default)]
+    pub answers: Vec<String>,
+    /// Said when the answers run out.
+    pub default_answer: Option<String>,
+    /// Unprompted remarks at given steps.
+    #[serde(default)]
+    pub interjections: Vec<Interjection>,
+}
+
+/// A scheduled remark of a scripted human.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Interjection {
+    /// The step (1-based) after whose action the human speaks.
+    pub at_step: u32,
+    /// What the human says.
+    pub say: String,
+    /// The instruction becomes this from then on (for the goal).
+    pub goal: Option<Spanned<String>>,
+}
+
+// ---------------------------------------------------------------- planner
+
+/// A planner configuration.
+#[derive(Clone, Debug, Deserialize, Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PlannerSpec {
+    /// Always `planner` (optional when the file is under `planners/`).
+    #[serde(skip_serializing)]
+    pub kind: Option<SpecKind>,
+    /// The planner's name.
+    pub name: String,
+    /// Free text.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// Which planner.
+    #[serde(rename = "type")]
+    pub planner: PlannerType,
+    /// OpenAI-compatible base URL (`.../v1`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub base_url: Option<String>,
+    /// Model name.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
+    /// Completions or chat.
+    #[serde(default)]
+    pub mode: ApiMode,
+    /// Rank candidate lines by log-likelihood instead of generating.
+    #[serde(default)]
+    pub scoring: bool,
+    /// Sampling temperature.
+    #[serde(default)]
+    pub temperature: f64,
+    /// Maximum tokens per completion.
+    #[serde(default = "default_max_tokens")]
+    pub max_tokens: u32,
+    /// Environment variable holding the API key.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub api_key_env: Option<String>,
+    /// Request timeout, seconds.
+    #[serde(default = "default_timeout")]
+    pub timeout_s: f64,
+    /// Attempts per request before the episode ends as planner_error.
+    #[serde(default = "default_attempts")]
+    pub attempts: u32,
+    /// Scripted completions, in order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub completions: Vec<String>,
+}
+
+fn default_max_tokens() -> u32 {
+    64
+}
+fn default_timeout() -> f64 {
+    60.0
+}
+fn default_attempts() -> u32 {
+    5
+}
+
+/// Planner types.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PlannerType {
+    /// Any OpenAI-compatible HTTP server.
+    Openai,
+    /// Reads the world state and the goal; the offline default.
+    Oracle,
+    /// Completions from a list, in order.
+    Scripted,
+    /// Completions from a recorded transcript.
+    Recorded,
+    /// Sees only the prompt text and follows the paper's feedback protocol.
+    TextFeedback,
+}
+
+/// OpenAI API modes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ApiMode {
+    /// `/v1/completions`: the prompt is continued.
+    #[default]
+    Completions,
+    /// `/v1/chat/completions`: the prompt is sent as messages.
+    Chat,
+}
+
+// ---------------------------------------------------------------- suite
+
+/// An evaluation suite: tasks x variants x seeds.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SuiteSpec {
+    /// Always `suite` (optional when the file is under `suites/`).
+    pub kind: Option<SpecKind>,
+    /// The suite's name.
+    pub name: String,
+    /// Free text.
+    pub description: Option<String>,
+    /// Task files grouped into families: family -> task files.
+    pub families: IndexMap<String, Vec<Spanned<String>>>,
+    /// Variants: name -> changes applied to every task.
+    #[serde(default)]
+    pub variants: IndexMap<String, VariantSpec>,
+    /// Episodes (seeds 0..N) per task and variant.
+    pub seeds: u32,
+    /// The planner file (default: the oracle).
+    pub planner: Option<Spanned<String>>,
+}
+
+/// Changes a suite variant makes to each task.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct VariantSpec {
+    /// Replaces the task's feedback channels.
+    pub feedback: Option<Vec<Spanned<String>>>,
+    /// Turns the env's disturbances on or off.
+    pub disturbances: Option<bool>,
+}

@@ -1,0 +1,111 @@
+//! Transcripts: the record format ([`record`]), and import/export between
+//! plain text in a format and one JSONL file per episode.
+
+pub mod record;
+
+use crate::error::{Error, Result};
+use crate::prompt::format::Format;
+use crate::prompt::parse::{parse_text, render_text};
+use record::{Header, Source, Transcript};
+use std::path::{Path, PathBuf};
+
+/// What an import wrote.
+#[derive(Clone, Debug, Default)]
+pub struct ImportReport {
+    /// The transcripts written, in order.
+    pub files: Vec<PathBuf>,
+    /// Lines no pattern matched (kept as `unparsed` events), 1-based.
+    pub unparsed: Vec<usize>,
+}
+
+/// Parses a text file in `fmt` and writes one transcript per episode into `out`.
+pub fn import(fmt: &Format, input: &Path, out: &Path) -> Result<ImportReport> {
+    let text = std::fs::read_to_string(input).map_err(|e| Error::io(input.display(), e))?;
+    let parsed = parse_text(fmt, &text);
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out.display(), e))?;
+    let stem = input
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("episode");
+    let mut report = ImportReport {
+        unparsed: parsed.unparsed.clone(),
+        ..ImportReport::default()
+    };
+    for ep in parsed.episodes {
+        let mut source = ep.source;
+        source.path = input.display().to_string();
+        let t = Transcript {
+            header: Header {
+                schema: record::SCHEMA,
+                monologue: env!("CARGO_PKG_VERSION").to_string(),
+                format: fmt.name.clone(),
+                source: Some(source.clone()),
+                ..Header::default()
+            },
+            events: ep.events,
+            outcome: None,
+        };
+        let path = out.join(format!("{stem}-{:03}.jsonl", source.index + 1));
+        t.write(&path)?;
+        report.files.push(path);
+    }
+    Ok(report)
+}
+
+/// The transcripts (`*.jsonl`) in a directory, sorted by name; or the one file given.
+pub fn transcript_files(dir: &Path) -> Result<Vec<PathBuf>> {
+    if dir.is_file() {
+        return Ok(vec![dir.to_path_buf()]);
+    }
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| Error::io(dir.display(), e))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().and_then(|e| e.to_str()) == Some("jsonl"))
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+/// Renders the transcripts in `dir` back to text. Episodes imported from the
+/// same file are rendered together, in their original order, with that
+/// file's framing; other episodes get the format's default framing.
+pub fn export(fmt: &Format, dir: &Path) -> Result<String> {
+    let files = transcript_files(dir)?;
+    if files.is_empty() {
+        return Err(Error::input(format!(
+            "{}: no transcripts (*.jsonl) here",
+            dir.display()
+        )));
+    }
+    let mut groups: Vec<(Option<String>, Vec<(Transcript, Source)>)> = vec![];
+    for f in &files {
+        let t = Transcript::read(f)?;
+        if t.header.format != fmt.name {
+            return Err(Error::input(format!(
+                "{}: transcript is in format `{}`, not `{}`",
+                f.display(),
+                t.header.format,
+                fmt.name
+            )));
+        }
+        let source = t.header.source.clone().unwrap_or(Source {
+            separator: fmt.separator.is_some(),
+            ..Source::default()
+        });
+        let key = t.header.source.as_ref().map(|s| s.path.clone());
+        match groups.iter_mut().find(|(k, _)| k.is_some() && *k == key) {
+            Some((_, items)) => items.push((t, source)),
+            None => groups.push((key, vec![(t, source)])),
+        }
+    }
+    let mut out = String::new();
+    for (_, mut items) in groups {
+        items.sort_by_key(|(_, s)| s.index);
+        let eps: Vec<(&[record::Event], &Source)> = items
+            .iter()
+            .map(|(t, s)| (t.events.as_slice(), s))
+            .collect();
+        out.push_str(&render_text(fmt, &eps).map_err(Error::input)?);
+    }
+    Ok(out)
+}

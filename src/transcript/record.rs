@@ -1,0 +1,273 @@
+//! The transcript data model: one JSON Lines file per episode, a header,
+//! then one typed event per line, then the outcome. A leaf module: every
+//! other part of the crate may use it.
+
+use crate::error::{Error, Result};
+pub use crate::graph::EndReason;
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value as Json};
+use std::io::{BufRead, Write};
+use std::path::Path;
+
+/// Current transcript schema version.
+pub const SCHEMA: u32 = 1;
+
+/// One line of a transcript file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum Record {
+    /// The first line.
+    Header(Header),
+    /// An event.
+    Event(Event),
+    /// The last line of a finished episode.
+    Outcome(Outcome),
+}
+
+/// What a transcript is of.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Header {
+    /// Transcript schema version.
+    pub schema: u32,
+    /// Version of monologue that wrote it.
+    pub monologue: String,
+    /// Name of the format its text is in.
+    pub format: String,
+    /// The task file, when the episode was run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub task: Option<FileRef>,
+    /// The episode's seed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// The planner configuration (never a secret).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planner: Option<Json>,
+    /// Feedback channels that were on.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub feedback: Vec<String>,
+    /// The sampled scene.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scene: Option<Json>,
+    /// Where an imported episode came from, and its place in that file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<Source>,
+}
+
+/// A file and the SHA-256 of its content.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileRef {
+    /// The path.
+    pub path: String,
+    /// Hex SHA-256 of the file's bytes.
+    pub sha256: String,
+}
+
+/// The framing of an imported episode inside its text file.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Source {
+    /// The text file.
+    pub path: String,
+    /// 0-based index of the episode in the file.
+    pub index: usize,
+    /// The file's prologue (the format's frame text) came before this episode.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub prologue: bool,
+    /// Blank lines before the episode's separator (or first line).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub leading_blank: u32,
+    /// A separator line came before this episode.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub separator: bool,
+    /// Blank lines after the episode, when not the format's default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trailing_blank: Option<u32>,
+    /// A separator line with no episode after it closed the file.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub trailing_separator: bool,
+    /// The file ended without a final newline.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub no_final_newline: bool,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
+}
+fn is_zero(n: &u32) -> bool {
+    *n == 0
+}
+
+/// One event of an episode.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Event {
+    /// The step (0 before the first action; then one per action line).
+    pub step: u32,
+    /// Id of the graph node that produced it (absent for imported events).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub node: Option<String>,
+    /// The event kind: a format kind, or `act`, `invalid`, `unparsed`.
+    pub kind: String,
+    /// Which form of the kind (for actions, the skill); absent for single-form kinds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub form: Option<String>,
+    /// The typed slot values.
+    #[serde(default, skip_serializing_if = "Map::is_empty")]
+    pub data: Map<String, Json>,
+    /// Blank lines before this event's line, when not the format's default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gap: Option<u32>,
+    /// Not shown in the text (a feedback form whose guard did not hold).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub silent: bool,
+    /// For planner-written events: the raw completion and how it was obtained.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plan: Option<PlanInfo>,
+    /// The rendered line(s); export ignores it and renders from the typed fields.
+    #[serde(default)]
+    pub text: String,
+}
+
+/// How a planner produced a line.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanInfo {
+    /// The planner's raw output.
+    pub completion: String,
+    /// SHA-256 of the prompt it saw.
+    pub prompt_sha256: String,
+    /// Wall time of the request, milliseconds.
+    #[serde(default)]
+    pub latency_ms: f64,
+    /// Served from the response cache.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub cached: bool,
+    /// Attempts the request took.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attempts: Option<u32>,
+    /// Candidate scores, for scoring planners.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scores: Option<Json>,
+}
+
+/// How an episode ended.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Outcome {
+    /// The goal predicate held at the end.
+    pub success: bool,
+    /// Reward (1.0 for success, else 0.0).
+    pub reward: f64,
+    /// Steps taken.
+    pub steps: u32,
+    /// Why it ended.
+    pub reason: EndReason,
+    /// Details (an error message).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub detail: Option<String>,
+    /// Planner calls made.
+    #[serde(default)]
+    pub planner_calls: u32,
+    /// Planner calls served from the cache.
+    #[serde(default)]
+    pub cache_hits: u32,
+    /// Wall time of the episode, milliseconds.
+    #[serde(default)]
+    pub wall_ms: f64,
+}
+
+/// A whole transcript in memory.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Transcript {
+    /// The header.
+    pub header: Header,
+    /// The events, in order.
+    pub events: Vec<Event>,
+    /// The outcome, if the episode finished.
+    pub outcome: Option<Outcome>,
+}
+
+impl Transcript {
+    /// Reads a JSON Lines transcript.
+    pub fn read(path: &Path) -> Result<Transcript> {
+        let f = std::fs::File::open(path).map_err(|e| Error::io(path.display(), e))?;
+        Transcript::read_from(std::io::BufReader::new(f), &path.display().to_string())
+    }
+
+    /// Reads a transcript from any reader; `name` is used in messages.
+    pub fn read_from(r: impl BufRead, name: &str) -> Result<Transcript> {
+        let mut t = Transcript::default();
+        let mut have_header = false;
+        for (i, line) in r.lines().enumerate() {
+            let line = line.map_err(|e| Error::io(name, e))?;
+            if line.trim().is_empty() {
+                continue;
+            }
+            let rec: Record = serde_json::from_str(&line).map_err(|e| {
+                Error::input(format!("{name}:{}: not a transcript record: {e}", i + 1))
+            })?;
+            match rec {
+                Record::Header(h) if !have_header => {
+                    if h.schema > SCHEMA {
+                        return Err(Error::input(format!(
+                            "{name}: transcript schema {} is newer than this monologue ({SCHEMA})",
+                            h.schema
+                        )));
+                    }
+                    t.header = h;
+                    have_header = true;
+                }
+                Record::Header(_) => {
+                    return Err(Error::input(format!("{name}:{}: a second header", i + 1)));
+                }
+                _ if !have_header => {
+                    return Err(Error::input(format!(
+                        "{name}:{}: the first line must be the header",
+                        i + 1
+                    )));
+                }
+                Record::Event(e) => t.events.push(e),
+                Record::Outcome(o) => t.outcome = Some(o),
+            }
+        }
+        if !have_header {
+            return Err(Error::input(format!("{name}: empty transcript")));
+        }
+        Ok(t)
+    }
+
+    /// Writes the transcript as JSON Lines.
+    pub fn write(&self, path: &Path) -> Result<()> {
+        let mut out = Vec::new();
+        self.write_to(&mut out)
+            .map_err(|e| Error::io(path.display(), e))?;
+        std::fs::write(path, out).map_err(|e| Error::io(path.display(), e))
+    }
+
+    /// Writes the transcript to any writer.
+    pub fn write_to(&self, w: &mut impl Write) -> std::io::Result<()> {
+        write_record(w, &Record::Header(self.header.clone()))?;
+        for e in &self.events {
+            write_record(w, &Record::Event(e.clone()))?;
+        }
+        if let Some(o) = &self.outcome {
+            write_record(w, &Record::Outcome(o.clone()))?;
+        }
+        Ok(())
+    }
+}
+
+/// Writes one record as a JSON line.
+pub fn write_record(w: &mut impl Write, rec: &Record) -> std::io::Result<()> {
+    serde_json::to_writer(&mut *w, rec)?;
+    w.write_all(b"\n")
+}
+
+/// Hex SHA-256 of some bytes.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    use sha2::{Digest, Sha256};
+    let digest = Sha256::digest(bytes);
+    digest.iter().map(|b| format!("{b:02x}")).collect()
+}
