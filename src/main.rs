@@ -145,16 +145,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
         Command::Render { task, seed } => {
             let mut c = Compiler::new();
             let t = c.compile_task(&task)?;
-            let mut ep = monologue::run::Episode::new(&t, seed)?;
-            match ep.advance_to_plan()? {
-                Some(node) => print!("{}", ep.prompt(node)?),
-                None => {
-                    return Err(Error::input(format!(
-                        "{}: the flow ends before the planner is asked anything",
-                        task.display()
-                    )));
-                }
-            }
+            print!("{}", monologue::run::first_prompt(&t, seed)?);
             Ok(ExitCode::SUCCESS)
         }
         Command::Graph { task, format } => {

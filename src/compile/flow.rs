@@ -127,18 +127,15 @@ impl Lowerer<'_> {
                         .collect::<Vec<_>>()
                         .join(", ")
                 };
-                let (line, _) = self
-                    .c
-                    .loader
-                    .sources
-                    .file(self.src.span.file)
-                    .line_col(self.span(at).start);
+                let file = self.c.loader.sources.file(self.src.span.file);
+                let (line, _) = file.line_col(self.span(at).start);
                 let e = LangError::new(
                     format!("slot `{}` of kind `{}` is never bound", slot.name, k.name),
                     slot.span,
                 )
                 .hint(format!(
-                    "`{producer}` (flow line {line}) gives {given}; {}",
+                    "`{producer}` ({}:{line}) gives {given}; {}",
+                    file.path.display(),
                     names_hint(&slot.name, "fields", provided)
                 ));
                 self.diags.push(self.c.lang_diag(src.span, &src.text, e));

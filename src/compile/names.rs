@@ -25,6 +25,9 @@ pub struct NameScope<'a> {
     pub forms: HashMap<String, Vec<String>>,
     /// The vocabulary, for checking literal names.
     pub vocab: Option<&'a Vocab>,
+    /// Words that start flow statements: a bare one in a condition means the
+    /// condition ran into the next statement.
+    pub statement_words: &'a [&'a str],
 }
 
 /// Checks an expression; returns every problem found.
@@ -37,6 +40,16 @@ pub fn check(e: &Expr, scope: &NameScope) -> Vec<LangError> {
 fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<LangError>) {
     match &e.kind {
         ExprKind::Lit(_) => {}
+        ExprKind::Var(n)
+            if scope.statement_words.contains(&n.as_str())
+                && !locals.contains(n)
+                && (n == "act" || !scope.records.contains_key(n)) =>
+        {
+            errs.push(
+                LangError::new(format!("the condition ends without its operand: `{n}` starts the next statement"), e.span)
+                    .hint("complete the condition on its own line, e.g. `stop if action.form == \"done\"`"),
+            );
+        }
         ExprKind::Var(n) => {
             let known = locals.contains(n)
                 || scope.vars.contains(n)
@@ -54,7 +67,11 @@ fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<La
             }
         }
         ExprKind::Field(base, field) => {
-            walk(base, scope, locals, errs);
+            match &base.kind {
+                // `act.ok` is the act record, not the `act` statement.
+                ExprKind::Var(n) if scope.records.contains_key(n) => {}
+                _ => walk(base, scope, locals, errs),
+            }
             if let ExprKind::Var(n) = &base.kind
                 && !locals.contains(n)
                 && let Some(fields) = scope.records.get(n)

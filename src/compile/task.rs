@@ -267,6 +267,7 @@ impl Compiler {
         );
         flow_scope.vars.push("act".into());
         flow_scope.records = records;
+        flow_scope.statement_words = flow::STATEMENT_WORDS;
         flow_scope.forms = forms;
 
         // `when` guards of forms see the form's slots and the flow scope.

@@ -104,9 +104,15 @@ pub enum StmtKind {
     },
 }
 
+/// Words that begin statements.
+pub const STATEMENT_WORDS: &[&str] = &[
+    "say", "plan", "act", "feedback", "ask", "listen", "repeat", "while", "if", "stop", "end",
+];
+
 /// Parses a flow.
 pub fn parse(src: &str) -> Result<Vec<Stmt>, LangError> {
-    let mut pairs = FlowParser::parse(Rule::flow, src).map_err(|e| from_pest(e, src, "flow"))?;
+    let mut pairs = FlowParser::parse(Rule::flow, src)
+        .map_err(|e| unknown_statement(from_pest(e, src, "flow"), src))?;
     let flow = pairs
         .next()
         .ok_or_else(|| LangError::new("empty flow", (0, 0)))?;
@@ -114,6 +120,27 @@ pub fn parse(src: &str) -> Result<Vec<Stmt>, LangError> {
         .filter(|p| p.as_rule() != Rule::EOI)
         .map(|p| stmt(p, src))
         .collect()
+}
+
+/// A word at the start of a line that is no statement gets a clearer message.
+fn unknown_statement(e: LangError, src: &str) -> LangError {
+    let at = e.span.0.min(src.len());
+    let line_start = src[..at].rfind('\n').map(|i| i + 1).unwrap_or(0);
+    let before = src[line_start..at].trim_start_matches([' ', '\t', '{', '}']);
+    let word: String = src[at..]
+        .chars()
+        .take_while(|c| c.is_alphanumeric() || *c == '_')
+        .collect();
+    if before.trim().is_empty()
+        && !word.is_empty()
+        && !STATEMENT_WORDS.contains(&word.as_str())
+        && word.chars().next().is_some_and(char::is_alphabetic)
+    {
+        return LangError::new(format!("unknown statement `{word}`"), (at, at + word.len())).hint(
+            crate::error::names_hint(&word, "statements", STATEMENT_WORDS),
+        );
+    }
+    e
 }
 
 fn span(p: &Pair<Rule>) -> (usize, usize) {

@@ -124,7 +124,12 @@ pub fn parse(src: &str) -> Result<Pattern, LangError> {
             err.message = "pattern syntax: a `}` with no `{` before it".into();
             err = err.hint("write `}}` for a literal brace");
         } else if err.message.contains("found the end of the text") && src.contains('{') {
-            err = err.hint("a slot `{name:type}` is not closed; write `{{` for a literal brace");
+            let open = src.rfind('{').unwrap_or(0);
+            err = LangError::new(
+                "pattern syntax: this slot is not closed with `}`",
+                (open, src.len()),
+            )
+            .hint("close it as `{name:type}`; write `{{` for a literal brace");
         }
         err
     })?;

@@ -197,6 +197,7 @@ pub fn parse_text(fmt: &Format, text: &str) -> ParsedText {
     }
     // A separator with nothing after it closes the file.
     if dangling_separator
+        && !st.episodes.is_empty()
         && let Some((ep, _)) = st.cur.as_ref()
         && ep.events.is_empty()
     {

@@ -368,3 +368,15 @@ impl Scope for EpisodeScope<'_> {
         self.world.call(name, args)
     }
 }
+
+/// The exact prompt of the first planning step of a task at a seed.
+pub fn first_prompt(task: &CompiledTask, seed: u64) -> Result<String> {
+    let mut ep = Episode::new(task, seed)?;
+    match ep.advance_to_plan()? {
+        Some(node) => ep.prompt(node),
+        None => Err(Error::input(format!(
+            "{}: the flow ends before the planner is asked anything",
+            task.path.display()
+        ))),
+    }
+}

@@ -39,6 +39,16 @@ impl de::Error for DeError {
     }
 
     fn invalid_type(unexp: de::Unexpected<'_>, exp: &dyn de::Expected) -> Self {
+        let exp = match exp.to_string().as_str() {
+            "u8" | "u16" | "u32" | "u64" | "usize" => "a whole number (0 or more)".to_string(),
+            "i8" | "i16" | "i32" | "i64" | "isize" => "a whole number".to_string(),
+            "f32" | "f64" => "a number".to_string(),
+            "a sequence" => "a list".to_string(),
+            "a string" => "text".to_string(),
+            "an array of length 2" => "a list of 2 numbers".to_string(),
+            "an array of length 3" => "a list of 3 numbers".to_string(),
+            other => other.to_string(),
+        };
         DeError {
             message: format!("wrong type: expected {exp}, found {unexp}"),
             hint: None,

@@ -1,0 +1,3 @@
+extends: ./support/good_task.yaml
+name: bad_goal
+goal: "on(pick, "

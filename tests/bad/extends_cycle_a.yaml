@@ -1,0 +1,3 @@
+kind: task
+extends: ./extends_cycle_b.yaml
+name: a

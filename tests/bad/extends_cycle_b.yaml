@@ -1,0 +1,3 @@
+kind: task
+extends: ./extends_cycle_a.yaml
+name: b

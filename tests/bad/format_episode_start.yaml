@@ -1,0 +1,3 @@
+extends: ./support/sim_format.yaml
+name: bad_start
+episode_start: instrction

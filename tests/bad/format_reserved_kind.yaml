@@ -1,0 +1,5 @@
+extends: ./support/sim_format.yaml
+name: reserved
+kinds:
+  act:
+    pattern: 'Acted.'

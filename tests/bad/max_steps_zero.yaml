@@ -1,0 +1,3 @@
+extends: ./support/good_task.yaml
+name: zero
+max_steps: 0

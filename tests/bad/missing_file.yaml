@@ -1,0 +1,3 @@
+extends: ./support/good_task.yaml
+name: no_env
+env: ../nowhere/env.yaml

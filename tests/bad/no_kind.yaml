@@ -1,0 +1,2 @@
+name: what_am_i
+goal: "true"

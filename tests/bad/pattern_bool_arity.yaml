@@ -1,0 +1,5 @@
+extends: ./support/sim_format.yaml
+name: bad_pattern
+kinds:
+  success:
+    pattern: 'Successful action: {ok:bool(True)}'

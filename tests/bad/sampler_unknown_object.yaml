@@ -1,0 +1,5 @@
+extends: ./support/kitchen_task.yaml
+name: bad_draw
+scene:
+  draw:
+    sodas: "['cokee', 'sprite']"

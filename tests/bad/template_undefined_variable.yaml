@@ -1,0 +1,3 @@
+extends: ./support/good_task.yaml
+name: bad_template
+instruction: "Pick up the {{ pik }} and place it on the {{ place }}."

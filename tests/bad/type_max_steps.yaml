@@ -1,0 +1,3 @@
+extends: ./support/good_task.yaml
+name: bad_type
+max_steps: many

@@ -1,0 +1,5 @@
+kind: env
+name: nowhere
+backend: tabeltop
+vocabulary: {}
+skills: {}

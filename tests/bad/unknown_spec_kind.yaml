@@ -1,0 +1,2 @@
+kind: taks
+name: what

@@ -1,0 +1,4 @@
+kind: task
+name: broken
+  goal: true
+max_steps: 3

@@ -1,0 +1,2 @@
+- kind: task
+- name: a list, not a map

@@ -1,0 +1,4 @@
+kind: task
+name: broken
+feedback: [objects, success
+goal: "true"
