@@ -217,7 +217,7 @@ pub fn did_you_mean<'a>(name: &str, valid: impl IntoIterator<Item = &'a str>) ->
 }
 
 /// A hint listing what is valid, with a did-you-mean first when one is close.
-pub fn names_hint<'a>(name: &str, what: &str, valid: &[&'a str]) -> String {
+pub fn names_hint(name: &str, what: &str, valid: &[&str]) -> String {
     let mut unique: Vec<&str> = vec![];
     for v in valid {
         if !unique.contains(v) {

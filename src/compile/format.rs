@@ -10,7 +10,7 @@ use crate::prompt::format::{
 };
 use crate::prompt::parse::parse_text;
 use crate::source::Span;
-use crate::spec::types::{FormatSpec, SpecKind};
+use crate::spec::types::{FormSpec, FormatSpec, SpecKind};
 use crate::spec::{Loaded, Spanned, normalize};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -117,26 +117,29 @@ impl Compiler {
                 ),
                 _ => {}
             }
-            let mut entries: Vec<(
-                String,
-                String,
-                Span,
-                Option<Spanned<String>>,
-                Option<String>,
-            )> = vec![];
+            let mut entries: Vec<(String, FormSpec)> = vec![];
             if let Some(p) = &ks.pattern {
-                entries.push(("default".into(), p.value.clone(), p.span, None, None));
+                let single = FormSpec {
+                    pattern: p.value.clone(),
+                    pattern_span: Some(p.span),
+                    when: None,
+                    skill: None,
+                };
+                entries.push(("default".into(), single));
             }
             for (fname, f) in &ks.forms {
-                entries.push((
-                    fname.clone(),
-                    f.pattern.clone(),
-                    f.pattern_span.unwrap_or(f.span),
-                    f.when.clone(),
-                    f.skill.clone(),
-                ));
+                let mut f2 = f.value.clone();
+                f2.pattern_span = Some(f.pattern_span.unwrap_or(f.span));
+                entries.push((fname.clone(), f2));
             }
-            for (fname, text, span, when, skill) in entries {
+            for (fname, form_spec) in entries {
+                let FormSpec {
+                    pattern: text,
+                    pattern_span,
+                    when,
+                    skill,
+                } = form_spec;
+                let span = pattern_span.unwrap_or(ks.span);
                 let pat = match pattern::parse(&text) {
                     Ok(p) => p,
                     Err(e) => {

@@ -162,13 +162,15 @@ fn build(p: Pair<Rule>) -> Result<Expr, LangError> {
         Rule::expr => build(first(p)?),
         Rule::or_expr | Rule::and_expr => {
             let is_or = p.as_rule() == Rule::or_expr;
-            let items: Vec<Expr> = p
+            let mut items: Vec<Expr> = p
                 .into_inner()
                 .filter(|q| !matches!(q.as_rule(), Rule::kw_or | Rule::kw_and))
                 .map(build)
                 .collect::<Result<_, _>>()?;
-            if items.len() == 1 {
-                return Ok(items.into_iter().next().expect("one item"));
+            if items.len() == 1
+                && let Some(only) = items.pop()
+            {
+                return Ok(only);
             }
             mk(if is_or {
                 ExprKind::Or(items)

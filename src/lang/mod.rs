@@ -155,5 +155,9 @@ fn describe_rule(name: &str) -> Option<&'static str> {
 
 /// Byte offset -> char offset in `s`.
 pub fn char_offset(s: &str, byte: usize) -> usize {
-    s[..byte.min(s.len())].chars().count()
+    let mut b = byte.min(s.len());
+    while !s.is_char_boundary(b) {
+        b -= 1;
+    }
+    s[..b].chars().count()
 }

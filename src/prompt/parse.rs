@@ -96,6 +96,7 @@ pub fn parse_text(fmt: &Format, text: &str) -> ParsedText {
         pos = p.len();
         prologue = true;
     }
+    let had_prologue = prologue;
     let mut blank = 0u32;
     let mut dangling_separator = false;
     let line_no = |pos: usize| text[..pos].matches('\n').count() + 1;
@@ -197,6 +198,7 @@ pub fn parse_text(fmt: &Format, text: &str) -> ParsedText {
     }
     // A separator with nothing after it closes the file.
     if dangling_separator
+        && blank == 0
         && !st.episodes.is_empty()
         && let Some((ep, _)) = st.cur.as_ref()
         && ep.events.is_empty()
@@ -205,6 +207,11 @@ pub fn parse_text(fmt: &Format, text: &str) -> ParsedText {
         if let Some(last) = st.episodes.last_mut() {
             last.source.trailing_separator = true;
         }
+    }
+    // Blank lines (or a bare prologue) with no episode to hold them get an empty one.
+    if st.cur.is_none() && (blank > 0 || (had_prologue && st.episodes.is_empty())) {
+        let first = st.episodes.is_empty();
+        st.open(false, 0, had_prologue && first);
     }
     st.close(blank);
     if !text.is_empty()
@@ -260,18 +267,15 @@ pub fn render_text(fmt: &Format, episodes: &[(&[Event], &Source)]) -> Result<Str
             tb.push(ev).map_err(|e| format!("episode {}: {e}", i + 1))?;
         }
         out.push_str(&tb.text);
-        let end = tb.end(src.trailing_blank);
-        if src.no_final_newline && i + 1 == episodes.len() && !src.trailing_separator {
-            out.push_str(&end[..end.len().saturating_sub(1)]);
-        } else {
-            out.push_str(&end);
-        }
+        out.push_str(&tb.end(src.trailing_blank));
         if src.trailing_separator {
             out.push_str(fmt.separator.as_deref().unwrap_or(""));
-            if !src.no_final_newline {
-                out.push('\n');
-            }
+            out.push('\n');
         }
+    }
+    // Parsing treats a last line without its newline like one with it.
+    if episodes.last().is_some_and(|(_, s)| s.no_final_newline) {
+        out.pop();
     }
     Ok(out)
 }

@@ -77,7 +77,9 @@ pub fn export(fmt: &Format, dir: &Path) -> Result<String> {
             dir.display()
         )));
     }
-    let mut groups: Vec<(Option<String>, Vec<(Transcript, Source)>)> = vec![];
+    // Episodes grouped by the text file they were imported from (None: run transcripts, one group each).
+    type Group = (Option<String>, Vec<(Transcript, Source)>);
+    let mut groups: Vec<Group> = vec![];
     for f in &files {
         let t = Transcript::read(f)?;
         if t.header.format != fmt.name {

@@ -1,0 +1,194 @@
+//! The `monologue` binary: exit codes, output shapes, help on every subcommand.
+
+use std::process::{Command, Output};
+
+fn monologue(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_monologue"))
+        .args(args)
+        .output()
+        .expect("run monologue")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn count_yaml(dir: &std::path::Path) -> usize {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .map(|p| {
+            if p.is_dir() {
+                count_yaml(&p)
+            } else {
+                usize::from(p.extension().is_some_and(|x| x == "yaml"))
+            }
+        })
+        .sum()
+}
+
+#[test]
+fn check_passes_on_the_shipped_specs() {
+    let o = monologue(&["check"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stdout(&o).trim(),
+        format!("{} specs ok", count_yaml(std::path::Path::new("specs")))
+    );
+}
+
+#[test]
+fn check_reports_position_caret_and_hint_and_exits_2() {
+    let o = monologue(&["check", "tests/bad/unknown_key_task.yaml", "specs/envs"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    let mut lines = err.lines();
+    assert_eq!(
+        lines.next(),
+        Some("tests/bad/unknown_key_task.yaml:3:1: error: unknown key `instructions`")
+    );
+    assert_eq!(
+        lines.next(),
+        Some("3 | instructions: \"Stack all the blocks.\"")
+    );
+    assert_eq!(lines.next(), Some("  | ^^^^^^^^^^^^"));
+    assert!(
+        lines
+            .next()
+            .unwrap()
+            .contains("did you mean `instruction`?")
+    );
+    assert!(err.trim_end().ends_with("3 specs ok, 1 error"), "{err}");
+}
+
+#[test]
+fn check_of_a_missing_path_is_bad_input() {
+    let o = monologue(&["check", "no/such/dir"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no/such/dir"));
+}
+
+#[test]
+fn render_prints_prefix_opening_and_cue() {
+    let o = monologue(&[
+        "render",
+        "specs/tasks/kitchen/pick_up_soda.yaml",
+        "--seed",
+        "3",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.starts_with("Robot: Hi there, I'm a robot operating in an office kitchen.\n"));
+    assert!(out.ends_with("Human: pick up a soda\nRobot: 1."), "{out}");
+    let sim = stdout(&monologue(&[
+        "render",
+        "specs/tasks/sim/stack_blocks+scene.yaml",
+    ]));
+    assert!(
+        sim.ends_with("Human: Stack all the blocks.\nRobot thought:"),
+        "{sim}"
+    );
+}
+
+#[test]
+fn render_of_a_missing_task_is_bad_input() {
+    let o = monologue(&["render", "specs/tasks/nope.yaml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("specs/tasks/nope.yaml"));
+}
+
+#[test]
+fn graph_in_dot_and_mermaid() {
+    let dot = stdout(&monologue(&[
+        "graph",
+        "specs/tasks/real/block_stacking.yaml",
+    ]));
+    assert!(dot.starts_with("digraph \"block_stacking\" {"));
+    let mm = monologue(&[
+        "graph",
+        "specs/tasks/kitchen/pick_up_soda+human.yaml",
+        "--format",
+        "mermaid",
+    ]);
+    assert!(mm.status.success());
+    let mm = stdout(&mm);
+    assert!(mm.starts_with("flowchart TD\n"));
+    assert!(mm.contains("plan action (continue | ask)?"));
+}
+
+#[test]
+fn import_then_export_on_the_command_line() {
+    let dir = std::env::temp_dir().join(format!("monologue-cli-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let input = "tests/fixtures/listings/listing3_kitchen.txt";
+    let o = monologue(&[
+        "import",
+        "--format",
+        "kitchen",
+        input,
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stdout(&o).lines().next().unwrap(),
+        format!("5 episodes -> {}", dir.display())
+    );
+    let e = monologue(&[
+        "export",
+        "--format",
+        "specs/formats/kitchen.yaml",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(e.status.success(), "{}", stderr(&e));
+    assert_eq!(stdout(&e), std::fs::read_to_string(input).unwrap());
+    let wrong = monologue(&["export", "--format", "tabletop_sim", dir.to_str().unwrap()]);
+    assert_eq!(wrong.status.code(), Some(2));
+    assert!(stderr(&wrong).contains("not `tabletop_sim`"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn strict_import_fails_on_unparsed_lines() {
+    let dir = std::env::temp_dir().join(format!("monologue-cli-strict-{}", std::process::id()));
+    let o = monologue(&[
+        "import",
+        "--strict",
+        "--format",
+        "kitchen",
+        "tests/fixtures/transcripts/kitchen_variations.txt",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("kitchen_variations.txt:15: warning"),
+        "{}",
+        stderr(&o)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn schema_is_json_for_all_kinds_and_one() {
+    let all: serde_json::Value = serde_json::from_str(&stdout(&monologue(&["schema"]))).unwrap();
+    assert_eq!(all["anyOf"].as_array().unwrap().len(), 5);
+    let task: serde_json::Value =
+        serde_json::from_str(&stdout(&monologue(&["schema", "task"]))).unwrap();
+    assert!(task["properties"]["flow"].is_object());
+    assert_eq!(task["additionalProperties"], serde_json::json!(false));
+}
+
+#[test]
+fn every_subcommand_has_help() {
+    for sub in ["check", "render", "graph", "import", "export", "schema"] {
+        let o = monologue(&[sub, "--help"]);
+        assert!(o.status.success(), "{sub} --help failed");
+        assert!(stdout(&o).contains("Usage: monologue"), "{sub}");
+    }
+    assert!(monologue(&["--help"]).status.success());
+}
