@@ -9,8 +9,10 @@
 pub mod compile;
 pub mod env;
 pub mod error;
+pub mod eval;
 pub mod graph;
 pub mod lang;
+pub mod planner;
 pub mod prompt;
 pub mod run;
 pub mod source;

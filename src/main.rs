@@ -4,7 +4,8 @@
 use clap::{Parser, Subcommand, ValueEnum};
 use monologue::compile::{Compiler, check_paths};
 use monologue::error::{Error, Result};
-use monologue::spec::types::SpecKind;
+use monologue::planner::{PlannerConfig, PlannerOptions};
+use monologue::spec::types::{SpecKind, VariantSpec};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -33,6 +34,47 @@ enum Command {
         /// Scene seed.
         #[arg(long, default_value_t = 0)]
         seed: u64,
+    },
+    /// Run one episode, print its text as it grows and record it as JSONL.
+    Run {
+        /// The task file.
+        task: PathBuf,
+        /// The planner file (default: the oracle).
+        #[arg(long)]
+        planner: Option<PathBuf>,
+        /// Scene and noise seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Transcript file (default: runs/TASK/seed-N.jsonl).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[command(flatten)]
+        llm: LlmArgs,
+        /// Who answers the planner's questions.
+        #[arg(long, value_enum, default_value_t = HumanArg::Scripted)]
+        human: HumanArg,
+        /// Turn the env's adversarial disturbances off.
+        #[arg(long)]
+        no_disturbances: bool,
+    },
+    /// Run every task x variant x seed of a suite and summarize.
+    Eval {
+        /// The suite file.
+        suite: PathBuf,
+        /// Output directory (transcripts and summary.md/json/csv).
+        #[arg(long)]
+        out: PathBuf,
+        /// Seeds per task and variant (default: the suite's).
+        #[arg(long)]
+        episodes: Option<u32>,
+        /// Worker threads (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// The planner file (default: the suite's, else the oracle).
+        #[arg(long)]
+        planner: Option<PathBuf>,
+        #[command(flatten)]
+        llm: LlmArgs,
     },
     /// Print a task's compiled episode graph.
     Graph {
@@ -70,6 +112,39 @@ enum Command {
         #[arg(value_enum)]
         kind: Option<KindArg>,
     },
+}
+
+/// Options of LLM planners.
+#[derive(clap::Args, Clone, Debug)]
+struct LlmArgs {
+    /// Base URL of an OpenAI-compatible server (overrides OPENAI_BASE_URL and the planner file).
+    #[arg(long)]
+    base_url: Option<String>,
+    /// Model name (overrides the planner file).
+    #[arg(long)]
+    model: Option<String>,
+    /// Do not read or write the response cache.
+    #[arg(long)]
+    no_cache: bool,
+}
+
+impl LlmArgs {
+    fn options(&self) -> PlannerOptions {
+        PlannerOptions {
+            base_url: self.base_url.clone(),
+            model: self.model.clone(),
+            no_cache: self.no_cache,
+            cache_path: None,
+        }
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum HumanArg {
+    /// Answers and remarks from the task file.
+    Scripted,
+    /// The person at this terminal.
+    Terminal,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -110,6 +185,27 @@ fn main() -> ExitCode {
     }
 }
 
+fn planner_config(c: &mut Compiler, path: Option<&Path>, llm: &LlmArgs) -> Result<PlannerConfig> {
+    match path {
+        Some(p) => {
+            let spec = c.load_planner(p, None)?;
+            Ok(PlannerConfig::new(
+                spec,
+                Some(p.to_path_buf()),
+                llm.options(),
+            ))
+        }
+        None => Ok(PlannerConfig {
+            options: llm.options(),
+            ..PlannerConfig::oracle()
+        }),
+    }
+}
+
+fn on_ctrl_c() {
+    let _ = ctrlc::set_handler(monologue::run::interrupt);
+}
+
 fn format_path(arg: &str) -> PathBuf {
     let p = Path::new(arg);
     if p.exists() || arg.ends_with(".yaml") || arg.ends_with(".yml") || arg.contains('/') {
@@ -147,6 +243,96 @@ fn run(cmd: Command) -> Result<ExitCode> {
             let t = c.compile_task(&task)?;
             print!("{}", monologue::run::first_prompt(&t, seed)?);
             Ok(ExitCode::SUCCESS)
+        }
+        Command::Run {
+            task,
+            planner,
+            seed,
+            out,
+            llm,
+            human,
+            no_disturbances,
+        } => {
+            let mut c = Compiler::new();
+            let variant = VariantSpec {
+                feedback: None,
+                disturbances: no_disturbances.then_some(false),
+            };
+            let t = c.compile_task_with(&task, None, &variant)?;
+            let config = planner_config(&mut c, planner.as_deref(), &llm)?;
+            let mut p = config.open()?;
+            let out = out.unwrap_or_else(|| {
+                PathBuf::from("runs")
+                    .join(&t.name)
+                    .join(format!("seed-{seed:04}.jsonl"))
+            });
+            let mut rec = monologue::run::record::Recorder::create(&out, true)?;
+            let mut h: Box<dyn monologue::run::human::Human> = match human {
+                HumanArg::Scripted => Box::new(monologue::run::human::Scripted::new(&t.human)),
+                HumanArg::Terminal => Box::new(monologue::run::human::Terminal),
+            };
+            on_ctrl_c();
+            let o = monologue::run::run_episode(
+                &t,
+                seed,
+                p.as_mut(),
+                config.record(),
+                h.as_mut(),
+                &mut rec,
+            )?;
+            eprintln!(
+                "{}: {} after {} steps ({}{}); {} planner calls, {} cached -> {}",
+                t.name,
+                if o.success { "success" } else { "failure" },
+                o.steps,
+                o.reason.name(),
+                o.detail
+                    .as_ref()
+                    .map(|d| format!(": {d}"))
+                    .unwrap_or_default(),
+                o.planner_calls,
+                o.cache_hits,
+                out.display()
+            );
+            Ok(match (o.success, o.reason) {
+                (_, monologue::graph::EndReason::Interrupted) => ExitCode::from(130),
+                (true, _) => ExitCode::SUCCESS,
+                (false, _) => ExitCode::from(1),
+            })
+        }
+        Command::Eval {
+            suite,
+            out,
+            episodes,
+            jobs,
+            planner,
+            llm,
+        } => {
+            let mut c = Compiler::new();
+            let s = c.compile_suite(&suite)?;
+            let planner_path = planner.or_else(|| s.planner.clone());
+            let config = planner_config(&mut c, planner_path.as_deref(), &llm)?;
+            let jobs = jobs.unwrap_or_else(|| {
+                std::thread::available_parallelism()
+                    .map(|n| n.get())
+                    .unwrap_or(1)
+            });
+            let opts = monologue::eval::EvalOptions {
+                out: out.clone(),
+                jobs,
+                episodes,
+                planner: config,
+                progress: true,
+            };
+            on_ctrl_c();
+            let summary = monologue::eval::eval_suite(&mut c, &s, &opts)?;
+            print!("{}", summary.markdown());
+            eprintln!("summaries in {}/summary.md, .json, .csv", out.display());
+            Ok(if monologue::run::interrupted() {
+                ExitCode::from(130)
+            } else {
+                ExitCode::SUCCESS
+            })
         }
         Command::Graph { task, format } => {
             let mut c = Compiler::new();

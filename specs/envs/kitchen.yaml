@@ -46,5 +46,9 @@ policy:
     - {event: drop_held, rate: 0.3, after: [pick_up]}
     - {event: move_object, rate: 0.2, after: [find]}
 perception:
-  success: {false_positive: 0.0, false_negative: 0.0}
-  objects: {mode: noisy, precision: 0.857, recall: 0.72}
+  # A learned success detector: it sometimes reports a failed step as done and
+  # a done step as failed.
+  success: {false_positive: 0.1, false_negative: 0.1}
+  # Scene descriptions are human-provided in the paper, so exact; set
+  # `mode: noisy` with precision/recall (e.g. ViLD's 0.857/0.72) for a detector.
+  objects: {mode: ground_truth}

@@ -43,7 +43,7 @@ flow: |
     act
     feedback success
     if channels.scene {
-      if action.skill in ["find", "put_down"] or not act.ok {
+      if action.skill in ["find", "pick_up", "put_down"] {
         feedback scene
       }
     }

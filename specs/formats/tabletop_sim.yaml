@@ -40,11 +40,11 @@ kinds:
       done: 'Done{period:"."|""}'
   success:
     pattern: 'Successful action: {ok:bool(True, False)}'
-# Sub-goal sentences of the goal list and the scene feedback.
+# Sub-goal sentences of the goal list and the scene feedback, tried in order.
 relations:
-  on_top: '{a:object} is on top of {b:object}.'
-  in: '{a:object} is in the {b:object}.'
-  on: '{a:object} is on the {b:place}.'
+  - {predicate: on, pattern: '{a:object} is on top of {b:object}.'}
+  - {predicate: in, pattern: '{a:object} is in the {b:object}.'}
+  - {predicate: on, pattern: '{a:object} is on the {b:place}.'}
 flow: |
   feedback objects
   say instruction

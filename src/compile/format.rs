@@ -311,10 +311,31 @@ impl Compiler {
             diags.push(self.lang_diag_s(f, e));
         }
         let mut relations = vec![];
-        for (name, r) in &spec.relations {
-            match pattern::parse(&r.value) {
-                Ok(p) => relations.push((name.clone(), p)),
-                Err(e) => diags.push(self.lang_diag_s(r, e)),
+        for r in &spec.relations {
+            let preds = ["on", "in", "at"];
+            if !preds.contains(&r.predicate.value.as_str()) {
+                diags.push(self.loader.unknown_name(
+                    r.predicate.span,
+                    "relation predicate",
+                    &r.predicate.value,
+                    &preds,
+                ));
+            }
+            match pattern::parse(&r.pattern.value) {
+                Ok(p) => {
+                    let names: Vec<&str> = p.slots().map(|s| s.name.as_str()).collect();
+                    if names != ["a", "b"] {
+                        diags.push(
+                            self.diag(
+                                r.pattern.span,
+                                "a relation pattern has the slots `a` and `b`, in that order",
+                            )
+                            .with_hint("e.g. '{a:object} is in the {b:object}.'"),
+                        );
+                    }
+                    relations.push((r.predicate.value.clone(), p));
+                }
+                Err(e) => diags.push(self.lang_diag_s(&r.pattern, e)),
             }
         }
         let prefix_file = match &spec.prefix {

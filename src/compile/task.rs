@@ -18,7 +18,8 @@ use crate::lang::flow;
 use crate::lang::pattern::SlotType;
 use crate::prompt::format::{ACTION_KIND, Matcher};
 use crate::source::Span;
-use crate::spec::types::{ArgType, HumanSpec, SpecKind, TaskSpec};
+use crate::spec::types::{ArgType, HumanSpec, SpecKind, TaskSpec, VariantSpec};
+use crate::spec::yaml::{Node, NodeValue};
 use crate::spec::{Spanned, de, normalize};
 use crate::transcript::record::sha256_hex;
 use std::collections::HashMap;
@@ -75,7 +76,18 @@ impl Compiler {
 
     /// Compiles a task file named at `from` (for messages).
     pub fn compile_task_from(&mut self, path: &Path, from: Option<Span>) -> Result<CompiledTask> {
-        let (file, node) = self.loader.node(path, from)?;
+        self.compile_task_with(path, from, &VariantSpec::default())
+    }
+
+    /// Compiles a task with a suite variant's changes (feedback channels, disturbances on or off).
+    pub fn compile_task_with(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        variant: &VariantSpec,
+    ) -> Result<CompiledTask> {
+        let (file, mut node) = self.loader.node(path, from)?;
+        node = apply_variant(node, variant);
         let kind = self.loader.kind_of(file, &node)?;
         if kind != SpecKind::Task {
             return Err(Error::spec(vec![self.diag(
@@ -472,4 +484,50 @@ impl Compiler {
             }
         }
     }
+}
+
+/// Merges a suite variant's changes into a task's YAML: `feedback:` replaced,
+/// and with `disturbances: false` the env's disturbances cleared.
+fn apply_variant(node: Node, v: &VariantSpec) -> Node {
+    let span = node.span;
+    let scalar = |s: &str, span| Node {
+        value: NodeValue::Scalar(s.to_string()),
+        span,
+    };
+    let mut entries: Vec<(Node, Node)> = vec![];
+    if let Some(fb) = &v.feedback {
+        let items = fb.iter().map(|c| scalar(&c.value, c.span)).collect();
+        entries.push((
+            scalar("feedback", span),
+            Node {
+                value: NodeValue::Seq(items),
+                span,
+            },
+        ));
+    }
+    if v.disturbances == Some(false) {
+        let empty = Node {
+            value: NodeValue::Seq(vec![]),
+            span,
+        };
+        let policy = Node {
+            value: NodeValue::Map(vec![(scalar("disturbances", span), empty)]),
+            span,
+        };
+        let overrides = Node {
+            value: NodeValue::Map(vec![(scalar("policy", span), policy)]),
+            span,
+        };
+        entries.push((scalar("overrides", span), overrides));
+    }
+    if entries.is_empty() {
+        return node;
+    }
+    crate::spec::merge(
+        node,
+        Node {
+            value: NodeValue::Map(entries),
+            span,
+        },
+    )
 }

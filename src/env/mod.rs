@@ -2,7 +2,9 @@
 //! scene sampling, and what each backend offers to specs (feedback channels
 //! and their fields, functions usable in expressions).
 
+pub mod kitchen;
 pub mod scene;
+pub mod tabletop;
 pub mod world;
 
 use crate::spec::types::{Backend, EnvSpec, LocationSpec, ObjectKind};
@@ -321,3 +323,129 @@ pub fn channel_fields(vocab: &Vocab, channel: &str) -> Option<Vec<String>> {
 
 /// The channel that `ask human` and `listen human` need.
 pub const HUMAN_CHANNEL: &str = "human";
+
+/// A typed action: a skill and its arguments, as the planner wrote them.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Action {
+    /// The skill.
+    pub skill: String,
+    /// Argument name -> value (object, location or drawer name).
+    pub args: IndexMap<String, String>,
+}
+
+impl Action {
+    /// An action with named arguments.
+    pub fn new(skill: &str, args: &[(&str, &str)]) -> Action {
+        Action {
+            skill: skill.to_string(),
+            args: args
+                .iter()
+                .map(|(k, v)| (k.to_string(), v.to_string()))
+                .collect(),
+        }
+    }
+
+    /// An argument's value.
+    pub fn arg(&self, name: &str) -> &str {
+        self.args.get(name).map(String::as_str).unwrap_or("")
+    }
+}
+
+/// What executing an action did.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct ActResult {
+    /// The action's effect holds afterwards (ground truth).
+    pub ok: bool,
+    /// Why it failed, or what happened.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub detail: Option<String>,
+    /// An adversarial disturbance that struck after the action.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub disturbance: Option<String>,
+}
+
+/// What perception may need besides the world: the last action's result and
+/// the planner's sub-goals (parsed with the format's relation patterns).
+#[derive(Clone, Debug, Default)]
+pub struct ObserveContext {
+    /// The last executed action's result.
+    pub last: Option<ActResult>,
+    /// Sub-goals: (sentence as written, predicate, a, b).
+    pub goals: Vec<(String, String, String, String)>,
+}
+
+/// An environment backend running one episode.
+pub trait Environment: Send {
+    /// The world state.
+    fn world(&self) -> &world::World;
+    /// The world state, for evaluating predicates.
+    fn world_mut(&mut self) -> &mut world::World;
+    /// Executes an action; failures are results, not errors.
+    fn execute(&mut self, action: &Action) -> Result<ActResult, String>;
+    /// The fields of a feedback event on `channel` now.
+    fn observe(
+        &mut self,
+        channel: &str,
+        ctx: &ObserveContext,
+    ) -> Result<serde_json::Map<String, serde_json::Value>, String>;
+    /// Noise-free successors of a world state, for planning.
+    fn successors(&self, world: &world::World) -> Vec<(Action, world::World)>;
+    /// The noise-free effect of an action on a world state, or why it cannot happen.
+    fn model(&self, world: &world::World, action: &Action) -> Result<world::World, String>;
+    /// SayCan-style affordance of an action now (1: feasible, 0: not).
+    fn affordance(&self, action: &Action) -> f64;
+}
+
+/// Opens the environment of a task for one episode.
+pub fn open(
+    env: &crate::spec::types::EnvSpec,
+    vocab: std::sync::Arc<Vocab>,
+    scene: &scene::Scene,
+    seed: u64,
+) -> Box<dyn Environment> {
+    match env.backend {
+        Backend::Kitchen => Box::new(kitchen::KitchenEnv::new(env, vocab, scene, seed)),
+        Backend::Tabletop => Box::new(tabletop::SymbolicTabletop::new(env, vocab, scene, seed)),
+    }
+}
+
+/// A seeded RNG for one stream of an episode (0: scene, 1: env, 2: perception, 3: planner).
+pub fn stream_rng(seed: u64, stream: u64) -> rand_chacha::ChaCha8Rng {
+    use rand::SeedableRng;
+    let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    r.set_stream(stream);
+    r
+}
+
+/// Resolves a name the planner wrote to one of `names` (case-insensitive;
+/// a unique whole-word match of a shorter phrase also counts).
+pub fn resolve_name<'a>(
+    written: &str,
+    names: impl IntoIterator<Item = &'a str> + Clone,
+) -> Option<&'a str> {
+    let mut w = written.trim().trim_end_matches('.').to_lowercase();
+    for article in ["the ", "a ", "an "] {
+        if let Some(rest) = w.strip_prefix(article) {
+            w = rest.to_string();
+            break;
+        }
+    }
+    if let Some(n) = names.clone().into_iter().find(|n| n.to_lowercase() == w) {
+        return Some(n);
+    }
+    let words: Vec<&str> = w.split_whitespace().collect();
+    if words.is_empty() {
+        return None;
+    }
+    let mut hits = names.into_iter().filter(|n| {
+        let nl = n.to_lowercase();
+        let nw: Vec<&str> = nl.split_whitespace().collect();
+        nw.windows(words.len()).any(|win| win == words.as_slice())
+    });
+    let first = hits.next()?;
+    if hits.next().is_some() {
+        None
+    } else {
+        Some(first)
+    }
+}

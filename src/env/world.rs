@@ -204,7 +204,7 @@ impl World {
             .collect()
     }
 
-    /// Objects at the robot's location (kitchen scene feedback).
+    /// Objects at the robot's location, not the one it holds and not inside closed drawers (kitchen scene feedback).
     pub fn at_robot(&self) -> Vec<String> {
         let Some(here) = &self.robot else {
             return vec![];
@@ -212,6 +212,7 @@ impl World {
         self.objects
             .iter()
             .filter(|o| o.support != Support::Held)
+            .filter(|o| !matches!(&o.support, Support::Inside(d) if !self.open.contains(d)))
             .filter(|o| {
                 self.base_location(&o.info.name)
                     .is_some_and(|l| l.eq_ignore_ascii_case(here))

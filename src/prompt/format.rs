@@ -153,8 +153,9 @@ pub struct Format {
     pub invalid_retries: u32,
     /// Kind fed back after an invalid completion.
     pub invalid_feedback: Option<usize>,
-    /// Sub-goal sentence patterns.
+    /// Sub-goal sentence patterns: (predicate, pattern).
     pub relations: Vec<(String, Pattern)>,
+    relation_matchers: Vec<Matcher>,
     line: Vec<(usize, Matcher)>,
     inline: Vec<(usize, Matcher)>,
 }
@@ -203,10 +204,16 @@ impl Format {
             prompt: p.prompt,
             invalid_retries: p.invalid_retries,
             invalid_feedback: p.invalid_feedback,
+            relation_matchers: vec![],
             relations: p.relations,
             line: vec![],
             inline: vec![],
         };
+        for (_, pat) in &f.relations {
+            let mut b = RegexBuilder::new();
+            let re = format!("^(?:{})$", b.fragment(pat, Some(0)));
+            f.relation_matchers.push(Matcher::new(&re, b, vec![])?);
+        }
         let mut probe = RegexBuilder::new();
         let inl: Vec<String> = f
             .kinds
@@ -248,6 +255,55 @@ impl Format {
             }
         }
         Ok(f)
+    }
+
+    /// Parses a sub-goal sentence: (predicate, a, b).
+    pub fn parse_relation(&self, sentence: &str) -> Option<(String, String, String)> {
+        for ((pred, _), m) in self.relations.iter().zip(&self.relation_matchers) {
+            if let Some(caps) = m.regex.captures(sentence.trim()) {
+                let data = m.builder.extract(&caps, 0);
+                let get = |k: &str| {
+                    data.get(k)
+                        .and_then(|v| v.as_str())
+                        .unwrap_or("")
+                        .to_string()
+                };
+                return Some((pred.clone(), get("a"), get("b")));
+            }
+        }
+        None
+    }
+
+    /// Writes a sub-goal sentence for `predicate(a, b)`; `b_is_object` picks
+    /// between patterns whose `b` is an object or a place.
+    pub fn relation_sentence(
+        &self,
+        predicate: &str,
+        a: &str,
+        b: &str,
+        b_is_object: bool,
+    ) -> Option<String> {
+        use crate::lang::pattern::SlotType;
+        use crate::spec::types::ArgType;
+        let fits = |p: &Pattern| {
+            p.slots().nth(1).is_some_and(|s| match &s.ty {
+                SlotType::Named(ArgType::Object) => b_is_object,
+                SlotType::Named(ArgType::Place | ArgType::Location) => !b_is_object,
+                _ => true,
+            })
+        };
+        let (_, pat) = self
+            .relations
+            .iter()
+            .find(|(pr, p)| pr == predicate && fits(p))?;
+        let mut data = Data::new();
+        let mut cap = a.to_string();
+        if let Some(first) = cap.get(0..1) {
+            cap = format!("{}{}", first.to_uppercase(), &cap[1..]);
+        }
+        data.insert("a".into(), cap.into());
+        data.insert("b".into(), b.to_string().into());
+        render(pat, &data).ok()
     }
 
     /// A kind by name.
@@ -319,6 +375,15 @@ impl Format {
         self.kind(kind)
             .map(|k| self.kinds[k].layout)
             .unwrap_or_default()
+    }
+
+    /// The layout of an event: its kind's, or for an `invalid` event that of
+    /// the kind it stands in for (recorded in its `as` field).
+    pub fn event_layout(&self, ev: &Event) -> Layout {
+        match (ev.kind.as_str(), ev.data.get("as").and_then(|k| k.as_str())) {
+            ("invalid", Some(k)) => self.layout(k),
+            _ => self.layout(&ev.kind),
+        }
     }
 
     /// Renders an event's text from its typed fields.
@@ -461,7 +526,7 @@ impl<'f> TextBuilder<'f> {
             return Ok(());
         }
         let t = self.fmt.event_text(ev)?;
-        self.push_text(self.fmt.layout(&ev.kind), &t, ev.gap);
+        self.push_text(self.fmt.event_layout(ev), &t, ev.gap);
         Ok(())
     }
 

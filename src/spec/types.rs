@@ -401,9 +401,19 @@ pub struct FormatSpec {
     pub invalid: Option<InvalidPolicy>,
     /// Event kinds, in the order they are tried when parsing.
     pub kinds: IndexMap<String, Spanned<KindSpec>>,
-    /// Sentence patterns for sub-goals: relation name -> pattern.
+    /// Sentence patterns for sub-goals ("Red block is in the blue bowl."), tried in order.
     #[serde(default)]
-    pub relations: IndexMap<String, Spanned<String>>,
+    pub relations: Vec<RelationSpec>,
+}
+
+/// A sub-goal sentence pattern and the world predicate it states.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RelationSpec {
+    /// The predicate: `on`, `in` or `at`, over slots `a` and `b`.
+    pub predicate: Spanned<String>,
+    /// The sentence pattern, with slots `a` and `b`.
+    pub pattern: Spanned<String>,
 }
 
 /// Handling of unparseable completions.
@@ -658,9 +668,22 @@ pub struct PlannerSpec {
     /// Attempts per request before the episode ends as planner_error.
     #[serde(default = "default_attempts")]
     pub attempts: u32,
+    /// First retry delay, milliseconds (doubled per attempt, with jitter).
+    #[serde(default = "default_backoff")]
+    pub backoff_ms: u64,
+    /// `max_tokens` of scoring requests (OpenAI: 0; llama.cpp servers need 1).
+    #[serde(default)]
+    pub score_max_tokens: u32,
     /// Scripted completions, in order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub completions: Vec<String>,
+    /// Scripted completions from a file, one per line (relative to this file).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
+}
+
+fn default_backoff() -> u64 {
+    500
 }
 
 fn default_max_tokens() -> u32 {

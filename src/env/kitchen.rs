@@ -1,0 +1,465 @@
+//! The kitchen backend: symbolic mobile manipulation. The robot moves
+//! between named locations, finds, picks up, carries and puts down objects,
+//! opens and closes drawers. Skills fail at the env's per-skill rates;
+//! adversarial disturbances knock objects out of the gripper or move them
+//! away; the success detector and the object detector are noisy.
+
+use super::world::{Support, World};
+use super::{ActResult, Action, Environment, ObserveContext, Vocab, resolve_name, stream_rng};
+use crate::spec::types::{DetectorMode, DisturbanceKind, EnvSpec};
+use rand::Rng;
+use rand::seq::IndexedRandom;
+use rand_chacha::ChaCha8Rng;
+use serde_json::{Map, Value as Json};
+use std::sync::Arc;
+
+/// Where the robot starts: the first location tagged `person` (the user).
+const START_TAG: &str = "person";
+
+/// The kitchen environment of one episode.
+pub struct KitchenEnv {
+    world: World,
+    spec: EnvSpec,
+    rng: ChaCha8Rng,
+    perception_rng: ChaCha8Rng,
+}
+
+impl KitchenEnv {
+    /// Sets up the scene; objects without a start location go to the first surface.
+    pub fn new(
+        spec: &EnvSpec,
+        vocab: Arc<Vocab>,
+        scene: &super::scene::Scene,
+        seed: u64,
+    ) -> KitchenEnv {
+        let mut world = scene.world(vocab.clone());
+        let surface = vocab
+            .locations
+            .iter()
+            .find(|(_, l)| l.tags.iter().any(|t| t == "surface"))
+            .or_else(|| vocab.locations.first())
+            .map(|(n, _)| n.clone());
+        for o in &mut world.objects {
+            if o.support == Support::Table
+                && let Some(s) = &surface
+            {
+                o.support = Support::Location(s.clone());
+            }
+        }
+        world.robot = vocab
+            .locations
+            .iter()
+            .find(|(_, l)| l.tags.iter().any(|t| t == START_TAG))
+            .or_else(|| vocab.locations.first())
+            .map(|(n, _)| n.clone());
+        KitchenEnv {
+            world,
+            spec: spec.clone(),
+            rng: stream_rng(seed, 1),
+            perception_rng: stream_rng(seed, 2),
+        }
+    }
+
+    fn failure_rate(&self, skill: &str) -> f64 {
+        let r = &self.spec.policy.failure_rate;
+        r.get(skill)
+            .or_else(|| r.get("all"))
+            .copied()
+            .unwrap_or(0.0)
+    }
+}
+
+/// The drawer a name refers to, and the location it is at.
+fn drawer<'a>(w: &'a World, name: &str) -> Option<(&'a str, &'a str)> {
+    let all: Vec<(&str, &str)> = w
+        .vocab
+        .locations
+        .iter()
+        .flat_map(|(l, spec)| spec.drawers.iter().map(move |d| (d.as_str(), l.as_str())))
+        .collect();
+    let d = resolve_name(name, all.iter().map(|(d, _)| *d))?;
+    all.into_iter().find(|(x, _)| *x == d)
+}
+
+fn object<'a>(w: &'a World, name: &str) -> Option<&'a str> {
+    resolve_name(name, w.objects.iter().map(|o| o.info.name.as_str()))
+}
+
+fn location<'a>(w: &'a World, name: &str) -> Option<&'a str> {
+    resolve_name(name, w.vocab.locations.keys().map(String::as_str))
+}
+
+fn in_closed_drawer(w: &World, o: &str) -> bool {
+    matches!(w.object(o).map(|x| &x.support), Some(Support::Inside(d)) if !w.open.iter().any(|x| x == d))
+}
+
+/// The noise-free effect of an action, or why it cannot happen.
+pub fn apply(w: &World, a: &Action) -> Result<World, String> {
+    let mut n = w.clone();
+    let here = w.robot.clone().unwrap_or_default();
+    match a.skill.as_str() {
+        "find" => {
+            let Some(o) = object(w, a.arg("object")) else {
+                return Err(format!("there is no {} here", a.arg("object")));
+            };
+            if w.held.as_deref() == Some(o) {
+                return Ok(n);
+            }
+            if in_closed_drawer(w, o) {
+                return Err(format!("the {o} is in a closed drawer"));
+            }
+            n.robot = w.base_location(o);
+        }
+        "pick_up" => {
+            let Some(o) = object(w, a.arg("object")) else {
+                return Err(format!("there is no {} here", a.arg("object")));
+            };
+            match &w.held {
+                Some(h) if h == o => return Ok(n),
+                Some(h) => return Err(format!("the gripper already holds the {h}")),
+                None => {}
+            }
+            if in_closed_drawer(w, o) || w.base_location(o).as_deref() != Some(here.as_str()) {
+                return Err(format!("the {o} is not within reach"));
+            }
+            n.held = Some(o.to_string());
+            if let Some(x) = n.object_mut(o) {
+                x.support = Support::Held;
+            }
+        }
+        "go_to" => {
+            let Some(l) = location(w, a.arg("location")) else {
+                return Err(format!("there is no place called {}", a.arg("location")));
+            };
+            n.robot = Some(l.to_string());
+        }
+        "put_down" => {
+            let Some(h) = w.held.clone() else {
+                return Err("the gripper is empty".into());
+            };
+            if object(w, a.arg("object")) != Some(h.as_str()) {
+                return Err(format!(
+                    "the gripper holds the {h}, not the {}",
+                    a.arg("object")
+                ));
+            }
+            let open_here = w
+                .vocab
+                .locations
+                .get(&here)
+                .and_then(|l| l.drawers.iter().find(|d| w.open.contains(d)))
+                .cloned();
+            n.held = None;
+            if let Some(x) = n.object_mut(&h) {
+                x.support = match open_here {
+                    Some(d) => Support::Inside(d),
+                    None => Support::Location(here),
+                };
+            }
+        }
+        "bring" => {
+            if w.held.is_none() {
+                return Err("the gripper is empty".into());
+            }
+            n.robot = w
+                .vocab
+                .locations
+                .iter()
+                .find(|(_, l)| l.tags.iter().any(|t| t == START_TAG))
+                .map(|(l, _)| l.clone());
+        }
+        "open" | "close" => {
+            let Some((d, at)) = drawer(w, a.arg("drawer")) else {
+                return Err(format!("there is no {}", a.arg("drawer")));
+            };
+            if at != here {
+                return Err(format!("the {d} is not within reach"));
+            }
+            if w.held.is_some() {
+                return Err("the gripper is full".into());
+            }
+            let d = d.to_string();
+            n.open.retain(|x| *x != d);
+            if a.skill == "open" {
+                n.open.push(d);
+            }
+        }
+        "done" | "stop" => {}
+        other => return Err(format!("the robot has no skill `{other}`")),
+    }
+    Ok(n)
+}
+
+impl Environment for KitchenEnv {
+    fn world(&self) -> &World {
+        &self.world
+    }
+
+    fn world_mut(&mut self) -> &mut World {
+        &mut self.world
+    }
+
+    fn execute(&mut self, a: &Action) -> Result<ActResult, String> {
+        let next = match apply(&self.world, a) {
+            Ok(n) => n,
+            Err(why) => {
+                return Ok(ActResult {
+                    ok: false,
+                    detail: Some(why),
+                    disturbance: None,
+                });
+            }
+        };
+        if self.rng.random::<f64>() < self.failure_rate(&a.skill) {
+            return Ok(ActResult {
+                ok: false,
+                detail: Some(format!("the {} skill failed", a.skill)),
+                disturbance: None,
+            });
+        }
+        self.world = next;
+        let mut result = ActResult {
+            ok: true,
+            detail: None,
+            disturbance: None,
+        };
+        for d in self.spec.policy.disturbances.clone() {
+            if !(d.after.is_empty() || d.after.contains(&a.skill))
+                || self.rng.random::<f64>() >= d.rate
+            {
+                continue;
+            }
+            match d.event {
+                DisturbanceKind::DropHeld => {
+                    if let Some(h) = self.world.held.take() {
+                        let here = self.world.robot.clone().unwrap_or_default();
+                        if let Some(x) = self.world.object_mut(&h) {
+                            x.support = Support::Location(here);
+                        }
+                        result.ok = false;
+                        result.disturbance =
+                            Some(format!("the {h} was knocked out of the gripper"));
+                    }
+                }
+                DisturbanceKind::MoveObject | DisturbanceKind::KnockObject => {
+                    let target = object(&self.world, a.arg("object")).map(str::to_string);
+                    let Some(o) = target.filter(|o| self.world.held.as_deref() != Some(o.as_str()))
+                    else {
+                        continue;
+                    };
+                    let here = self.world.base_location(&o);
+                    let elsewhere: Vec<String> = self
+                        .world
+                        .vocab
+                        .locations
+                        .iter()
+                        .filter(|(n, l)| {
+                            Some(*n) != here.as_ref() && l.tags.iter().any(|t| t == "surface")
+                        })
+                        .map(|(n, _)| n.clone())
+                        .collect();
+                    if let Some(to) = elsewhere.choose(&mut self.rng).cloned() {
+                        if let Some(x) = self.world.object_mut(&o) {
+                            x.support = Support::Location(to.clone());
+                        }
+                        result.ok = false;
+                        result.disturbance = Some(format!("the {o} was moved to the {to}"));
+                    }
+                }
+            }
+        }
+        Ok(result)
+    }
+
+    fn observe(
+        &mut self,
+        channel: &str,
+        ctx: &ObserveContext,
+    ) -> Result<Map<String, Json>, String> {
+        let mut data = Map::new();
+        match channel {
+            "success" => {
+                let truth = ctx.last.as_ref().is_some_and(|r| r.ok);
+                let (fp, fneg) = self
+                    .spec
+                    .perception
+                    .success
+                    .as_ref()
+                    .map(|s| (s.false_positive, s.false_negative))
+                    .unwrap_or((0.0, 0.0));
+                let flip = self.perception_rng.random::<f64>() < if truth { fneg } else { fp };
+                data.insert("ok".into(), Json::Bool(truth != flip));
+            }
+            "scene" => {
+                let present = self.world.at_robot();
+                let det = self.spec.perception.objects.clone();
+                let mut seen: Vec<String> = vec![];
+                match det {
+                    Some(d) if d.mode == DetectorMode::Noisy => {
+                        let recall = d.recall.unwrap_or(1.0);
+                        let precision = d.precision.unwrap_or(1.0).max(1e-6);
+                        for o in &present {
+                            if self.perception_rng.random::<f64>() < recall {
+                                seen.push(o.clone());
+                            }
+                        }
+                        // Expected false positives per true one: (1 - p) / p.
+                        let fp_rate = ((1.0 - precision) / precision).min(1.0);
+                        let absent: Vec<String> = self
+                            .world
+                            .vocab
+                            .objects
+                            .keys()
+                            .filter(|o| !present.contains(o))
+                            .cloned()
+                            .collect();
+                        for _ in 0..seen.len().max(1) {
+                            if self.perception_rng.random::<f64>() < fp_rate
+                                && let Some(h) = absent.choose(&mut self.perception_rng)
+                                && !seen.contains(h)
+                            {
+                                seen.push(h.clone());
+                            }
+                        }
+                    }
+                    _ => seen = present,
+                }
+                data.insert("seen".into(), seen.into());
+            }
+            other => return Err(format!("the kitchen has no feedback channel `{other}`")),
+        }
+        Ok(data)
+    }
+
+    fn successors(&self, w: &World) -> Vec<(Action, World)> {
+        let mut actions: Vec<Action> = vec![];
+        for o in &w.objects {
+            actions.push(Action::new("find", &[("object", &o.info.name)]));
+            actions.push(Action::new("pick_up", &[("object", &o.info.name)]));
+        }
+        for l in w.vocab.locations.keys() {
+            actions.push(Action::new("go_to", &[("location", l)]));
+        }
+        if let Some(h) = &w.held {
+            actions.push(Action::new("put_down", &[("object", h)]));
+            actions.push(Action::new("bring", &[]));
+        }
+        for d in &w.vocab.drawers {
+            actions.push(Action::new("open", &[("drawer", d)]));
+            actions.push(Action::new("close", &[("drawer", d)]));
+        }
+        actions
+            .into_iter()
+            .filter(|a| self.spec.skills.contains_key(&a.skill))
+            .filter_map(|a| apply(w, &a).ok().map(|n| (a, n)))
+            .collect()
+    }
+
+    fn model(&self, w: &World, a: &Action) -> Result<World, String> {
+        apply(w, a)
+    }
+
+    fn affordance(&self, a: &Action) -> f64 {
+        match a.skill.as_str() {
+            "done" | "stop" => 0.2,
+            _ => {
+                let objects_known = a
+                    .args
+                    .iter()
+                    .filter(|(k, _)| k.as_str() == "object")
+                    .all(|(_, v)| object(&self.world, v).is_some());
+                if objects_known { 1.0 } else { 0.0 }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::env::scene::{Fact, Scene};
+
+    fn env() -> KitchenEnv {
+        let mut c = crate::compile::Compiler::new();
+        let e = c
+            .compile_env(std::path::Path::new("specs/envs/kitchen.yaml"), None, None)
+            .unwrap();
+        let scene = Scene {
+            objects: vec!["coke".into(), "sponge".into()],
+            facts: vec![
+                Fact::At("coke".into(), "table".into()),
+                Fact::At("sponge".into(), "far counter".into()),
+            ],
+            names: Default::default(),
+            attempts: 1,
+        };
+        let mut spec = e.spec.clone();
+        spec.policy.failure_rate.clear();
+        spec.policy.disturbances.clear();
+        KitchenEnv::new(&spec, e.vocab, &scene, 0)
+    }
+
+    #[test]
+    fn skills_have_preconditions() {
+        let mut k = env();
+        assert_eq!(k.world.robot.as_deref(), Some("user"));
+        let r = k
+            .execute(&Action::new("pick_up", &[("object", "coke")]))
+            .unwrap();
+        assert!(!r.ok, "picked up out of reach");
+        assert!(
+            k.execute(&Action::new("find", &[("object", "coke")]))
+                .unwrap()
+                .ok
+        );
+        assert_eq!(k.world.robot.as_deref(), Some("table"));
+        assert!(
+            k.execute(&Action::new("pick_up", &[("object", "the coke")]))
+                .unwrap()
+                .ok
+        );
+        assert_eq!(k.world.held.as_deref(), Some("coke"));
+        assert!(
+            k.execute(&Action::new("go_to", &[("location", "near counter")]))
+                .unwrap()
+                .ok
+        );
+        assert!(
+            !k.execute(&Action::new("open", &[("drawer", "top drawer")]))
+                .unwrap()
+                .ok,
+            "opened with a full gripper"
+        );
+        assert!(
+            k.execute(&Action::new("put_down", &[("object", "coke")]))
+                .unwrap()
+                .ok
+        );
+        assert!(
+            k.execute(&Action::new("open", &[("drawer", "top drawer")]))
+                .unwrap()
+                .ok
+        );
+        assert!(
+            k.execute(&Action::new("pick_up", &[("object", "coke")]))
+                .unwrap()
+                .ok
+        );
+        assert!(
+            k.execute(&Action::new("put_down", &[("object", "coke")]))
+                .unwrap()
+                .ok
+        );
+        assert!(
+            k.world.on("coke", "top drawer"),
+            "put down at an open drawer goes in it"
+        );
+    }
+
+    #[test]
+    fn ambiguous_names_do_not_resolve() {
+        let k = env();
+        assert_eq!(location(&k.world, "counter"), None);
+        assert_eq!(location(&k.world, "trash"), Some("trash can"));
+    }
+}

@@ -1,0 +1,200 @@
+//! Planners: what writes the next line. `openai` (any OpenAI-compatible
+//! server, generating or SayCan-style scoring), `oracle` (reads the world and
+//! the goal), `text_feedback` (sees only what the prompt shows), `scripted`.
+
+pub mod cache;
+pub mod openai;
+pub mod oracle;
+pub mod scripted;
+pub mod search;
+pub mod text_feedback;
+
+use crate::compile::CompiledTask;
+use crate::env::Environment;
+use crate::error::{Error, Result};
+use crate::lang::expr::Expr;
+use crate::spec::types::{PlannerSpec, PlannerType};
+use crate::transcript::record::Event;
+use serde_json::Value as Json;
+use std::path::{Path, PathBuf};
+
+/// What a planner is asked at a Plan node.
+pub struct PlanRequest<'a> {
+    /// The prompt, ending with the cue.
+    pub prompt: &'a str,
+    /// Stop sequences.
+    pub stop: &'a [String],
+    /// The task.
+    pub task: &'a CompiledTask,
+    /// The kind to write.
+    pub kind: usize,
+    /// Inline kinds that may follow, per group.
+    pub suffixes: &'a [(Vec<usize>, bool)],
+    /// The environment (the oracle reads its world; every planner may use its noise-free model).
+    pub env: &'a dyn Environment,
+    /// The goal now.
+    pub goal: &'a Expr,
+    /// The episode's events so far.
+    pub events: &'a [Event],
+}
+
+/// A planner's answer.
+#[derive(Clone, Debug, Default)]
+pub struct Completion {
+    /// The raw completion.
+    pub text: String,
+    /// Served from the response cache.
+    pub cached: bool,
+    /// Requests it took.
+    pub attempts: u32,
+    /// Requests that were answered (not counting cache hits).
+    pub calls: u32,
+    /// Scores of candidate lines, for scoring planners.
+    pub scores: Option<Json>,
+}
+
+/// A planner failure: the episode ends as `planner_error` with this reason.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlannerError(pub String);
+
+impl std::fmt::Display for PlannerError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+/// Something that writes the next line of an episode.
+pub trait Planner: Send {
+    /// The next completion for a prompt.
+    fn complete(&mut self, req: &PlanRequest) -> std::result::Result<Completion, PlannerError>;
+    /// Log-likelihoods of candidate continuations (scoring planners only).
+    fn score(
+        &mut self,
+        req: &PlanRequest,
+        options: &[String],
+    ) -> std::result::Result<(Vec<f64>, Completion), PlannerError> {
+        let _ = (req, options);
+        Err(PlannerError(
+            "this planner does not score candidates".into(),
+        ))
+    }
+    /// True if the interpreter should rank candidates with [`Planner::score`].
+    fn scoring(&self) -> bool {
+        false
+    }
+    /// Called when an episode starts (planners keep per-episode state).
+    fn reset(&mut self) {}
+}
+
+/// Command-line changes to a planner file.
+#[derive(Clone, Debug, Default)]
+pub struct PlannerOptions {
+    /// `--base-url`.
+    pub base_url: Option<String>,
+    /// `--model`.
+    pub model: Option<String>,
+    /// `--no-cache`.
+    pub no_cache: bool,
+    /// The response cache file (default: `$MONOLOGUE_CACHE` or the user's cache directory).
+    pub cache_path: Option<PathBuf>,
+}
+
+/// A planner spec with command-line and environment overrides applied.
+#[derive(Clone, Debug)]
+pub struct PlannerConfig {
+    /// The effective spec (base URL and model resolved).
+    pub spec: PlannerSpec,
+    /// The file it came from, if any.
+    pub path: Option<PathBuf>,
+    /// Options.
+    pub options: PlannerOptions,
+}
+
+impl PlannerConfig {
+    /// The built-in default: the oracle.
+    pub fn oracle() -> PlannerConfig {
+        PlannerConfig {
+            spec: PlannerSpec {
+                kind: None,
+                name: "oracle".into(),
+                description: None,
+                planner: PlannerType::Oracle,
+                base_url: None,
+                model: None,
+                mode: Default::default(),
+                scoring: false,
+                temperature: 0.0,
+                max_tokens: 64,
+                api_key_env: None,
+                timeout_s: 60.0,
+                attempts: 5,
+                backoff_ms: 500,
+                completions: vec![],
+                file: None,
+                score_max_tokens: 0,
+            },
+            path: None,
+            options: PlannerOptions::default(),
+        }
+    }
+
+    /// Applies overrides: `--base-url` over `OPENAI_BASE_URL` over the file; `--model` over the file.
+    pub fn new(
+        mut spec: PlannerSpec,
+        path: Option<PathBuf>,
+        options: PlannerOptions,
+    ) -> PlannerConfig {
+        if let Some(u) = options.base_url.clone().or_else(|| {
+            std::env::var("OPENAI_BASE_URL")
+                .ok()
+                .filter(|s| !s.is_empty())
+        }) {
+            spec.base_url = Some(u);
+        }
+        if let Some(m) = &options.model {
+            spec.model = Some(m.clone());
+        }
+        PlannerConfig {
+            spec,
+            path,
+            options,
+        }
+    }
+
+    /// The configuration as recorded in transcript headers (never a secret).
+    pub fn record(&self) -> Json {
+        let mut v = serde_json::to_value(&self.spec).unwrap_or(Json::Null);
+        if let Some(o) = v.as_object_mut() {
+            o.remove("completions");
+            if let Some(p) = &self.path {
+                o.insert("path".into(), p.display().to_string().into());
+            }
+        }
+        v
+    }
+
+    /// Opens a planner for one worker (each holds its own HTTP client and cache connection).
+    pub fn open(&self) -> Result<Box<dyn Planner>> {
+        Ok(match self.spec.planner {
+            PlannerType::Oracle => Box::new(oracle::Oracle),
+            PlannerType::TextFeedback => Box::new(text_feedback::TextFeedback::default()),
+            PlannerType::Scripted => {
+                Box::new(scripted::Scripted::new(&self.spec, self.path.as_deref())?)
+            }
+            PlannerType::Openai => Box::new(openai::OpenAi::new(&self.spec, &self.options)?),
+            PlannerType::Recorded => {
+                return Err(Error::input(
+                    "a `recorded` planner replays a transcript: use `monologue replay`",
+                ));
+            }
+        })
+    }
+}
+
+/// Resolves a path written in a planner file relative to that file.
+pub fn relative_to(planner_path: Option<&Path>, p: &str) -> PathBuf {
+    match planner_path.and_then(Path::parent) {
+        Some(dir) => crate::spec::normalize(&dir.join(p)),
+        None => PathBuf::from(p),
+    }
+}

@@ -1,0 +1,366 @@
+//! Any OpenAI-compatible server over HTTP: `/completions` (the prompt is
+//! continued up to the format's stop sequences), `/chat/completions` (the
+//! prompt as messages; the first line of the reply is the completion), and
+//! SayCan-style scoring (the log-likelihood of each candidate line, from
+//! `echo` + `logprobs`).
+//!
+//! Requests retry with exponential backoff and jitter on 429 (honouring
+//! Retry-After), 5xx, dropped connections, timeouts and malformed bodies, up
+//! to the planner's `attempts`. Valid responses are cached. The API key is
+//! read from the environment and only ever sent as a header.
+
+use super::cache::{self, Cache};
+use super::{Completion, PlanRequest, Planner, PlannerError, PlannerOptions};
+use crate::error::{Error, Result};
+use crate::spec::types::{ApiMode, PlannerSpec};
+use rand::Rng;
+use serde_json::{Value as Json, json};
+use std::time::{Duration, Instant};
+
+/// Longest wait between two attempts.
+const MAX_BACKOFF: Duration = Duration::from_secs(30);
+/// Most stop sequences the OpenAI API takes.
+const MAX_STOPS: usize = 4;
+
+/// The OpenAI-compatible planner.
+pub struct OpenAi {
+    client: reqwest::blocking::Client,
+    base: String,
+    spec: PlannerSpec,
+    key: Option<String>,
+    cache: Option<Cache>,
+}
+
+/// Why one attempt failed, and whether to try again.
+enum Failure {
+    Retry(String, Option<Duration>),
+    Fatal(String),
+}
+
+impl OpenAi {
+    /// Builds the client; the base URL and the model must be known.
+    pub fn new(spec: &PlannerSpec, options: &PlannerOptions) -> Result<OpenAi> {
+        let base = spec
+            .base_url
+            .clone()
+            .ok_or_else(|| Error::input(format!("planner `{}` has no base URL: set `base_url` in the planner file, OPENAI_BASE_URL, or --base-url", spec.name)))?;
+        if spec.model.is_none() {
+            return Err(Error::input(format!(
+                "planner `{}` has no model: set `model` in the planner file or --model",
+                spec.name
+            )));
+        }
+        let key_var = spec
+            .api_key_env
+            .clone()
+            .unwrap_or_else(|| "OPENAI_API_KEY".into());
+        let key = std::env::var(&key_var).ok().filter(|k| !k.is_empty());
+        let client = reqwest::blocking::Client::builder()
+            .timeout(Duration::from_secs_f64(spec.timeout_s.max(0.001)))
+            .connect_timeout(Duration::from_secs_f64(spec.timeout_s.clamp(0.001, 10.0)))
+            .build()
+            .map_err(|e| Error::run(format!("cannot build the HTTP client: {e}")))?;
+        let cache = if options.no_cache {
+            None
+        } else {
+            Some(Cache::open(
+                &options
+                    .cache_path
+                    .clone()
+                    .unwrap_or_else(cache::default_path),
+            )?)
+        };
+        Ok(OpenAi {
+            client,
+            base: base.trim_end_matches('/').to_string(),
+            spec: spec.clone(),
+            key,
+            cache,
+        })
+    }
+
+    fn model(&self) -> &str {
+        self.spec.model.as_deref().unwrap_or("")
+    }
+
+    /// One POST with retries and the cache; `check` validates the body.
+    fn request(
+        &self,
+        endpoint: &str,
+        body: &Json,
+        check: &dyn Fn(&Json) -> std::result::Result<(), String>,
+    ) -> std::result::Result<(Json, Completion), PlannerError> {
+        let key = cache::key(&self.base, endpoint, body);
+        if let Some(hit) = self.cache.as_ref().and_then(|c| c.get(&key))
+            && let Ok(v) = serde_json::from_str::<Json>(&hit)
+            && check(&v).is_ok()
+        {
+            return Ok((
+                v,
+                Completion {
+                    cached: true,
+                    ..Completion::default()
+                },
+            ));
+        }
+        let url = format!("{}/{endpoint}", self.base);
+        let mut last = String::new();
+        let mut rng = rand::rng();
+        for attempt in 1..=self.spec.attempts.max(1) {
+            if crate::run::interrupted() {
+                return Err(PlannerError("interrupted".into()));
+            }
+            let wait = match self.attempt(&url, body, check) {
+                Ok((v, text)) => {
+                    if let Some(c) = &self.cache {
+                        c.put(&key, &text);
+                    }
+                    return Ok((
+                        v,
+                        Completion {
+                            attempts: attempt,
+                            calls: attempt,
+                            ..Completion::default()
+                        },
+                    ));
+                }
+                Err(Failure::Fatal(why)) => return Err(PlannerError(format!("{url}: {why}"))),
+                Err(Failure::Retry(why, after)) => {
+                    last = why;
+                    after
+                }
+            };
+            if attempt == self.spec.attempts.max(1) {
+                break;
+            }
+            let backoff = Duration::from_millis(
+                self.spec
+                    .backoff_ms
+                    .saturating_mul(1 << (attempt - 1).min(16)),
+            );
+            let jittered = backoff.mul_f64(rng.random_range(0.5..1.5));
+            let sleep = wait.unwrap_or(jittered).min(MAX_BACKOFF);
+            let until = Instant::now() + sleep;
+            while Instant::now() < until {
+                if crate::run::interrupted() {
+                    return Err(PlannerError("interrupted".into()));
+                }
+                std::thread::sleep((until - Instant::now()).min(Duration::from_millis(50)));
+            }
+        }
+        Err(PlannerError(format!(
+            "{url}: gave up after {} attempts; last error: {last}",
+            self.spec.attempts.max(1)
+        )))
+    }
+
+    fn attempt(
+        &self,
+        url: &str,
+        body: &Json,
+        check: &dyn Fn(&Json) -> std::result::Result<(), String>,
+    ) -> std::result::Result<(Json, String), Failure> {
+        let mut req = self.client.post(url).json(body);
+        if let Some(k) = &self.key {
+            req = req.bearer_auth(k);
+        }
+        let resp = req.send().map_err(|e| Failure::Retry(describe(&e), None))?;
+        let status = resp.status();
+        let retry_after = resp
+            .headers()
+            .get(reqwest::header::RETRY_AFTER)
+            .and_then(|v| v.to_str().ok())
+            .and_then(|s| s.trim().parse::<f64>().ok())
+            .map(|s| Duration::from_secs_f64(s.clamp(0.0, 3600.0)));
+        let text = resp
+            .text()
+            .map_err(|e| Failure::Retry(format!("reading the body: {}", describe(&e)), None))?;
+        if status.as_u16() == 429 {
+            return Err(Failure::Retry(
+                "HTTP 429 (rate limited)".into(),
+                retry_after,
+            ));
+        }
+        if status.is_server_error() {
+            return Err(Failure::Retry(
+                format!("HTTP {}: {}", status.as_u16(), snippet(&text)),
+                retry_after,
+            ));
+        }
+        if !status.is_success() {
+            return Err(Failure::Fatal(format!(
+                "HTTP {}: {}",
+                status.as_u16(),
+                snippet(&text)
+            )));
+        }
+        let v: Json = serde_json::from_str(&text)
+            .map_err(|e| Failure::Retry(format!("malformed JSON body ({e})"), None))?;
+        check(&v).map_err(|why| Failure::Retry(format!("malformed response: {why}"), None))?;
+        Ok((v, text))
+    }
+
+    fn stops(&self, req: &PlanRequest) -> Vec<String> {
+        req.stop.iter().take(MAX_STOPS).cloned().collect()
+    }
+
+    /// The log-likelihood of `option` after `prompt`, from echoed logprobs.
+    fn score_one(
+        &self,
+        prompt: &str,
+        option: &str,
+    ) -> std::result::Result<(f64, Completion), PlannerError> {
+        let body = json!({
+            "model": self.model(),
+            "prompt": format!("{prompt}{option}"),
+            "max_tokens": self.spec.score_max_tokens,
+            "temperature": 0.0,
+            "echo": true,
+            "logprobs": 1,
+        });
+        let (v, c) = self.request("completions", &body, &|v| logprobs(v).map(|_| ()))?;
+        let (tokens, offsets) = logprobs(&v).map_err(PlannerError)?;
+        let start = prompt.chars().count();
+        let end = start + option.chars().count();
+        let mut total = 0.0;
+        let mut counted = 0;
+        for (lp, off) in tokens.iter().zip(&offsets) {
+            if *off >= start && *off < end {
+                total += lp.unwrap_or(0.0);
+                counted += 1;
+            }
+        }
+        if counted == 0 {
+            return Err(PlannerError(format!(
+                "the server echoed no tokens for the option {option:?}"
+            )));
+        }
+        Ok((total, c))
+    }
+}
+
+/// (token logprobs, text offsets) of `choices[0].logprobs`.
+fn logprobs(v: &Json) -> std::result::Result<(Vec<Option<f64>>, Vec<usize>), String> {
+    let lp = v["choices"]
+        .get(0)
+        .map(|c| &c["logprobs"])
+        .ok_or("no `choices`")?;
+    let tokens = lp["token_logprobs"]
+        .as_array()
+        .ok_or("no `logprobs.token_logprobs`")?;
+    let offsets = lp["text_offset"]
+        .as_array()
+        .ok_or("no `logprobs.text_offset`")?;
+    if tokens.len() != offsets.len() {
+        return Err("`token_logprobs` and `text_offset` differ in length".into());
+    }
+    Ok((
+        tokens.iter().map(|t| t.as_f64()).collect(),
+        offsets
+            .iter()
+            .map(|o| o.as_u64().unwrap_or(0) as usize)
+            .collect(),
+    ))
+}
+
+fn describe(e: &reqwest::Error) -> String {
+    if e.is_timeout() {
+        "timed out".into()
+    } else if e.is_connect() {
+        "could not connect".into()
+    } else {
+        let mut s = e.to_string();
+        let mut src = std::error::Error::source(e);
+        while let Some(inner) = src {
+            s.push_str(&format!(": {inner}"));
+            src = inner.source();
+        }
+        s
+    }
+}
+
+fn snippet(s: &str) -> String {
+    let t: String = s.chars().take(200).collect();
+    t.replace('\n', " ")
+}
+
+fn text_of(v: &Json, chat: bool) -> std::result::Result<String, String> {
+    let c = v["choices"].get(0).ok_or("empty `choices`")?;
+    let t = if chat {
+        &c["message"]["content"]
+    } else {
+        &c["text"]
+    };
+    t.as_str().map(str::to_string).ok_or_else(|| {
+        if chat {
+            "no `choices[0].message.content`".into()
+        } else {
+            "no `choices[0].text`".into()
+        }
+    })
+}
+
+impl Planner for OpenAi {
+    fn complete(&mut self, req: &PlanRequest) -> std::result::Result<Completion, PlannerError> {
+        let chat = self.spec.mode == ApiMode::Chat;
+        let (endpoint, body) = if chat {
+            let system = "You continue a transcript of a robot planner. Reply with the text that comes next on the current line only.";
+            (
+                "chat/completions",
+                json!({
+                    "model": self.model(),
+                    "messages": [{"role": "system", "content": system}, {"role": "user", "content": req.prompt}],
+                    "max_tokens": self.spec.max_tokens,
+                    "temperature": self.spec.temperature,
+                    "stop": self.stops(req),
+                }),
+            )
+        } else {
+            (
+                "completions",
+                json!({
+                    "model": self.model(),
+                    "prompt": req.prompt,
+                    "max_tokens": self.spec.max_tokens,
+                    "temperature": self.spec.temperature,
+                    "stop": self.stops(req),
+                }),
+            )
+        };
+        let (v, mut c) = self.request(endpoint, &body, &|v| text_of(v, chat).map(|_| ()))?;
+        let text = text_of(&v, chat).map_err(PlannerError)?;
+        c.text = if chat {
+            text.lines()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("")
+                .to_string()
+        } else {
+            text
+        };
+        Ok(c)
+    }
+
+    fn score(
+        &mut self,
+        req: &PlanRequest,
+        options: &[String],
+    ) -> std::result::Result<(Vec<f64>, Completion), PlannerError> {
+        let mut scores = vec![];
+        let mut total = Completion {
+            cached: true,
+            ..Completion::default()
+        };
+        for o in options {
+            let (s, c) = self.score_one(req.prompt, o)?;
+            scores.push(s);
+            total.attempts += c.attempts;
+            total.calls += c.calls;
+            total.cached &= c.cached;
+        }
+        Ok((scores, total))
+    }
+
+    fn scoring(&self) -> bool {
+        self.spec.scoring
+    }
+}

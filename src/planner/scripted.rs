@@ -1,0 +1,48 @@
+//! Completions from a list or a file, in order.
+
+use super::{Completion, PlanRequest, Planner, PlannerError, relative_to};
+use crate::error::{Error, Result};
+use crate::spec::types::PlannerSpec;
+use std::path::Path;
+
+/// The scripted planner.
+pub struct Scripted {
+    lines: Vec<String>,
+    next: usize,
+}
+
+impl Scripted {
+    /// Reads the planner's `completions:` and `file:`.
+    pub fn new(spec: &PlannerSpec, path: Option<&Path>) -> Result<Scripted> {
+        let mut lines = spec.completions.clone();
+        if let Some(f) = &spec.file {
+            let p = relative_to(path, f);
+            let text = std::fs::read_to_string(&p).map_err(|e| Error::io(p.display(), e))?;
+            lines.extend(text.lines().map(str::to_string));
+        }
+        Ok(Scripted { lines, next: 0 })
+    }
+}
+
+impl Planner for Scripted {
+    fn complete(&mut self, _req: &PlanRequest) -> std::result::Result<Completion, PlannerError> {
+        let Some(line) = self.lines.get(self.next) else {
+            return Err(PlannerError(format!(
+                "the script has no completion {} (it has {})",
+                self.next + 1,
+                self.lines.len()
+            )));
+        };
+        self.next += 1;
+        Ok(Completion {
+            text: line.clone(),
+            attempts: 1,
+            calls: 1,
+            ..Completion::default()
+        })
+    }
+
+    fn reset(&mut self) {
+        self.next = 0;
+    }
+}

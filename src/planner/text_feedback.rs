@@ -1,0 +1,203 @@
+//! A planner that knows only what an LLM in the loop would know: the scene
+//! at the start (the prompt's opening lines), the instruction's meaning (the
+//! task's goal), and every feedback line the prompt shows since. It plans on
+//! a *belief* of the world with the env's noise-free model and follows the
+//! paper's protocol: with success feedback it re-tries failed actions, with
+//! scene feedback it redoes what the scene says is undone, and without
+//! feedback it assumes every action worked. It stops when it believes the
+//! goal holds.
+//!
+//! After the first call it never reads the true world: the belief changes
+//! only through the actions it chose and the feedback it was shown.
+
+use super::search::{action_of, next_text};
+use super::{Completion, PlanRequest, Planner, PlannerError};
+use crate::env::world::{Support, World};
+use crate::prompt::format::ACTION_KIND;
+use crate::transcript::record::Event;
+
+/// The text-feedback planner.
+#[derive(Default)]
+pub struct TextFeedback {
+    belief: Option<World>,
+    start: Option<World>,
+    seen: usize,
+}
+
+fn is_visible(e: &Event) -> bool {
+    !e.silent && e.kind != "act"
+}
+
+fn names(v: Option<&serde_json::Value>) -> Vec<String> {
+    v.and_then(|x| x.as_array())
+        .map(|a| {
+            a.iter()
+                .filter_map(|s| s.as_str())
+                .map(|s| s.to_lowercase())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+impl TextFeedback {
+    /// Updates the belief with the events the planner has not seen yet.
+    fn update(&mut self, req: &PlanRequest) {
+        let Some(mut belief) = self.belief.take() else {
+            return;
+        };
+        let new: Vec<&Event> = req.events[self.seen.min(req.events.len())..]
+            .iter()
+            .filter(|e| is_visible(e))
+            .collect();
+        self.seen = req.events.len();
+        let fmt = &req.task.format.format;
+        // The planner's own sub-goal list, if it wrote one.
+        let goals: Vec<(String, String, String, String)> = req
+            .events
+            .iter()
+            .rev()
+            .find(|e| e.kind == "goal")
+            .map(|e| names(e.data.get("goals")))
+            .unwrap_or_default()
+            .into_iter()
+            .filter_map(|s| {
+                fmt.parse_relation(&s)
+                    .map(|(p, a, b)| (s, p, a.to_lowercase(), b.to_lowercase()))
+            })
+            .collect();
+        let mut i = 0;
+        while i < new.len() {
+            let ev = new[i];
+            i += 1;
+            if ev.kind != ACTION_KIND {
+                continue;
+            }
+            let feedback: Vec<&Event> = new[i..]
+                .iter()
+                .take_while(|e| e.kind != ACTION_KIND)
+                .copied()
+                .collect();
+            let Some(action) = action_of(req.task, ev) else {
+                continue;
+            };
+            let Ok(after) = req.env.model(&belief, &action) else {
+                continue;
+            };
+            let mut ok = true;
+            let mut scene_says: Option<bool> = None;
+            for f in &feedback {
+                match f.kind.as_str() {
+                    "success" => ok &= f.data.get("ok").and_then(|v| v.as_bool()).unwrap_or(true),
+                    "scene" if f.data.contains_key("seen") => {
+                        // What is at the robot's location settles where the object is.
+                        let here = names(f.data.get("seen"))
+                            .contains(&action.arg("object").to_lowercase());
+                        match action.skill.as_str() {
+                            "find" | "put_down" => scene_says = Some(here),
+                            "pick_up" => scene_says = Some(!here),
+                            _ => {}
+                        }
+                    }
+                    "scene" if f.data.contains_key("done") => {
+                        let done = names(f.data.get("done"));
+                        let holds = |w: &World, pred: &str, a: &str, b: &str| match pred {
+                            "at" => w
+                                .base_location(a)
+                                .is_some_and(|l| l.eq_ignore_ascii_case(b)),
+                            _ => w.on(a, b),
+                        };
+                        for (s, pred, a, b) in &goals {
+                            let reported = done.contains(&s.to_lowercase());
+                            if holds(&after, pred, a, b) && !holds(&belief, pred, a, b) && !reported
+                            {
+                                ok = false;
+                            }
+                            // A sub-goal that was done and is no longer: its object was moved.
+                            if !reported
+                                && holds(&belief, pred, a, b)
+                                && let Some(o) = belief.object_mut(a)
+                            {
+                                o.support = Support::Table;
+                            }
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            if let Some(s) = scene_says {
+                ok = s;
+            }
+            if ok && let Ok(after) = req.env.model(&belief, &action) {
+                belief = after;
+            }
+            // Scene feedback says what is at the robot's location now.
+            if let Some(seen) = feedback
+                .iter()
+                .rev()
+                .find(|f| f.kind == "scene" && f.data.contains_key("seen"))
+            {
+                relocate(&mut belief, &names(seen.data.get("seen")));
+            }
+        }
+        self.belief = Some(belief);
+    }
+}
+
+/// Where the belief puts an object that is not where it was thought to be:
+/// no known location, but `find` will get the robot to it.
+pub const UNKNOWN_PLACE: &str = "(somewhere)";
+
+/// Objects believed here but not seen are somewhere else. (Seen objects are
+/// not moved here: after a failed move the robot may not be where the belief
+/// has it, and the scene is of where it really is.)
+fn relocate(belief: &mut World, seen: &[String]) {
+    let Some(here) = belief.robot.clone() else {
+        return;
+    };
+    let names: Vec<String> = belief.objects.iter().map(|o| o.info.name.clone()).collect();
+    for name in names {
+        let is_seen = seen.contains(&name.to_lowercase());
+        let believed_here = belief.held.as_deref() != Some(name.as_str())
+            && belief.base_location(&name).as_deref() == Some(here.as_str());
+        let Some(o) = belief.object_mut(&name) else {
+            continue;
+        };
+        if believed_here && !is_seen {
+            o.support = Support::Location(UNKNOWN_PLACE.into());
+        }
+    }
+}
+
+impl Planner for TextFeedback {
+    fn complete(&mut self, req: &PlanRequest) -> Result<Completion, PlannerError> {
+        if self.belief.is_none() {
+            self.belief = Some(req.env.world().clone());
+            self.start = Some(req.env.world().clone());
+            self.seen = req.events.len();
+        } else {
+            self.update(req);
+        }
+        let (Some(belief), Some(start)) = (&self.belief, &self.start) else {
+            return Err(PlannerError("no belief".into()));
+        };
+        let text = next_text(
+            req.task,
+            req.kind,
+            req.suffixes,
+            req.env,
+            belief,
+            req.goal,
+            start,
+        );
+        Ok(Completion {
+            text,
+            attempts: 1,
+            calls: 1,
+            ..Completion::default()
+        })
+    }
+
+    fn reset(&mut self) {
+        *self = TextFeedback::default();
+    }
+}
