@@ -59,13 +59,24 @@ pub struct SourceFile {
     /// The file's text.
     pub text: String,
     line_starts: Vec<usize>,
+    ascii: bool,
+    /// Byte offset of every character, for files that are not ASCII.
+    char_starts: Vec<usize>,
 }
 
 impl SourceFile {
     fn new(path: PathBuf, text: String) -> SourceFile {
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+        let ascii = text.is_ascii();
+        let char_starts = if ascii {
+            vec![]
+        } else {
+            text.char_indices().map(|(b, _)| b).collect()
+        };
         SourceFile {
+            ascii,
+            char_starts,
             path,
             text,
             line_starts,
@@ -103,10 +114,12 @@ impl SourceFile {
 
     /// Byte offset of a character index.
     pub fn byte_of_char(&self, char_index: usize) -> usize {
-        self.text
-            .char_indices()
-            .nth(char_index)
-            .map(|(b, _)| b)
+        if self.ascii {
+            return char_index.min(self.text.len());
+        }
+        self.char_starts
+            .get(char_index)
+            .copied()
             .unwrap_or(self.text.len())
     }
 }

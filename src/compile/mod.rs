@@ -24,7 +24,7 @@ use std::sync::Arc;
 #[derive(Clone, Debug)]
 pub struct CompiledEnv {
     /// The spec (with any task overrides merged).
-    pub spec: EnvSpec,
+    pub spec: Arc<EnvSpec>,
     /// Its vocabulary.
     pub vocab: Arc<Vocab>,
     /// Where it came from.
@@ -180,7 +180,7 @@ impl Compiler {
             return Err(Error::spec(diags));
         }
         Ok(CompiledEnv {
-            spec,
+            spec: Arc::new(spec),
             vocab: Arc::new(vocab),
             path: normalize(path),
         })

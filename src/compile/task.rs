@@ -52,6 +52,8 @@ pub struct CompiledTask {
     pub sampler: Sampler,
     /// The instruction template.
     pub instruction: String,
+    /// The instruction template, compiled once.
+    templates: minijinja::Environment<'static>,
     /// The goal predicate.
     pub goal: Expr,
     /// The goal's source text.
@@ -66,6 +68,16 @@ pub struct CompiledTask {
     pub human: HumanSpec,
     /// Per interjection: the goal it switches to.
     pub interjection_goals: Vec<Option<Expr>>,
+}
+
+impl CompiledTask {
+    /// Renders the instruction from the scene's names.
+    pub fn render_instruction(&self, ctx: minijinja::Value) -> std::result::Result<String, String> {
+        self.templates
+            .get_template("instruction")
+            .and_then(|t| t.render(ctx))
+            .map_err(|e| e.to_string())
+    }
 }
 
 impl Compiler {
@@ -380,6 +392,16 @@ impl Compiler {
             feedback,
             sampler,
             instruction: spec.instruction.value.clone(),
+            templates: {
+                let mut env = crate::prompt::template_env();
+                env.add_template_owned("instruction", spec.instruction.value.clone())
+                    .map_err(|e| {
+                        Error::spec(vec![
+                            self.diag(spec.instruction.span, format!("instruction template: {e}")),
+                        ])
+                    })?;
+                env
+            },
             goal,
             goal_text: spec.goal.value.clone(),
             max_steps: spec.max_steps,

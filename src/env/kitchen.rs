@@ -19,7 +19,7 @@ const START_TAG: &str = "person";
 /// The kitchen environment of one episode.
 pub struct KitchenEnv {
     world: World,
-    spec: EnvSpec,
+    spec: Arc<EnvSpec>,
     rng: ChaCha8Rng,
     perception_rng: ChaCha8Rng,
 }
@@ -27,7 +27,7 @@ pub struct KitchenEnv {
 impl KitchenEnv {
     /// Sets up the scene; objects without a start location go to the first surface.
     pub fn new(
-        spec: &EnvSpec,
+        spec: &Arc<EnvSpec>,
         vocab: Arc<Vocab>,
         scene: &super::scene::Scene,
         seed: u64,
@@ -393,10 +393,10 @@ mod tests {
             names: Default::default(),
             attempts: 1,
         };
-        let mut spec = e.spec.clone();
+        let mut spec = (*e.spec).clone();
         spec.policy.failure_rate.clear();
         spec.policy.disturbances.clear();
-        KitchenEnv::new(&spec, e.vocab, &scene, 0)
+        KitchenEnv::new(&Arc::new(spec), e.vocab, &scene, 0)
     }
 
     #[test]

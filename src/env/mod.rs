@@ -398,7 +398,7 @@ pub trait Environment: Send {
 
 /// Opens the environment of a task for one episode.
 pub fn open(
-    env: &crate::spec::types::EnvSpec,
+    env: &std::sync::Arc<crate::spec::types::EnvSpec>,
     vocab: std::sync::Arc<Vocab>,
     scene: &scene::Scene,
     seed: u64,

@@ -13,7 +13,7 @@ use std::sync::Arc;
 /// The symbolic tabletop of one episode.
 pub struct SymbolicTabletop {
     world: World,
-    spec: EnvSpec,
+    spec: Arc<EnvSpec>,
     rng: ChaCha8Rng,
     perception_rng: ChaCha8Rng,
     memory: Memory,
@@ -22,7 +22,7 @@ pub struct SymbolicTabletop {
 impl SymbolicTabletop {
     /// Sets up the scene.
     pub fn new(
-        spec: &EnvSpec,
+        spec: &Arc<EnvSpec>,
         vocab: Arc<Vocab>,
         scene: &super::scene::Scene,
         seed: u64,

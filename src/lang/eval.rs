@@ -163,6 +163,12 @@ pub trait Scope {
     fn var(&self, name: &str) -> Option<Value>;
     /// Calls a function; `None` if the scope does not know it.
     fn call(&mut self, name: &str, args: &[Value]) -> Option<Result<Value, String>>;
+    /// `name.field` without building the whole record of `name`; `None` if
+    /// the scope has no shortcut for it.
+    fn field(&self, name: &str, field: &str) -> Option<Value> {
+        let _ = (name, field);
+        None
+    }
 }
 
 /// Evaluates an expression.
@@ -214,16 +220,30 @@ impl Evaluator<'_> {
                     return Err(err(format!("unknown name `{name}`")));
                 }
             }
-            ExprKind::Field(base, field) => match self.eval(base)? {
-                Value::Record(r) => r.get(field).cloned().unwrap_or(Value::None),
-                Value::None => Value::None,
-                other => match self.scope.call(field, std::slice::from_ref(&other)) {
-                    Some(r) => r.map_err(err)?,
-                    None => {
-                        return Err(err(format!("{} has no field `{field}`", other.type_name())));
+            ExprKind::Field(base, field) => {
+                let shortcut = match &base.kind {
+                    ExprKind::Var(n) if !self.locals.iter().any(|(l, _)| l == n) => {
+                        self.scope.field(n, field)
                     }
-                },
-            },
+                    _ => None,
+                };
+                match shortcut {
+                    Some(v) => v,
+                    None => match self.eval(base)? {
+                        Value::Record(r) => r.get(field).cloned().unwrap_or(Value::None),
+                        Value::None => Value::None,
+                        other => match self.scope.call(field, std::slice::from_ref(&other)) {
+                            Some(r) => r.map_err(err)?,
+                            None => {
+                                return Err(err(format!(
+                                    "{} has no field `{field}`",
+                                    other.type_name()
+                                )));
+                            }
+                        },
+                    },
+                }
+            }
             ExprKind::Index(base, idx) => {
                 let b = self.eval(base)?;
                 let i = self.eval(idx)?;

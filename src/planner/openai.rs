@@ -154,27 +154,56 @@ impl OpenAi {
         )))
     }
 
+    /// One HTTP exchange on its own thread, so Ctrl-C does not wait for a slow server.
+    fn exchange(
+        &self,
+        url: &str,
+        body: &Json,
+    ) -> std::result::Result<(reqwest::StatusCode, Option<Duration>, String), Failure> {
+        let mut req = self.client.post(url).json(body);
+        if let Some(k) = &self.key {
+            req = req.bearer_auth(k);
+        }
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let result = req.send().map_err(|e| describe(&e)).and_then(|resp| {
+                let status = resp.status();
+                let retry_after = resp
+                    .headers()
+                    .get(reqwest::header::RETRY_AFTER)
+                    .and_then(|v| v.to_str().ok())
+                    .and_then(|s| s.trim().parse::<f64>().ok())
+                    .map(|s| Duration::from_secs_f64(s.clamp(0.0, 3600.0)));
+                resp.text()
+                    .map(|t| (status, retry_after, t))
+                    .map_err(|e| format!("reading the body: {}", describe(&e)))
+            });
+            let _ = tx.send(result);
+        });
+        loop {
+            match rx.recv_timeout(Duration::from_millis(50)) {
+                Ok(r) => return r.map_err(|e| Failure::Retry(e, None)),
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) if crate::run::interrupted() => {
+                    return Err(Failure::Fatal("interrupted".into()));
+                }
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {}
+                Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                    return Err(Failure::Retry(
+                        "the request thread ended without an answer".into(),
+                        None,
+                    ));
+                }
+            }
+        }
+    }
+
     fn attempt(
         &self,
         url: &str,
         body: &Json,
         check: &dyn Fn(&Json) -> std::result::Result<(), String>,
     ) -> std::result::Result<(Json, String), Failure> {
-        let mut req = self.client.post(url).json(body);
-        if let Some(k) = &self.key {
-            req = req.bearer_auth(k);
-        }
-        let resp = req.send().map_err(|e| Failure::Retry(describe(&e), None))?;
-        let status = resp.status();
-        let retry_after = resp
-            .headers()
-            .get(reqwest::header::RETRY_AFTER)
-            .and_then(|v| v.to_str().ok())
-            .and_then(|s| s.trim().parse::<f64>().ok())
-            .map(|s| Duration::from_secs_f64(s.clamp(0.0, 3600.0)));
-        let text = resp
-            .text()
-            .map_err(|e| Failure::Retry(format!("reading the body: {}", describe(&e)), None))?;
+        let (status, retry_after, text) = self.exchange(url, body)?;
         if status.as_u16() == 429 {
             return Err(Failure::Retry(
                 "HTTP 429 (rate limited)".into(),

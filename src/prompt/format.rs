@@ -149,6 +149,8 @@ pub struct Format {
     pub prefix: String,
     /// The prompt template (minijinja).
     pub prompt: String,
+    /// The template compiled once (rendering it is on every step's path).
+    templates: minijinja::Environment<'static>,
     /// Re-asks after an invalid completion.
     pub invalid_retries: u32,
     /// Kind fed back after an invalid completion.
@@ -159,6 +161,8 @@ pub struct Format {
     line: Vec<(usize, Matcher)>,
     inline: Vec<(usize, Matcher)>,
 }
+
+const PROMPT_TEMPLATE: &str = "prompt";
 
 /// The default prompt template.
 pub const DEFAULT_PROMPT: &str = "{{ prefix }}{{ separator }}{{ history }}{{ cue }}";
@@ -201,6 +205,12 @@ impl Format {
             episode_start: p.episode_start,
             stop: p.stop,
             prefix: p.prefix,
+            templates: {
+                let mut env = super::template_env();
+                env.add_template_owned(PROMPT_TEMPLATE, p.prompt.clone())
+                    .map_err(|e| format!("prompt template: {e}"))?;
+                env
+            },
             prompt: p.prompt,
             invalid_retries: p.invalid_retries,
             invalid_feedback: p.invalid_feedback,
@@ -304,6 +314,14 @@ impl Format {
         data.insert("a".into(), cap.into());
         data.insert("b".into(), b.to_string().into());
         render(pat, &data).ok()
+    }
+
+    /// Renders the prompt template.
+    pub fn render_prompt(&self, ctx: minijinja::Value) -> Result<String, String> {
+        self.templates
+            .get_template(PROMPT_TEMPLATE)
+            .and_then(|t| t.render(ctx))
+            .map_err(|e| e.to_string())
     }
 
     /// A kind by name.

@@ -35,13 +35,3 @@ pub fn template_variables(
     vars.sort();
     Ok(vars)
 }
-
-/// Renders a template string with a context.
-pub fn render_template(src: &str, ctx: minijinja::Value) -> Result<String, String> {
-    let env = template_env();
-    let t = env.template_from_str(src).map_err(|e| e.to_string())?;
-    t.render(ctx).map_err(|e| match e.detail() {
-        Some(d) => format!("{}: {d}", e.kind()),
-        None => e.to_string(),
-    })
-}

@@ -21,7 +21,7 @@ use crate::planner::search::{action_of, action_text};
 use crate::planner::{Completion, PlanRequest, Planner};
 use crate::prompt::format::{ACTION_KIND, TextBuilder};
 use crate::prompt::pattern::Data;
-use crate::transcript::record::{Event, FileRef, Header, Outcome, PlanInfo, SCHEMA, sha256_hex};
+use crate::transcript::record::{Event, FileRef, Header, Outcome, PlanInfo, SCHEMA, prompt_hash};
 use human::Human;
 use indexmap::IndexMap;
 use record::Sink;
@@ -93,16 +93,14 @@ impl<'t> Episode<'t> {
             .iter()
             .map(|(k, v)| (k.clone(), to_jinja(v)))
             .collect();
-        let instruction = crate::prompt::render_template(
-            &task.instruction,
-            minijinja::Value::from(minijinja::value::Serde(&ctx)),
-        )
-        .map_err(|e| {
-            Error::run(format!(
-                "{}: rendering the instruction failed: {e}",
-                task.path.display()
-            ))
-        })?;
+        let instruction = task
+            .render_instruction(minijinja::Value::from(minijinja::value::Serde(&ctx)))
+            .map_err(|e| {
+                Error::run(format!(
+                    "{}: rendering the instruction failed: {e}",
+                    task.path.display()
+                ))
+            })?;
         Ok(Episode {
             task,
             seed,
@@ -149,9 +147,10 @@ impl<'t> Episode<'t> {
         let fmt = &self.task.format.format;
         ev.text = fmt.event_text(&ev).map_err(Error::run)?;
         let before = self.text.text.len();
-        self.text.push(&ev).map_err(Error::run)?;
-        let added = self.text.text[before..].to_string();
-        sink.event(&ev, &added)?;
+        if !ev.silent && ev.kind != "act" {
+            self.text.push_text(fmt.event_layout(&ev), &ev.text, ev.gap);
+        }
+        sink.event(&ev, &self.text.text[before..])?;
         self.events.push(ev);
         Ok(())
     }
@@ -392,7 +391,7 @@ impl<'t> Episode<'t> {
             step => self.step,
             format => fmt.name.as_str(),
         };
-        crate::prompt::render_template(&fmt.prompt, ctx)
+        fmt.render_prompt(ctx)
             .map_err(|e| Error::run(format!("rendering the prompt: {e}")))
     }
 
@@ -515,13 +514,13 @@ impl<'t> Episode<'t> {
             return Ok(Some((EndReason::EnvError, Some("not a Plan node".into()))));
         };
         let kind = *kind;
-        let fmt = &self.task.format.format;
-        let Some(matcher) = self
-            .task
+        let task: &'t CompiledTask = self.task;
+        let fmt = &task.format.format;
+        let Some(matcher) = task
             .plans
             .get(node)
             .and_then(|p| p.as_ref())
-            .map(|p| p.matcher.clone())
+            .map(|p| &p.matcher)
         else {
             return Ok(Some((
                 EndReason::EnvError,
@@ -547,7 +546,7 @@ impl<'t> Episode<'t> {
             stats.cache_hits += u32::from(completion.cached);
             let info = PlanInfo {
                 completion: completion.text.clone(),
-                prompt_sha256: sha256_hex(prompt.as_bytes()),
+                prompt_hash: prompt_hash(&prompt),
                 latency_ms: started.elapsed().as_secs_f64() * 1000.0,
                 cached: completion.cached,
                 attempts: Some(completion.attempts),
@@ -751,6 +750,41 @@ impl EpisodeScope<'_> {
 }
 
 impl Scope for EpisodeScope<'_> {
+    fn field(&self, name: &str, field: &str) -> Option<Value> {
+        let fmt = &self.task.format.format;
+        if fmt.kind(name).is_none() && name != "act" {
+            return None;
+        }
+        let Some(ev) = self
+            .events
+            .iter()
+            .rev()
+            .take_while(|e| e.step == self.step)
+            .find(|e| e.kind == name)
+        else {
+            return Some(Value::None);
+        };
+        Some(match field {
+            "form" => ev.form.clone().map(Value::Str).unwrap_or(Value::None),
+            "step" => Value::Int(ev.step as i64),
+            "skill" if name == ACTION_KIND => fmt
+                .kind(name)
+                .and_then(|k| {
+                    fmt.kinds[k]
+                        .forms
+                        .iter()
+                        .find(|f| Some(&f.name) == ev.form.as_ref())
+                })
+                .map(|f| Value::Str(f.skill.clone()))
+                .unwrap_or(Value::None),
+            other => ev
+                .data
+                .get(other)
+                .map(Value::from_json)
+                .unwrap_or(Value::None),
+        })
+    }
+
     fn var(&self, name: &str) -> Option<Value> {
         match name {
             "step" => return Some(Value::Int(self.step as i64)),

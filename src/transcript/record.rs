@@ -136,8 +136,8 @@ pub struct Event {
 pub struct PlanInfo {
     /// The planner's raw output.
     pub completion: String,
-    /// SHA-256 of the prompt it saw.
-    pub prompt_sha256: String,
+    /// Hash of the prompt it saw (`blake3:` and hex).
+    pub prompt_hash: String,
     /// Wall time of the request, milliseconds.
     #[serde(default)]
     pub latency_ms: f64,
@@ -263,6 +263,11 @@ impl Transcript {
 pub fn write_record(w: &mut impl Write, rec: &Record) -> std::io::Result<()> {
     serde_json::to_writer(&mut *w, rec)?;
     w.write_all(b"\n")
+}
+
+/// `blake3:` and the hex BLAKE3 hash of a prompt (fast: it runs at every step).
+pub fn prompt_hash(text: &str) -> String {
+    format!("blake3:{}", blake3::hash(text.as_bytes()).to_hex())
 }
 
 /// Hex SHA-256 of some bytes.

@@ -1,0 +1,336 @@
+//! Running episodes: the oracle solves every kitchen task, feedback beats no
+//! feedback under disturbances, episodes are deterministic, evals resume,
+//! humans answer and interject, and the CLI's exit codes mean what they say.
+
+mod common;
+
+use monologue::compile::{CompiledTask, Compiler};
+use monologue::graph::EndReason;
+use monologue::planner::PlannerConfig;
+use monologue::run::human::Scripted;
+use monologue::run::record::Memory;
+use monologue::spec::types::{PlannerType, VariantSpec};
+use monologue::transcript::record::{Outcome, Record, Transcript};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("monologue-runtime-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(task: &CompiledTask, seed: u64, cfg: &PlannerConfig) -> (Outcome, Memory) {
+    let mut p = cfg.open().unwrap();
+    let mut sink = Memory::default();
+    let o = monologue::run::run_episode(
+        task,
+        seed,
+        p.as_mut(),
+        cfg.record(),
+        &mut Scripted::new(&task.human),
+        &mut sink,
+    )
+    .unwrap();
+    (o, sink)
+}
+
+fn kitchen_tasks() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir("specs/tasks/kitchen")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn the_oracle_solves_every_kitchen_task_at_every_seed_without_disturbances() {
+    let mut c = Compiler::new();
+    let off = VariantSpec {
+        feedback: None,
+        disturbances: Some(false),
+    };
+    let oracle = PlannerConfig::oracle();
+    for path in kitchen_tasks() {
+        let task = c.compile_task_with(&path, None, &off).unwrap();
+        for seed in 0..12 {
+            let (o, m) = run(&task, seed, &oracle);
+            assert!(
+                o.success,
+                "{} seed {seed}: {:?} {:?}\n{}",
+                path.display(),
+                o.reason,
+                o.detail,
+                m.text
+            );
+            assert_eq!(o.reason, EndReason::Stop);
+        }
+    }
+}
+
+#[test]
+fn closed_loop_feedback_beats_feedback_off_under_disturbances() {
+    let mut c = Compiler::new();
+    let suite = c
+        .compile_suite(Path::new("specs/suites/kitchen_paper.yaml"))
+        .unwrap();
+    let dir = tmp("feedback");
+    let mut planner = PlannerConfig::oracle();
+    planner.spec.planner = PlannerType::TextFeedback;
+    planner.spec.name = "text_feedback".into();
+    let opts = monologue::eval::EvalOptions {
+        out: dir.clone(),
+        jobs: 2,
+        episodes: Some(8),
+        planner,
+        progress: false,
+    };
+    let s = monologue::eval::eval_suite(&mut c, &suite, &opts).unwrap();
+    let total = |v: &str| {
+        s.families
+            .iter()
+            .find(|r| r.family == "total" && r.variant == v)
+            .unwrap()
+            .rate
+    };
+    let (off, success, object) = (
+        total("saycan+disturbed"),
+        total("im_success+disturbed"),
+        total("im_object_success+disturbed"),
+    );
+    assert!(success > off + 0.2, "success {success} vs off {off}");
+    assert!(object > off + 0.2, "object+success {object} vs off {off}");
+    assert!(total("im_success") > total("saycan"));
+    for f in ["summary.md", "summary.json", "summary.csv"] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+    let md = std::fs::read_to_string(dir.join("summary.md")).unwrap();
+    assert!(md.contains("| total |"));
+    let csv = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
+    assert!(csv.starts_with("family,task,variant,episodes,successes,rate,ci_low,ci_high"));
+    assert_eq!(csv.lines().count(), 1 + 8 * 6 + 4 * 6);
+}
+
+#[test]
+fn the_same_seed_gives_the_same_episode() {
+    let mut c = Compiler::new();
+    let task = c
+        .compile_task(Path::new("specs/tasks/kitchen/spilled_coke.yaml"))
+        .unwrap();
+    let mut planner = PlannerConfig::oracle();
+    planner.spec.planner = PlannerType::TextFeedback;
+    let strip = |m: &Memory| -> Vec<Record> {
+        m.records
+            .iter()
+            .cloned()
+            .map(|mut r| {
+                match &mut r {
+                    Record::Event(e) => {
+                        if let Some(p) = &mut e.plan {
+                            p.latency_ms = 0.0;
+                        }
+                    }
+                    Record::Outcome(o) => o.wall_ms = 0.0,
+                    Record::Header(_) => {}
+                }
+                r
+            })
+            .collect()
+    };
+    for seed in 0..5 {
+        let (a, ma) = run(&task, seed, &planner);
+        let (b, mb) = run(&task, seed, &planner);
+        assert_eq!(ma.text, mb.text);
+        assert_eq!(strip(&ma), strip(&mb));
+        assert_eq!((a.success, a.steps), (b.success, b.steps));
+    }
+}
+
+#[test]
+fn eval_resumes_skipping_episodes_recorded_whole() {
+    let dir = tmp("resume");
+    let run_eval = || {
+        let mut c = Compiler::new();
+        let suite = c
+            .compile_suite(Path::new("tests/fixtures/suite_small.yaml"))
+            .unwrap();
+        let opts = monologue::eval::EvalOptions {
+            out: dir.clone(),
+            jobs: 2,
+            episodes: None,
+            planner: PlannerConfig::oracle(),
+            progress: false,
+        };
+        monologue::eval::eval_suite(&mut c, &suite, &opts).unwrap()
+    };
+    let first = run_eval();
+    assert_eq!(first.ran, 6);
+    let again = run_eval();
+    assert_eq!(again.ran, 0);
+    // Delete one transcript, cut the outcome off another: both run again.
+    let a = dir.join("plain/pick_up_soda/seed-0001.jsonl");
+    std::fs::remove_file(&a).unwrap();
+    let b = dir.join("plain/leave_top_drawer_open/seed-0002.jsonl");
+    let body = std::fs::read_to_string(&b).unwrap();
+    let cut: Vec<&str> = body.lines().collect();
+    std::fs::write(&b, cut[..cut.len() - 1].join("\n") + "\n").unwrap();
+    let third = run_eval();
+    assert_eq!(third.ran, 2);
+    assert!(Transcript::read(&b).unwrap().outcome.is_some());
+    assert_eq!(third.tasks.iter().map(|r| r.successes).sum::<u32>(), 6);
+}
+
+#[test]
+fn humans_answer_and_interject_and_can_change_the_goal() {
+    let mut c = Compiler::new();
+    let task = c
+        .compile_task(Path::new("tests/fixtures/tasks/kitchen_interjection.yaml"))
+        .unwrap();
+    let (o, m) = run(&task, 0, &PlannerConfig::oracle());
+    assert!(o.success, "{:?}\n{}", o.detail, m.text);
+    assert!(m.text.contains("2. pick up the coke and continue, Human: Actually, can you bring me an energy bar instead?\n"), "{}", m.text);
+    assert!(m.text.contains("energy bar"));
+    let inter = m.records.iter().find_map(|r| match r {
+        Record::Event(e) if e.kind == "interjection" => Some(e.clone()),
+        _ => None,
+    });
+    assert_eq!(inter.unwrap().step, 2);
+}
+
+#[test]
+fn a_scripted_planner_reads_its_file() {
+    let mut c = Compiler::new();
+    let task = c
+        .compile_task(Path::new("tests/fixtures/tasks/kitchen_coke.yaml"))
+        .unwrap();
+    let spec = c
+        .load_planner(Path::new("tests/fixtures/give_up_planner.yaml"), None)
+        .unwrap();
+    let cfg = PlannerConfig::new(
+        spec,
+        Some(PathBuf::from("tests/fixtures/give_up_planner.yaml")),
+        Default::default(),
+    );
+    let (o, m) = run(&task, 0, &cfg);
+    assert_eq!(o.reason, EndReason::Stop);
+    assert!(!o.success);
+    assert!(m.text.ends_with("Robot: 1. done."));
+}
+
+fn monologue(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_monologue"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn run_prints_the_listing_text_and_exits_by_outcome() {
+    let dir = tmp("cli");
+    let out = dir.join("soda.jsonl");
+    let o = monologue(&[
+        "run",
+        "specs/tasks/kitchen/pick_up_soda.yaml",
+        "--seed",
+        "4",
+        "--out",
+        out.to_str().unwrap(),
+        "--no-disturbances",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(
+        text.starts_with("Human: pick up a soda\nRobot: 1. "),
+        "{text}"
+    );
+    let t = Transcript::read(&out).unwrap();
+    assert_eq!(t.header.seed, Some(4));
+    assert_eq!(
+        t.header.task.as_ref().unwrap().path,
+        "specs/tasks/kitchen/pick_up_soda.yaml"
+    );
+    assert_eq!(t.header.task.as_ref().unwrap().sha256.len(), 64);
+    assert_eq!(t.header.planner.as_ref().unwrap()["type"], "oracle");
+    // The JSONL renders back to the text that was printed.
+    let fmt = Compiler::new()
+        .compile_format(Path::new("specs/formats/kitchen.yaml"), None)
+        .unwrap();
+    assert_eq!(
+        monologue::transcript::export(&fmt.format, &out).unwrap(),
+        text
+    );
+    let failed = monologue(&[
+        "run",
+        "tests/fixtures/tasks/kitchen_coke.yaml",
+        "--planner",
+        "tests/fixtures/give_up_planner.yaml",
+        "--out",
+        dir.join("f.jsonl").to_str().unwrap(),
+    ]);
+    assert_eq!(failed.status.code(), Some(1));
+    let bad = monologue(&["run", "tests/bad/unknown_key_task.yaml"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let no_url = monologue(&[
+        "run",
+        "tests/fixtures/tasks/kitchen_coke.yaml",
+        "--planner",
+        "specs/planners/openai_chat.yaml",
+        "--base-url",
+        "",
+    ]);
+    assert!(no_url.status.code() != Some(0));
+}
+
+#[test]
+fn ctrl_c_records_an_interrupted_outcome() {
+    let server = common::server::Server::start(
+        vec![],
+        Some(common::server::Reply::Stall(
+            std::time::Duration::from_secs(30),
+            Box::new(common::server::Reply::Text(" done.".into())),
+        )),
+    );
+    let dir = tmp("sigint");
+    let planner = dir.join("p.yaml");
+    std::fs::write(
+        &planner,
+        format!(
+            "kind: planner\nname: slow\ntype: openai\nbase_url: {}\nmodel: m\ntimeout_s: 60\n",
+            server.base_url
+        ),
+    )
+    .unwrap();
+    let out = dir.join("e.jsonl");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_monologue"))
+        .args([
+            "run",
+            "tests/fixtures/tasks/kitchen_coke.yaml",
+            "--planner",
+            planner.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--no-cache",
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    while server.requests() == 0 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    let t = Transcript::read(&out).unwrap();
+    assert_eq!(t.outcome.unwrap().reason, EndReason::Interrupted);
+}
