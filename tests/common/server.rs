@@ -123,14 +123,9 @@ fn handle(
         .pop_front()
         .or_else(|| fallback.lock().expect("lock").clone())
         .unwrap_or(Reply::Status(500, None));
-    loop {
-        match reply {
-            Reply::Stall(d, next) => {
-                std::thread::sleep(d);
-                reply = *next;
-            }
-            _ => break,
-        }
+    while let Reply::Stall(d, next) = reply {
+        std::thread::sleep(d);
+        reply = *next;
     }
     let chat = path.ends_with("/chat/completions");
     let send = |conn: &mut TcpStream, status: u16, extra: &str, body: &str| {
