@@ -334,3 +334,45 @@ fn ctrl_c_records_an_interrupted_outcome() {
     let t = Transcript::read(&out).unwrap();
     assert_eq!(t.outcome.unwrap().reason, EndReason::Interrupted);
 }
+
+#[test]
+fn a_human_at_the_terminal_can_interject() {
+    use std::io::Write;
+    let dir = tmp("terminal");
+    let out = dir.join("t.jsonl");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_monologue"))
+        .args([
+            "run",
+            "tests/fixtures/tasks/kitchen_interjection.yaml",
+            "--human",
+            "terminal",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Nothing after step 1; a remark after step 2; nothing after.
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"\nplease hurry\n\n\n\n\n\n\n")
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains(", Human: please hurry\n"),
+        "{text}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(String::from_utf8_lossy(&o.stderr).contains("anything to add?"));
+    let t = Transcript::read(&out).unwrap();
+    assert!(
+        t.events
+            .iter()
+            .any(|e| e.kind == "interjection" && e.data["utterance"] == "please hurry")
+    );
+}
