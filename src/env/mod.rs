@@ -3,6 +3,7 @@
 //! and their fields, functions usable in expressions).
 
 pub mod kitchen;
+pub mod physics;
 pub mod scene;
 pub mod tabletop;
 pub mod world;
@@ -405,7 +406,7 @@ pub fn open(
 ) -> Box<dyn Environment> {
     match env.backend {
         Backend::Kitchen => Box::new(kitchen::KitchenEnv::new(env, vocab, scene, seed)),
-        Backend::Tabletop => Box::new(tabletop::SymbolicTabletop::new(env, vocab, scene, seed)),
+        Backend::Tabletop => Box::new(tabletop::PhysicsTabletop::new(env, vocab, scene, seed)),
     }
 }
 

@@ -127,18 +127,28 @@ impl World {
             .map(|(n, _)| n.clone())
     }
 
-    /// `a` rests on or in `b` (an object, drawer or location).
+    /// `a` rests on or in `b` (an object, drawer or location), directly or on
+    /// top of other things that do: a block on a block in a bowl is in the bowl.
     pub fn on(&self, a: &str, b: &str) -> bool {
-        let Some(o) = self.object(a) else {
-            return false;
-        };
-        match &o.support {
-            Support::Object(x) | Support::Inside(x) if x.eq_ignore_ascii_case(b) => true,
-            _ if self.is_location(b) => self
+        if self.is_location(b) {
+            return self
                 .base_location(a)
-                .is_some_and(|l| l.eq_ignore_ascii_case(b)),
-            _ => false,
+                .is_some_and(|l| l.eq_ignore_ascii_case(b));
         }
+        let mut cur = a.to_string();
+        for _ in 0..=self.objects.len() {
+            let Some(o) = self.object(&cur) else {
+                return false;
+            };
+            match &o.support {
+                Support::Object(x) | Support::Inside(x) if x.eq_ignore_ascii_case(b) => {
+                    return true;
+                }
+                Support::Object(x) | Support::Inside(x) => cur = x.clone(),
+                _ => return false,
+            }
+        }
+        false
     }
 
     /// The objects form a single tower (each on the next), in any order.

@@ -6,17 +6,20 @@ use crate::compile::CompiledTask;
 use crate::env::world::{Support, World};
 use crate::env::{Action, Environment};
 use crate::lang::eval;
+use crate::lang::eval::Value;
 use crate::lang::expr::Expr;
+use crate::lang::expr::ExprKind;
 use crate::lang::pattern::SlotType;
 use crate::prompt::format::ACTION_KIND;
 use crate::prompt::pattern::{Data, render};
 use crate::transcript::record::Event;
-use std::collections::{HashSet, VecDeque};
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, HashSet};
 
 /// Most actions a plan may take.
 pub const MAX_DEPTH: usize = 12;
 /// Most world states a search may visit.
-pub const MAX_STATES: usize = 200_000;
+pub const MAX_STATES: usize = 50_000;
 
 /// Does the goal hold in this world?
 pub fn holds(goal: &Expr, world: &World) -> bool {
@@ -45,33 +48,130 @@ fn key(w: &World) -> String {
     )
 }
 
-/// The shortest action sequence from `start` to a world where `goal` holds,
-/// with the world it ends in.
+/// How far a world is towards the goal, in [0, 1]: conjunctions average,
+/// disjunctions and `any` take the best, `all` takes the fraction of items
+/// that hold, `stacked` the longest tower's share; anything else is 0 or 1.
+pub fn progress(goal: &Expr, world: &World) -> f64 {
+    let mut w = world.clone();
+    soft(goal, &mut w, &mut vec![])
+}
+
+fn soft(e: &Expr, w: &mut World, locals: &mut Vec<(String, Value)>) -> f64 {
+    let crisp = |e: &Expr, w: &mut World, locals: &Vec<(String, Value)>| -> f64 {
+        eval::eval_with(e, w, locals)
+            .map(|v| if v.truthy() { 1.0 } else { 0.0 })
+            .unwrap_or(0.0)
+    };
+    match &e.kind {
+        ExprKind::And(items) => {
+            items.iter().map(|x| soft(x, w, locals)).sum::<f64>() / items.len().max(1) as f64
+        }
+        ExprKind::Or(items) => items.iter().map(|x| soft(x, w, locals)).fold(0.0, f64::max),
+        ExprKind::Quant {
+            all,
+            var,
+            domain,
+            body,
+        } => {
+            let Ok(Value::List(items)) = eval::eval_with(domain, w, locals) else {
+                return 0.0;
+            };
+            if items.is_empty() {
+                return if *all { 1.0 } else { 0.0 };
+            }
+            let mut scores = vec![];
+            for item in items {
+                locals.push((var.clone(), item));
+                scores.push(soft(body, w, locals));
+                locals.pop();
+            }
+            if *all {
+                scores.iter().sum::<f64>() / scores.len() as f64
+            } else {
+                scores.iter().copied().fold(0.0, f64::max)
+            }
+        }
+        ExprKind::Call(f, args) if f == "stacked" && args.len() == 1 => {
+            let Ok(Value::List(items)) = eval::eval_with(&args[0], w, locals) else {
+                return 0.0;
+            };
+            let names: Vec<String> = items
+                .iter()
+                .filter_map(|v| v.as_name().map(str::to_string))
+                .collect();
+            if names.len() < 2 {
+                return crisp(e, w, locals);
+            }
+            let longest = names
+                .iter()
+                .map(|n| tower_height(w, n, &names))
+                .max()
+                .unwrap_or(1);
+            (longest - 1) as f64 / (names.len() - 1) as f64
+        }
+        _ => crisp(e, w, locals),
+    }
+}
+
+/// How many of `set` stand in a chain from `name` downwards.
+fn tower_height(w: &World, name: &str, set: &[String]) -> usize {
+    let mut h = 1;
+    let mut cur = name.to_string();
+    for _ in 0..set.len() {
+        match w.object(&cur).map(|o| o.support.clone()) {
+            Some(Support::Object(b)) if set.iter().any(|s| s.eq_ignore_ascii_case(&b)) => {
+                h += 1;
+                cur = b;
+            }
+            _ => break,
+        }
+    }
+    h
+}
+
+/// A short action sequence from `start` to a world where `goal` holds, and
+/// the world it ends in: weighted A* with the goal's [`progress`] as the
+/// heuristic (shortest first among equally promising states).
 pub fn plan(model: &dyn Environment, start: &World, goal: &Expr) -> Option<(Vec<Action>, World)> {
     if holds(goal, start) {
         return Some((vec![], start.clone()));
     }
+    // The heuristic counts the moves still to make, roughly one per object.
+    let scale = start.objects.len().max(1) as f64;
+    let h = |w: &World| (1.0 - progress(goal, w)) * scale;
+    let mut nodes: Vec<(World, Option<(usize, Action)>, usize)> = vec![(start.clone(), None, 0)];
     let mut seen: HashSet<String> = HashSet::new();
     seen.insert(key(start));
-    let mut queue: VecDeque<(World, Vec<Action>)> = VecDeque::new();
-    queue.push_back((start.clone(), vec![]));
-    while let Some((w, path)) = queue.pop_front() {
-        if path.len() >= MAX_DEPTH {
+    let mut frontier: BinaryHeap<Reverse<(i64, usize)>> = BinaryHeap::new();
+    frontier.push(Reverse(((h(start) * 1000.0) as i64, 0)));
+    while let Some(Reverse((_, idx))) = frontier.pop() {
+        let depth = nodes[idx].2;
+        if depth >= MAX_DEPTH {
             continue;
         }
-        for (a, n) in model.successors(&w) {
+        let successors = model.successors(&nodes[idx].0);
+        for (a, n) in successors {
             if !seen.insert(key(&n)) {
                 continue;
             }
-            let mut p = path.clone();
-            p.push(a);
-            if holds(goal, &n) {
-                return Some((p, n));
+            let done = holds(goal, &n);
+            let f = (depth + 1) as f64 + 2.0 * h(&n);
+            nodes.push((n, Some((idx, a)), depth + 1));
+            let child = nodes.len() - 1;
+            if done {
+                let mut path = vec![];
+                let mut cur = child;
+                while let Some((parent, action)) = nodes[cur].1.clone() {
+                    path.push(action);
+                    cur = parent;
+                }
+                path.reverse();
+                return Some((path, nodes[child].0.clone()));
             }
-            if seen.len() > MAX_STATES {
+            if nodes.len() > MAX_STATES {
                 return None;
             }
-            queue.push_back((n, p));
+            frontier.push(Reverse(((f * 1000.0) as i64, child)));
         }
     }
     None

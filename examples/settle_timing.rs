@@ -1,0 +1,54 @@
+//! Times release-to-settled of a block into a bowl (for BENCHMARKS.md and the PyBullet comparison).
+//! `cargo run --release --example settle_timing [N]` prints the median in microseconds.
+
+use monologue::env::physics::{MAX_SETTLE_STEPS, Table};
+use monologue::spec::types::{ObjectKind, Shape};
+
+fn main() {
+    let n: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(200);
+    let block = ObjectKind {
+        colored: true,
+        shape: Some(Shape::Box),
+        size: vec![0.04, 0.04, 0.04],
+        mass: Some(0.01),
+        fixed: false,
+        categories: vec![],
+    };
+    let bowl = ObjectKind {
+        colored: true,
+        shape: Some(Shape::Bowl),
+        size: vec![0.12, 0.05],
+        mass: None,
+        fixed: true,
+        categories: vec![],
+    };
+    let mut times = vec![];
+    let mut steps = vec![];
+    for k in 0..n {
+        let mut t = Table::new();
+        let w = t.add("bowl", &bowl, 0.1, -0.5, 0.0);
+        let b = t.add("block", &block, -0.1, -0.5, 0.0);
+        let _ = t.add("other", &block, -0.2, -0.35, 0.0);
+        let _ = t.add("third", &block, 0.15, -0.3, 0.0);
+        t.settle(MAX_SETTLE_STEPS);
+        let p = t.position(w);
+        let off = (k % 5) as f64 * 0.003;
+        let start = std::time::Instant::now();
+        t.release_over(b, p[0] + off, p[1]);
+        let s = t.settle(MAX_SETTLE_STEPS);
+        times.push(start.elapsed().as_secs_f64() * 1e6);
+        steps.push(s.steps);
+    }
+    times.sort_by(|a, b| a.total_cmp(b));
+    steps.sort();
+    println!(
+        "release-to-settled: median {:.0} us, p90 {:.0} us, median {} steps at 240 Hz ({} runs)",
+        times[n / 2],
+        times[n * 9 / 10],
+        steps[n / 2],
+        n
+    );
+}
