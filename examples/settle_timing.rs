@@ -1,5 +1,7 @@
-//! Times release-to-settled of a block into a bowl (for BENCHMARKS.md and the PyBullet comparison).
-//! `cargo run --release --example settle_timing [N]` prints the median in microseconds.
+//! Times the end of a pick-and-place: a block carried above a bowl is lowered
+//! until contact (one shape cast), released, and the table settles. For
+//! BENCHMARKS.md and benches/pybullet_compare.py.
+//! `cargo run --release --example settle_timing [N]` prints medians in microseconds.
 
 use monologue::env::physics::{MAX_SETTLE_STEPS, Table};
 use monologue::spec::types::{ObjectKind, Shape};
@@ -26,6 +28,7 @@ fn main() {
         categories: vec![],
     };
     let mut times = vec![];
+    let mut settles = vec![];
     let mut steps = vec![];
     for k in 0..n {
         let mut t = Table::new();
@@ -38,16 +41,20 @@ fn main() {
         let off = (k % 5) as f64 * 0.003;
         let start = std::time::Instant::now();
         t.release_over(b, p[0] + off, p[1]);
+        let released = std::time::Instant::now();
         let s = t.settle(MAX_SETTLE_STEPS);
         times.push(start.elapsed().as_secs_f64() * 1e6);
+        settles.push(released.elapsed().as_secs_f64() * 1e6);
         steps.push(s.steps);
     }
     times.sort_by(|a, b| a.total_cmp(b));
+    settles.sort_by(|a, b| a.total_cmp(b));
     steps.sort();
     println!(
-        "release-to-settled: median {:.0} us, p90 {:.0} us, median {} steps at 240 Hz ({} runs)",
+        "lowered-and-settled: median {:.0} us, p90 {:.0} us; release-to-settled: median {:.0} us, median {} steps at 240 Hz ({} runs)",
         times[n / 2],
         times[n * 9 / 10],
+        settles[n / 2],
         steps[n / 2],
         n
     );

@@ -76,6 +76,23 @@ enum Command {
         #[command(flatten)]
         llm: LlmArgs,
     },
+    /// Draw the table of a tabletop task from above, at the start or at a step of a transcript.
+    Scene {
+        /// The task file.
+        task: PathBuf,
+        /// Scene seed (a transcript's own seed wins).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Show the table after this step of the transcript.
+        #[arg(long, requires = "transcript")]
+        step: Option<u32>,
+        /// A recorded episode of the task.
+        #[arg(long)]
+        transcript: Option<PathBuf>,
+        /// The PNG file to write.
+        #[arg(long)]
+        png: PathBuf,
+    },
     /// Print a task's compiled episode graph.
     Graph {
         /// The task file.
@@ -333,6 +350,28 @@ fn run(cmd: Command) -> Result<ExitCode> {
             } else {
                 ExitCode::SUCCESS
             })
+        }
+        Command::Scene {
+            task,
+            seed,
+            step,
+            transcript,
+            png,
+        } => {
+            let mut c = Compiler::new();
+            let t = c.compile_task(&task)?;
+            let recorded = transcript
+                .as_deref()
+                .map(monologue::transcript::record::Transcript::read)
+                .transpose()?;
+            let seed = recorded
+                .as_ref()
+                .and_then(|r| r.header.seed)
+                .unwrap_or(seed);
+            let bytes = monologue::env::tabletop::picture_at(&t, seed, recorded.as_ref(), step)?;
+            std::fs::write(&png, bytes).map_err(|e| Error::io(png.display(), e))?;
+            println!("{}", png.display());
+            Ok(ExitCode::SUCCESS)
         }
         Command::Graph { task, format } => {
             let mut c = Compiler::new();

@@ -53,6 +53,8 @@ policy:
   # Planar offset ~ N(0, sigma), uniform angle, capped at 1.5 sigma.
   # sigma = 1.5 cm for block stacking (sorting overrides it to 0.7 cm).
   pick_noise: {sigma: 0.015, cap: 1.5}
+  # The real policy's grasps sometimes fail (the suction cup misses).
+  failure_rate: {pick_place: 0.1}
 perception:
   # Detected centre vs intended place under 3 cm (stacking; sorting: 10 cm).
   success: {xy_threshold: 0.03, detected: true}

@@ -4,6 +4,7 @@
 
 pub mod kitchen;
 pub mod physics;
+pub mod picture;
 pub mod scene;
 pub mod tabletop;
 pub mod world;

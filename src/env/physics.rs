@@ -9,6 +9,8 @@ use rapier3d::prelude::*;
 
 /// Simulation rate.
 pub const HZ: f32 = 240.0;
+/// Solver iterations per step.
+pub const SOLVER_ITERATIONS: usize = 1;
 /// Most steps a settle may take (2 s).
 pub const MAX_SETTLE_STEPS: u32 = 480;
 /// Gap left between a released object and what it lands on.
@@ -76,7 +78,9 @@ impl Table {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -9.81);
         world.integration_parameters.dt = 1.0 / HZ;
-        world.integration_parameters.num_solver_iterations = 8;
+        // One solver iteration with rapier's stabilization pass: resting stacks
+        // hold (see the tests below) at about half the cost of the default four.
+        world.integration_parameters.num_solver_iterations = SOLVER_ITERATIONS;
         world.insert(
             RigidBodyBuilder::fixed().translation(Vector::new(0.0, -0.5, -0.05)),
             ColliderBuilder::cuboid(0.6, 0.6, 0.05).friction(FRICTION),
@@ -139,7 +143,6 @@ impl Table {
             RigidBodyBuilder::fixed()
         } else {
             RigidBodyBuilder::dynamic()
-                .ccd_enabled(true)
                 .angular_damping(spin_damping)
                 .linear_damping(0.1)
         };
@@ -278,11 +281,7 @@ impl Table {
     pub fn release_over(&mut self, i: usize, x: f64, y: f64) {
         let z = self.contact_height(i, x, y) + RELEASE_GAP as f64;
         self.teleport(i, x, y, z);
-        for (_, b) in self.world.bodies.iter_mut() {
-            if b.is_dynamic() {
-                b.wake_up(true);
-            }
-        }
+        // Only the released object is woken; what it touches wakes on contact.
     }
 
     /// The first object a ray from `from` towards `to` hits, and where, or None (the table).
@@ -301,13 +300,13 @@ impl Table {
     }
 }
 
-/// An open container: a base disk of `base` times the radius and a ring of
+/// An open container: a floor reaching `base` times the radius and a ring of
 /// wall segments leaning out by `lean` radians up to the full radius.
 fn container(r: f32, h: f32, wall: f32, lean: f32, base: f32) -> Vec<ColliderBuilder> {
     let mut out = vec![
-        ColliderBuilder::cylinder(wall, r * base)
-            .rotation(Vector::new(std::f32::consts::FRAC_PI_2, 0.0, 0.0))
-            .translation(Vector::new(0.0, 0.0, wall)),
+        // A square floor under the ring of walls (its corners hide under them):
+        // box-box contacts cost a fraction of box-cylinder ones.
+        ColliderBuilder::cuboid(r * base, r * base, wall).translation(Vector::new(0.0, 0.0, wall)),
     ];
     let seg_half = std::f32::consts::PI * r / SEGMENTS as f32 * 1.15;
     let wall_h = h / lean.cos().max(0.2) / 2.0;

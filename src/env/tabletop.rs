@@ -359,6 +359,11 @@ impl PhysicsTabletop {
         &self.table
     }
 
+    /// A top-down PNG of the table now.
+    pub fn picture(&self, title: &str) -> crate::error::Result<Vec<u8>> {
+        super::picture::render(&self.table, &self.world, title)
+    }
+
     fn index(&self, name: &str) -> Option<usize> {
         let n = object(&self.world, name)?;
         self.table.bodies.iter().position(|b| b.name == n)
@@ -395,9 +400,11 @@ impl PhysicsTabletop {
                     } else {
                         ON_RADIUS
                     };
+                    // In a container: within its rim and not above it by more than an object's
+                    // height (fruit resting on fruit in a plate is on the plate).
                     let above = if container {
                         pos[i][2] > pos[j][2] - 0.005
-                            && pos[i][2] < pos[j][2] + 2.0 * other.half[2] as f64 + 0.01
+                            && pos[i][2] < pos[j][2] + 2.0 * other.half[2] as f64 + 0.05
                     } else {
                         pos[i][2] > pos[j][2] + other.half[2] as f64
                     };
@@ -505,10 +512,20 @@ impl PhysicsTabletop {
                     < self.table.bodies[j].half[0] as f64
             })
             .collect();
+        // Room for the placement noise between neighbours.
+        let cap = self
+            .spec
+            .policy
+            .pick_noise
+            .as_ref()
+            .map(|n| n.sigma * n.cap)
+            .unwrap_or(0.0);
+        let spacing =
+            CLUTTER_SPACING.max(2.0 * self.table.bodies[pick].half[0] as f64 + cap + 0.005);
         let mut candidates = vec![[c[0], c[1]]];
         for ring in 1..=2 {
-            let r = CLUTTER_SPACING * ring as f64;
-            if r > reach {
+            let r = spacing * ring as f64;
+            if r > reach + 0.005 {
                 break;
             }
             for k in 0..6 * ring {
@@ -524,7 +541,7 @@ impl PhysicsTabletop {
         };
         candidates
             .iter()
-            .find(|p| clearance(p) >= CLUTTER_SPACING)
+            .find(|p| clearance(p) >= spacing)
             .copied()
             .unwrap_or_else(|| {
                 candidates
@@ -811,4 +828,76 @@ impl Environment for PhysicsTabletop {
             }
         }
     }
+}
+
+/// A picture of a tabletop task's table at the start, or after `step` of a
+/// recorded episode (its actions re-executed from the same seed).
+pub fn picture_at(
+    task: &crate::compile::CompiledTask,
+    seed: u64,
+    recorded: Option<&crate::transcript::record::Transcript>,
+    step: Option<u32>,
+) -> crate::error::Result<Vec<u8>> {
+    use crate::error::Error;
+    if task.env.vocab.backend != crate::spec::types::Backend::Tabletop {
+        return Err(Error::input(format!(
+            "{}: pictures are of tabletop tasks; this one is {}",
+            task.path.display(),
+            task.env.vocab.backend.name()
+        )));
+    }
+    let scene = super::scene::sample(&task.sampler, &task.env.vocab, seed).map_err(|e| {
+        Error::run(format!(
+            "sampling the scene ({}): {}",
+            e.field, e.error.message
+        ))
+    })?;
+    let mut env = PhysicsTabletop::new(&task.env.spec, task.env.vocab.clone(), &scene, seed);
+    let upto = step.unwrap_or(0);
+    if let Some(t) = recorded {
+        if let Some(path) = t.header.task.as_ref().map(|f| f.path.clone())
+            && crate::spec::normalize(std::path::Path::new(&path)) != task.path
+        {
+            return Err(Error::input(format!(
+                "the transcript is of {path}, not {}",
+                task.path.display()
+            )));
+        }
+        for ev in t
+            .events
+            .iter()
+            .filter(|e| e.kind == "act" && e.step <= upto)
+        {
+            let skill = ev.data.get("skill").and_then(|s| s.as_str()).unwrap_or("");
+            let args = task
+                .env
+                .spec
+                .skills
+                .get(skill)
+                .map(|a| a.keys().cloned().collect::<Vec<_>>())
+                .unwrap_or_default();
+            let action = Action {
+                skill: skill.to_string(),
+                args: args
+                    .iter()
+                    .map(|a| {
+                        (
+                            a.clone(),
+                            ev.data
+                                .get(a)
+                                .and_then(|v| v.as_str())
+                                .unwrap_or("")
+                                .to_string(),
+                        )
+                    })
+                    .collect(),
+            };
+            env.execute(&action).map_err(Error::run)?;
+        }
+    }
+    let title = match recorded {
+        Some(_) => format!("{}  seed {seed}  after step {upto}", task.name),
+        None => format!("{}  seed {seed}", task.name),
+    };
+    env.picture(&title)
 }

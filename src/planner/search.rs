@@ -139,7 +139,9 @@ pub fn plan(model: &dyn Environment, start: &World, goal: &Expr) -> Option<(Vec<
     // The heuristic counts the moves still to make, roughly one per object.
     let scale = start.objects.len().max(1) as f64;
     let h = |w: &World| (1.0 - progress(goal, w)) * scale;
-    let mut nodes: Vec<(World, Option<(usize, Action)>, usize)> = vec![(start.clone(), None, 0)];
+    // (world, how it was reached: parent and action, depth)
+    type SearchNode = (World, Option<(usize, Action)>, usize);
+    let mut nodes: Vec<SearchNode> = vec![(start.clone(), None, 0)];
     let mut seen: HashSet<String> = HashSet::new();
     seen.insert(key(start));
     let mut frontier: BinaryHeap<Reverse<(i64, usize)>> = BinaryHeap::new();

@@ -98,6 +98,16 @@ impl TextFeedback {
                             _ => {}
                         }
                     }
+                    // Visible objects: what the action should have covered must not be seen.
+                    "objects" if f.data.contains_key("visible") && action.skill == "pick_place" => {
+                        let visible = names(f.data.get("visible"));
+                        let place = action.arg("place").to_lowercase();
+                        let covers = belief.object(&place).is_some()
+                            && !crate::env::tabletop::is_container(&belief, &place);
+                        if covers && visible.contains(&place) {
+                            scene_says = Some(false);
+                        }
+                    }
                     "scene" if f.data.contains_key("done") => {
                         let done = names(f.data.get("done"));
                         let holds = |w: &World, pred: &str, a: &str, b: &str| match pred {

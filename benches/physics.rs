@@ -1,0 +1,99 @@
+//! Criterion benchmarks of the tabletop physics: one pick-and-place from
+//! release to settled (a block into a bowl, and onto a block), and a whole
+//! sim episode.
+
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use monologue::compile::Compiler;
+use monologue::env::physics::{MAX_SETTLE_STEPS, Table};
+use monologue::planner::PlannerConfig;
+use monologue::run::human::Scripted;
+use monologue::run::record::Memory;
+use monologue::spec::types::{ObjectKind, PlannerType, Shape};
+use std::path::Path;
+
+fn scene() -> (Table, usize, usize, usize) {
+    let block = ObjectKind {
+        colored: true,
+        shape: Some(Shape::Box),
+        size: vec![0.04, 0.04, 0.04],
+        mass: Some(0.01),
+        fixed: false,
+        categories: vec![],
+    };
+    let bowl = ObjectKind {
+        colored: true,
+        shape: Some(Shape::Bowl),
+        size: vec![0.12, 0.05],
+        mass: None,
+        fixed: true,
+        categories: vec![],
+    };
+    let mut t = Table::new();
+    let w = t.add("bowl", &bowl, 0.1, -0.5, 0.0);
+    let b = t.add("block", &block, -0.1, -0.5, 0.0);
+    let base = t.add("base", &block, -0.2, -0.35, 0.0);
+    t.add("other", &block, 0.15, -0.3, 0.0);
+    t.settle(MAX_SETTLE_STEPS);
+    (t, w, b, base)
+}
+
+fn pick_place(c: &mut Criterion) {
+    c.bench_function(
+        "pick-and-place into a bowl, release to settled (240 Hz)",
+        |b| {
+            b.iter_batched(
+                scene,
+                |(mut t, w, blk, _)| {
+                    let p = t.position(w);
+                    t.release_over(blk, p[0], p[1]);
+                    assert!(t.settle(MAX_SETTLE_STEPS).settled);
+                },
+                BatchSize::SmallInput,
+            )
+        },
+    );
+    c.bench_function(
+        "pick-and-place onto a block, release to settled (240 Hz)",
+        |b| {
+            b.iter_batched(
+                scene,
+                |(mut t, _, blk, base)| {
+                    let p = t.position(base);
+                    t.release_over(blk, p[0] + 0.005, p[1]);
+                    assert!(t.settle(MAX_SETTLE_STEPS).settled);
+                },
+                BatchSize::SmallInput,
+            )
+        },
+    );
+}
+
+fn episode(c: &mut Criterion) {
+    let task = Compiler::new()
+        .compile_task(Path::new("specs/tasks/sim/stack_blocks+scene.yaml"))
+        .unwrap();
+    let mut cfg = PlannerConfig::oracle();
+    cfg.spec.planner = PlannerType::TextFeedback;
+    let record = cfg.record();
+    let mut planner = cfg.open().unwrap();
+    c.bench_function(
+        "sim episode (stack_blocks+scene, text_feedback, physics)",
+        |b| {
+            b.iter(|| {
+                let mut sink = Memory::default();
+                monologue::run::run_episode(
+                    &task,
+                    2,
+                    planner.as_mut(),
+                    record.clone(),
+                    &mut Scripted::new(&task.human),
+                    &mut sink,
+                )
+                .unwrap()
+            })
+        },
+    );
+}
+
+criterion_group!(benches, pick_place, episode);
+criterion_main!(benches);
