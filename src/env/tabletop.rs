@@ -731,6 +731,27 @@ impl Environment for PhysicsTabletop {
                 {
                     let recall = d.recall.unwrap_or(1.0);
                     visible.retain(|_| self.perception_rng.random::<f64>() < recall);
+                    // Hallucinations: (1 - precision) / precision per true detection, of
+                    // vocabulary objects that are not on the table.
+                    let precision = d.precision.unwrap_or(1.0).max(1e-6);
+                    let fp_rate = ((1.0 - precision) / precision).min(1.0);
+                    let absent: Vec<String> = self
+                        .world
+                        .vocab
+                        .objects
+                        .keys()
+                        .filter(|o| self.world.object(o).is_none())
+                        .cloned()
+                        .collect();
+                    for _ in 0..visible.len() {
+                        if self.perception_rng.random::<f64>() < fp_rate
+                            && let Some(h) =
+                                absent.get(self.perception_rng.random_range(0..absent.len().max(1)))
+                            && !visible.contains(h)
+                        {
+                            visible.push(h.clone());
+                        }
+                    }
                 }
                 let (visible, occluded) = self.memory.observe(visible);
                 Ok(object_fields(&self.world, &visible, &occluded))
