@@ -93,6 +93,41 @@ enum Command {
         #[arg(long)]
         png: PathBuf,
     },
+    /// Re-run recorded episodes against the current specs and report the first divergence.
+    Replay {
+        /// A transcript, or a directory of them (an eval run).
+        episode: PathBuf,
+        /// Feedback from the recording, or from the environment re-run with the recorded seed.
+        #[arg(long, value_enum, default_value_t = EnvArg::Recorded)]
+        env: EnvArg,
+        /// Replay against this task file instead of the recorded one.
+        #[arg(long)]
+        task: Option<PathBuf>,
+        /// Replay the first K steps, then continue live with --planner.
+        #[arg(long, requires_all = ["planner", "out"])]
+        fork_at: Option<u32>,
+        /// The planner to continue a fork with.
+        #[arg(long)]
+        planner: Option<PathBuf>,
+        /// Where the forked episode goes.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[command(flatten)]
+        llm: LlmArgs,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Compare two episodes step by step, or two eval runs task by task.
+    Diff {
+        /// A transcript or a run directory.
+        a: PathBuf,
+        /// A transcript or a run directory.
+        b: PathBuf,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Print a task's compiled episode graph.
     Graph {
         /// The task file.
@@ -162,6 +197,14 @@ enum HumanArg {
     Scripted,
     /// The person at this terminal.
     Terminal,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum EnvArg {
+    /// Feedback as recorded: checks prompts and parsers.
+    Recorded,
+    /// The environment re-run from the recorded seed: also feedback and outcome.
+    Live,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -372,6 +415,109 @@ fn run(cmd: Command) -> Result<ExitCode> {
             std::fs::write(&png, bytes).map_err(|e| Error::io(png.display(), e))?;
             println!("{}", png.display());
             Ok(ExitCode::SUCCESS)
+        }
+        Command::Replay {
+            episode,
+            env,
+            task,
+            fork_at,
+            planner,
+            out,
+            llm,
+            json,
+        } => {
+            use monologue::transcript::replay;
+            let mode = match env {
+                EnvArg::Recorded => replay::EnvMode::Recorded,
+                EnvArg::Live => replay::EnvMode::Live,
+            };
+            if episode.is_dir() {
+                let r = replay::replay_dir(&episode, mode, task.as_deref())?;
+                if json {
+                    println!(
+                        "{}",
+                        serde_json::to_string_pretty(&r).map_err(|e| Error::run(e.to_string()))?
+                    );
+                } else {
+                    print!("{}", r.text());
+                }
+                return Ok(if r.identical == r.episodes {
+                    ExitCode::SUCCESS
+                } else {
+                    ExitCode::from(1)
+                });
+            }
+            let recorded = monologue::transcript::record::Transcript::read(&episode)?;
+            let mut c = Compiler::new();
+            let t = replay::task_of(&mut c, &recorded, task.as_deref())?;
+            if let (Some(k), Some(out)) = (fork_at, out) {
+                let config = planner_config(&mut c, planner.as_deref(), &llm)?;
+                let mut p = config.open()?;
+                let mut rec = monologue::run::record::Recorder::create(&out, true)?;
+                on_ctrl_c();
+                let o = replay::fork(&t, &recorded, k, p.as_mut(), config.record(), &mut rec)?;
+                eprintln!(
+                    "forked at step {k}: {} after {} steps ({}) -> {}",
+                    if o.success { "success" } else { "failure" },
+                    o.steps,
+                    o.reason.name(),
+                    out.display()
+                );
+                return Ok(if o.success {
+                    ExitCode::SUCCESS
+                } else {
+                    ExitCode::from(1)
+                });
+            }
+            let r = replay::replay(&t, &recorded, mode, &episode.display().to_string())?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&r).map_err(|e| Error::run(e.to_string()))?
+                );
+            } else {
+                print!("{}", r.text());
+            }
+            Ok(if r.identical {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            })
+        }
+        Command::Diff { a, b, json } => {
+            use monologue::transcript::diff;
+            let same = if a.is_dir() && b.is_dir() {
+                let d = diff::diff_runs(&a, &b)?;
+                if json {
+                    println!(
+                        "{}",
+                        serde_json::to_string_pretty(&d).map_err(|e| Error::run(e.to_string()))?
+                    );
+                } else {
+                    print!("{}", d.text());
+                }
+                d.same
+            } else {
+                let (ta, tb) = (
+                    monologue::transcript::record::Transcript::read(&a)?,
+                    monologue::transcript::record::Transcript::read(&b)?,
+                );
+                let d = diff::diff(&ta, &tb);
+                if json {
+                    println!(
+                        "{}",
+                        serde_json::to_string_pretty(&d).map_err(|e| Error::run(e.to_string()))?
+                    );
+                } else {
+                    print!("{}", d.text());
+                }
+                d.same
+            };
+            Ok(if same {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            })
         }
         Command::Graph { task, format } => {
             let mut c = Compiler::new();

@@ -35,8 +35,26 @@ pub struct Unit {
     pub family: String,
     /// Variant name.
     pub variant: String,
+    /// The variant's changes.
+    pub spec: crate::spec::types::VariantSpec,
     /// The task with the variant applied.
     pub task: CompiledTask,
+}
+
+impl Unit {
+    /// The variant as transcript headers record it.
+    pub fn variant_record(&self) -> serde_json::Value {
+        variant_record(&self.variant, &self.spec)
+    }
+}
+
+/// A variant as transcript headers record it: name, feedback, disturbances.
+pub fn variant_record(name: &str, v: &crate::spec::types::VariantSpec) -> serde_json::Value {
+    serde_json::json!({
+        "name": name,
+        "feedback": v.feedback.as_ref().map(|f| f.iter().map(|c| c.value.clone()).collect::<Vec<_>>()),
+        "disturbances": v.disturbances,
+    })
 }
 
 /// Options of an evaluation.
@@ -85,6 +103,7 @@ pub fn units(c: &mut Compiler, suite: &CompiledSuite) -> Result<Vec<Unit>> {
             out.push(Unit {
                 family: family.clone(),
                 variant: vname.clone(),
+                spec: v.clone(),
                 task,
             });
         }
@@ -167,13 +186,18 @@ pub fn run(units: &[Unit], seeds: u32, opts: &EvalOptions) -> Result<Vec<Done>> 
                         }),
                         None => Recorder::create(&job.path, false).and_then(|mut rec| {
                             let mut human = Scripted::new(&unit.task.human);
-                            crate::run::run_episode(
+                            let setup = crate::run::Setup {
+                                planner_record: record.clone(),
+                                variant: Some(unit.variant_record()),
+                                env: None,
+                            };
+                            crate::run::run_episode_with(
                                 &unit.task,
                                 job.seed,
                                 planner.as_mut(),
-                                record.clone(),
                                 &mut human,
                                 &mut rec,
+                                setup,
                             )
                             .map(|outcome| Done {
                                 unit: job.unit,

@@ -68,6 +68,9 @@ pub struct Episode<'t> {
     prev: Option<usize>,
 }
 
+/// Makes an episode's environment from its scene.
+pub type EnvMaker<'a> = Box<dyn FnOnce(&Scene) -> Box<dyn Environment> + 'a>;
+
 /// How a run of nodes stopped.
 enum Stop {
     /// At a Plan node.
@@ -79,6 +82,16 @@ enum Stop {
 impl<'t> Episode<'t> {
     /// Samples the scene, opens the env and sets up the episode at the graph's entry.
     pub fn new(task: &'t CompiledTask, seed: u64) -> Result<Episode<'t>> {
+        Episode::with_env(task, seed, None)
+    }
+
+    /// Like [`Episode::new`], with the environment made by `make_env` from the
+    /// scene instead of the task's backend (replays use a recorded one).
+    pub fn with_env(
+        task: &'t CompiledTask,
+        seed: u64,
+        make_env: Option<EnvMaker<'_>>,
+    ) -> Result<Episode<'t>> {
         let scene = scene::sample(&task.sampler, &task.env.vocab, seed).map_err(|e| {
             Error::run(format!(
                 "{}: sampling the scene ({}) failed: {}",
@@ -87,7 +100,10 @@ impl<'t> Episode<'t> {
                 e.error.message
             ))
         })?;
-        let env = crate::env::open(&task.env.spec, task.env.vocab.clone(), &scene, seed);
+        let env = match make_env {
+            Some(make) => make(&scene),
+            None => crate::env::open(&task.env.spec, task.env.vocab.clone(), &scene, seed),
+        };
         let ctx: IndexMap<String, minijinja::Value> = scene
             .names
             .iter()
@@ -638,6 +654,10 @@ pub fn header(task: &CompiledTask, seed: u64, planner: Json, scene: &Scene) -> H
         seed: Some(seed),
         planner: Some(planner),
         feedback: task.feedback.clone(),
+        variant: None,
+        prefix_sha256: Some(crate::transcript::record::sha256_hex(
+            task.format.format.prefix.as_bytes(),
+        )),
         scene: serde_json::to_value(scene).ok(),
         source: None,
     }
@@ -652,11 +672,40 @@ pub fn run_episode(
     human: &mut dyn Human,
     sink: &mut dyn Sink,
 ) -> Result<Outcome> {
+    let setup = Setup {
+        planner_record,
+        variant: None,
+        env: None,
+    };
+    run_episode_with(task, seed, planner, human, sink, setup)
+}
+
+/// What an episode records about how it was run, and an optional environment.
+pub struct Setup<'a> {
+    /// The planner configuration for the header.
+    pub planner_record: Json,
+    /// The suite variant, for the header.
+    pub variant: Option<Json>,
+    /// Makes the environment (default: the task's backend).
+    pub env: Option<EnvMaker<'a>>,
+}
+
+/// [`run_episode`] with a [`Setup`].
+pub fn run_episode_with(
+    task: &CompiledTask,
+    seed: u64,
+    planner: &mut dyn Planner,
+    human: &mut dyn Human,
+    sink: &mut dyn Sink,
+    setup: Setup<'_>,
+) -> Result<Outcome> {
     let started = Instant::now();
-    let mut ep = Episode::new(task, seed)?;
+    let mut ep = Episode::with_env(task, seed, setup.env)?;
     planner.reset();
     human.reset();
-    sink.header(&header(task, seed, planner_record, &ep.scene))?;
+    let mut h = header(task, seed, setup.planner_record, &ep.scene);
+    h.variant = setup.variant;
+    sink.header(&h)?;
     let mut stats = Stats::default();
     let (reason, detail) = loop {
         match ep.advance(human, sink)? {

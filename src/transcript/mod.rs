@@ -1,7 +1,9 @@
 //! Transcripts: the record format ([`record`]), and import/export between
 //! plain text in a format and one JSONL file per episode.
 
+pub mod diff;
 pub mod record;
+pub mod replay;
 
 use crate::error::{Error, Result};
 use crate::prompt::format::Format;

@@ -46,6 +46,12 @@ pub struct Header {
     /// Feedback channels that were on.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub feedback: Vec<String>,
+    /// The suite variant the task ran under (`name`, `feedback`, `disturbances`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub variant: Option<Json>,
+    /// SHA-256 of the few-shot prefix the prompts began with.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub prefix_sha256: Option<String>,
     /// The sampled scene.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scene: Option<Json>,
