@@ -9,6 +9,22 @@ use monologue::spec::types::{SpecKind, VariantSpec};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+/// `print!` that ignores a closed stdout (`monologue ... | head` is not an error).
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout().lock(), $($t)*);
+    }};
+}
+
+/// `println!` that ignores a closed stdout.
+macro_rules! outln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout().lock(), $($t)*);
+    }};
+}
+
 #[derive(Parser)]
 #[command(
     name = "monologue",
@@ -285,7 +301,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
             };
             let (ok, diags) = check_paths(&paths)?;
             if diags.is_empty() {
-                println!("{ok} specs ok");
+                outln!("{ok} specs ok");
                 return Ok(ExitCode::SUCCESS);
             }
             for d in &diags {
@@ -301,7 +317,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
         Command::Render { task, seed } => {
             let mut c = Compiler::new();
             let t = c.compile_task(&task)?;
-            print!("{}", monologue::run::first_prompt(&t, seed)?);
+            out!("{}", monologue::run::first_prompt(&t, seed)?);
             Ok(ExitCode::SUCCESS)
         }
         Command::Run {
@@ -386,7 +402,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
             };
             on_ctrl_c();
             let summary = monologue::eval::eval_suite(&mut c, &s, &opts)?;
-            print!("{}", summary.markdown());
+            out!("{}", summary.markdown());
             eprintln!("summaries in {}/summary.md, .json, .csv", out.display());
             Ok(if monologue::run::interrupted() {
                 ExitCode::from(130)
@@ -413,7 +429,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
                 .unwrap_or(seed);
             let bytes = monologue::env::tabletop::picture_at(&t, seed, recorded.as_ref(), step)?;
             std::fs::write(&png, bytes).map_err(|e| Error::io(png.display(), e))?;
-            println!("{}", png.display());
+            outln!("{}", png.display());
             Ok(ExitCode::SUCCESS)
         }
         Command::Replay {
@@ -434,12 +450,12 @@ fn run(cmd: Command) -> Result<ExitCode> {
             if episode.is_dir() {
                 let r = replay::replay_dir(&episode, mode, task.as_deref())?;
                 if json {
-                    println!(
+                    outln!(
                         "{}",
                         serde_json::to_string_pretty(&r).map_err(|e| Error::run(e.to_string()))?
                     );
                 } else {
-                    print!("{}", r.text());
+                    out!("{}", r.text());
                 }
                 return Ok(if r.identical == r.episodes {
                     ExitCode::SUCCESS
@@ -471,12 +487,12 @@ fn run(cmd: Command) -> Result<ExitCode> {
             }
             let r = replay::replay(&t, &recorded, mode, &episode.display().to_string())?;
             if json {
-                println!(
+                outln!(
                     "{}",
                     serde_json::to_string_pretty(&r).map_err(|e| Error::run(e.to_string()))?
                 );
             } else {
-                print!("{}", r.text());
+                out!("{}", r.text());
             }
             Ok(if r.identical {
                 ExitCode::SUCCESS
@@ -486,15 +502,22 @@ fn run(cmd: Command) -> Result<ExitCode> {
         }
         Command::Diff { a, b, json } => {
             use monologue::transcript::diff;
-            let same = if a.is_dir() && b.is_dir() {
+            if a.is_dir() != b.is_dir() {
+                return Err(Error::input(format!(
+                    "diff compares two transcripts or two run directories, not a {} and a {}",
+                    if a.is_dir() { "directory" } else { "file" },
+                    if b.is_dir() { "directory" } else { "file" },
+                )));
+            }
+            let same = if a.is_dir() {
                 let d = diff::diff_runs(&a, &b)?;
                 if json {
-                    println!(
+                    outln!(
                         "{}",
                         serde_json::to_string_pretty(&d).map_err(|e| Error::run(e.to_string()))?
                     );
                 } else {
-                    print!("{}", d.text());
+                    out!("{}", d.text());
                 }
                 d.same
             } else {
@@ -504,12 +527,12 @@ fn run(cmd: Command) -> Result<ExitCode> {
                 );
                 let d = diff::diff(&ta, &tb);
                 if json {
-                    println!(
+                    outln!(
                         "{}",
                         serde_json::to_string_pretty(&d).map_err(|e| Error::run(e.to_string()))?
                     );
                 } else {
-                    print!("{}", d.text());
+                    out!("{}", d.text());
                 }
                 d.same
             };
@@ -523,8 +546,8 @@ fn run(cmd: Command) -> Result<ExitCode> {
             let mut c = Compiler::new();
             let t = c.compile_task(&task)?;
             match format {
-                GraphFormat::Dot => print!("{}", t.graph.to_dot(&t.name)),
-                GraphFormat::Mermaid => print!("{}", t.graph.to_mermaid()),
+                GraphFormat::Dot => out!("{}", t.graph.to_dot(&t.name)),
+                GraphFormat::Mermaid => out!("{}", t.graph.to_mermaid()),
             }
             Ok(ExitCode::SUCCESS)
         }
@@ -544,7 +567,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
                     f.format.name
                 );
             }
-            println!(
+            outln!(
                 "{} episode{} -> {}",
                 report.files.len(),
                 if report.files.len() == 1 { "" } else { "s" },
@@ -561,12 +584,12 @@ fn run(cmd: Command) -> Result<ExitCode> {
         Command::Export { format, dir } => {
             let mut c = Compiler::new();
             let f = c.compile_format(&format_path(&format), None)?;
-            print!("{}", monologue::transcript::export(&f.format, &dir)?);
+            out!("{}", monologue::transcript::export(&f.format, &dir)?);
             Ok(ExitCode::SUCCESS)
         }
         Command::Schema { kind } => {
             let schema = monologue::spec::schema(kind.map(SpecKind::from));
-            println!(
+            outln!(
                 "{}",
                 serde_json::to_string_pretty(&schema).map_err(|e| Error::run(e.to_string()))?
             );

@@ -64,7 +64,9 @@ impl Sink for Recorder {
 
     fn outcome(&mut self, o: &Outcome) -> Result<()> {
         if self.live {
-            println!();
+            let mut out = std::io::stdout().lock();
+            let _ = out.write_all(b"\n");
+            let _ = out.flush();
         }
         self.write(&Record::Outcome(o.clone()))
     }

@@ -3,8 +3,8 @@
 //! alignment, so an inserted retry or a missing step re-synchronises instead
 //! of shifting everything after it.
 
-use super::record::{Event, Outcome, Transcript};
-use super::replay::all_transcripts;
+use super::record::{Event, Header, Outcome, Transcript};
+use super::transcript_files;
 use crate::error::Result;
 use serde::Serialize;
 use similar::{Algorithm, DiffOp, capture_diff_slices};
@@ -16,6 +16,8 @@ use std::path::Path;
 pub struct Change {
     /// Step in A.
     pub step: u32,
+    /// Step in B (differs from A's after an inserted or missing step).
+    pub step_b: u32,
     /// Node id or kind.
     pub at: String,
     /// What changed: `prompt`, `action`, `feedback`, `success`, or `text`.
@@ -24,6 +26,20 @@ pub struct Change {
     pub a: String,
     /// In B.
     pub b: String,
+    /// Place in the alignment (orders changes and gaps).
+    #[serde(skip)]
+    pos: usize,
+}
+
+impl Change {
+    /// `7`, or `7 (B: 6)` when the two sides number it differently.
+    fn steps(&self) -> String {
+        if self.step == self.step_b {
+            self.step.to_string()
+        } else {
+            format!("{} (B: {})", self.step, self.step_b)
+        }
+    }
 }
 
 /// Events one side has and the other does not.
@@ -35,6 +51,9 @@ pub struct Gap {
     pub step: u32,
     /// Their lines.
     pub lines: Vec<String>,
+    /// Place in the alignment.
+    #[serde(skip)]
+    pos: usize,
 }
 
 /// The difference of two episodes.
@@ -48,6 +67,9 @@ pub struct EpisodeDiff {
     pub gaps: Vec<Gap>,
     /// Events aligned.
     pub aligned: usize,
+    /// Header fields that differ (`field: A -> B`); they do not make the
+    /// episodes different by themselves.
+    pub header: Vec<String>,
     /// Outcome of A, B.
     pub outcomes: (Option<OutcomeSummary>, Option<OutcomeSummary>),
 }
@@ -73,73 +95,157 @@ impl From<&Outcome> for OutcomeSummary {
     }
 }
 
-fn visible(t: &Transcript) -> Vec<&Event> {
-    t.events.iter().filter(|e| e.kind != "act").collect()
+/// The data of an event without the runtime's step counter, which shifts
+/// whenever a step is inserted before it.
+fn content(e: &Event) -> serde_json::Map<String, serde_json::Value> {
+    let mut d = e.data.clone();
+    d.remove("step");
+    d
 }
 
-/// The alignment key: where the event comes from and, for what the planner
-/// wrote, what it wrote (so a repeated action is an insertion, not a change).
+/// The alignment key: where the event comes from and what it says.
 fn key(e: &Event) -> String {
-    let at = e.node.clone().unwrap_or_else(|| e.kind.clone());
-    match &e.plan {
-        Some(p) => format!("{at}|{}|{}", e.kind, p.completion.trim()),
-        None => format!("{at}|{}", e.kind),
-    }
+    let at = e.node.as_deref().unwrap_or(&e.kind);
+    format!(
+        "{at}|{}|{}|{}|{}",
+        e.kind,
+        e.form.as_deref().unwrap_or(""),
+        serde_json::Value::Object(content(e)),
+        e.silent
+    )
 }
 
 fn what(e: &Event) -> &'static str {
     match e.kind.as_str() {
         "success" => "success",
+        "act" => "act",
         "action" | "invalid" => "action",
         _ if e.plan.is_some() => "action",
         _ => "feedback",
     }
 }
 
+/// An event as one shows it: its text, or for an event not shown in the
+/// text (a silent feedback form, an act), its kind and data.
 fn line(e: &Event) -> String {
-    if e.text.is_empty() {
-        format!("({} {})", e.kind, serde_json::Value::Object(e.data.clone()))
+    if e.text.is_empty() || e.silent {
+        format!(
+            "({}, not shown: {})",
+            e.kind,
+            serde_json::Value::Object(e.data.clone())
+        )
     } else {
         e.text.clone()
     }
 }
 
-/// Compares two events aligned with each other.
-fn compare(a: &Event, b: &Event, out: &mut Vec<Change>) {
+/// For each event, a hash of the episode text shown before it: two aligned
+/// prompts that differ while these agree differ outside the episode lines.
+fn text_before(events: &[&Event]) -> Vec<blake3::Hash> {
+    let mut h = blake3::Hasher::new();
+    events
+        .iter()
+        .map(|e| {
+            let before = h.finalize();
+            if !e.silent {
+                h.update(e.text.as_bytes());
+                h.update(b"\n");
+            }
+            before
+        })
+        .collect()
+}
+
+/// Why two prompts aligned with each other differ, when no earlier change
+/// already explains it.
+struct PromptContext<'a> {
+    /// The few-shot prefixes differ: (A's, B's) SHA-256.
+    prefix: Option<(&'a str, &'a str)>,
+    /// Episode text before each event, per side.
+    before: (Vec<blake3::Hash>, Vec<blake3::Hash>),
+}
+
+fn short(sha: &str) -> String {
+    format!("prefix sha256 {}", sha.get(..12).unwrap_or(sha))
+}
+
+/// Compares two events aligned with each other (at indices `i`, `j`).
+fn compare(
+    a: &Event,
+    b: &Event,
+    (i, j): (usize, usize),
+    cx: &mut PromptContext,
+    out: &mut Vec<Change>,
+    pos: usize,
+) {
     let at = a.node.clone().unwrap_or_else(|| a.kind.clone());
     if let (Some(pa), Some(pb)) = (&a.plan, &b.plan)
         && pa.prompt_hash != pb.prompt_hash
     {
-        out.push(Change {
-            step: a.step,
-            at: at.clone(),
-            what: "prompt".into(),
-            a: pa.prompt_hash.clone(),
-            b: pb.prompt_hash.clone(),
-        });
+        // A prompt differs because the prefix differs (said once), because
+        // earlier episode text differs (already reported), or because the
+        // frame around the episode lines differs (said here).
+        let why = if let Some((x, y)) = cx.prefix.take() {
+            Some((short(x), short(y)))
+        } else if cx.before.0[i] == cx.before.1[j] {
+            Some((
+                "(frame outside the episode lines)".into(),
+                "(changed)".into(),
+            ))
+        } else {
+            None
+        };
+        if let Some((x, y)) = why {
+            out.push(Change {
+                step: a.step,
+                step_b: b.step,
+                at: at.clone(),
+                what: "prompt".into(),
+                a: x,
+                b: y,
+                pos,
+            });
+        }
     }
-    if a.form != b.form || a.data != b.data || a.silent != b.silent || a.text != b.text {
-        out.push(Change {
-            step: a.step,
-            at,
-            what: what(a).into(),
-            a: line(a),
-            b: line(b),
-        });
-    }
+    // The same content rendered differently is a change of text, unless
+    // only the step number moved.
+    let what = if a.form != b.form || content(a) != content(b) || a.silent != b.silent {
+        what(a)
+    } else if a.text != b.text && a.step == b.step {
+        "text"
+    } else {
+        return;
+    };
+    out.push(Change {
+        step: a.step,
+        step_b: b.step,
+        at,
+        what: what.into(),
+        a: line(a),
+        b: line(b),
+        pos,
+    });
 }
 
 /// Diffs two episodes.
 pub fn diff(a: &Transcript, b: &Transcript) -> EpisodeDiff {
-    let (ea, eb) = (visible(a), visible(b));
+    let (ea, eb): (Vec<&Event>, Vec<&Event>) =
+        (a.events.iter().collect(), b.events.iter().collect());
     let (ka, kb): (Vec<String>, Vec<String>) = (
         ea.iter().map(|e| key(e)).collect(),
         eb.iter().map(|e| key(e)).collect(),
     );
+    let mut cx = PromptContext {
+        prefix: match (&a.header.prefix_sha256, &b.header.prefix_sha256) {
+            (Some(x), Some(y)) if x != y => Some((x.as_str(), y.as_str())),
+            _ => None,
+        },
+        before: (text_before(&ea), text_before(&eb)),
+    };
     let mut changes = vec![];
     let mut gaps = vec![];
     let mut aligned = 0;
-    let gap = |side: &str, events: &[&Event], gaps: &mut Vec<Gap>| {
+    let gap = |side: &str, events: &[&Event], gaps: &mut Vec<Gap>, pos: usize| {
         let mut by_step: BTreeMap<u32, Vec<String>> = BTreeMap::new();
         for e in events {
             by_step.entry(e.step).or_default().push(line(e));
@@ -149,6 +255,7 @@ pub fn diff(a: &Transcript, b: &Transcript) -> EpisodeDiff {
                 side: side.into(),
                 step,
                 lines,
+                pos,
             });
         }
     };
@@ -160,16 +267,24 @@ pub fn diff(a: &Transcript, b: &Transcript) -> EpisodeDiff {
                 len,
             } => {
                 for k in 0..len {
-                    compare(ea[old_index + k], eb[new_index + k], &mut changes);
+                    let (i, j) = (old_index + k, new_index + k);
+                    let pos = changes.len() + gaps.len();
+                    compare(ea[i], eb[j], (i, j), &mut cx, &mut changes, pos);
                 }
                 aligned += len;
             }
             DiffOp::Delete {
                 old_index, old_len, ..
-            } => gap("a", &ea[old_index..old_index + old_len], &mut gaps),
+            } => {
+                let pos = changes.len() + gaps.len();
+                gap("a", &ea[old_index..old_index + old_len], &mut gaps, pos)
+            }
             DiffOp::Insert {
                 new_index, new_len, ..
-            } => gap("b", &eb[new_index..new_index + new_len], &mut gaps),
+            } => {
+                let pos = changes.len() + gaps.len();
+                gap("b", &eb[new_index..new_index + new_len], &mut gaps, pos)
+            }
             DiffOp::Replace {
                 old_index,
                 old_len,
@@ -178,11 +293,25 @@ pub fn diff(a: &Transcript, b: &Transcript) -> EpisodeDiff {
             } => {
                 let both = old_len.min(new_len);
                 for k in 0..both {
-                    compare(ea[old_index + k], eb[new_index + k], &mut changes);
+                    let (i, j) = (old_index + k, new_index + k);
+                    let pos = changes.len() + gaps.len();
+                    compare(ea[i], eb[j], (i, j), &mut cx, &mut changes, pos);
                 }
                 aligned += both;
-                gap("a", &ea[old_index + both..old_index + old_len], &mut gaps);
-                gap("b", &eb[new_index + both..new_index + new_len], &mut gaps);
+                let pos = changes.len() + gaps.len();
+                gap(
+                    "a",
+                    &ea[old_index + both..old_index + old_len],
+                    &mut gaps,
+                    pos,
+                );
+                let pos = changes.len() + gaps.len();
+                gap(
+                    "b",
+                    &eb[new_index + both..new_index + new_len],
+                    &mut gaps,
+                    pos,
+                );
             }
         }
     }
@@ -196,8 +325,57 @@ pub fn diff(a: &Transcript, b: &Transcript) -> EpisodeDiff {
         changes,
         gaps,
         aligned,
+        header: header_changes(&a.header, &b.header),
         outcomes,
     }
+}
+
+/// The header fields that say what ran: format, task, seed, planner, variant.
+fn header_changes(a: &Header, b: &Header) -> Vec<String> {
+    let show = |v: Option<&serde_json::Value>| match v {
+        Some(serde_json::Value::String(s)) => s.clone(),
+        Some(v) => v.to_string(),
+        None => "none".into(),
+    };
+    // Objects are compared key by key: `planner.name: oracle -> scripted`.
+    let fields =
+        |name: &str, x: &Option<serde_json::Value>, y: &Option<serde_json::Value>| match (x, y) {
+            (Some(serde_json::Value::Object(x)), Some(serde_json::Value::Object(y))) => {
+                let keys: std::collections::BTreeSet<&String> = x.keys().chain(y.keys()).collect();
+                keys.into_iter()
+                    .map(|k| (format!("{name}.{k}"), show(x.get(k)), show(y.get(k))))
+                    .collect::<Vec<_>>()
+            }
+            _ => vec![(name.to_string(), show(x.as_ref()), show(y.as_ref()))],
+        };
+    let task = |h: &Header| {
+        h.task
+            .as_ref()
+            .map(|t| {
+                format!(
+                    "{} (sha256 {})",
+                    t.path,
+                    t.sha256.get(..12).unwrap_or(&t.sha256)
+                )
+            })
+            .unwrap_or_else(|| "none".into())
+    };
+    let seed = |h: &Header| {
+        h.seed
+            .map(|s| s.to_string())
+            .unwrap_or_else(|| "none".into())
+    };
+    let mut all = vec![
+        ("format".to_string(), a.format.clone(), b.format.clone()),
+        ("task".to_string(), task(a), task(b)),
+        ("seed".to_string(), seed(a), seed(b)),
+    ];
+    all.extend(fields("planner", &a.planner, &b.planner));
+    all.extend(fields("variant", &a.variant, &b.variant));
+    all.into_iter()
+        .filter(|(_, x, y)| x != y)
+        .map(|(f, x, y)| format!("{f}: {x} -> {y}"))
+        .collect()
 }
 
 fn outcome_text(o: &Option<OutcomeSummary>) -> String {
@@ -215,16 +393,26 @@ fn outcome_text(o: &Option<OutcomeSummary>) -> String {
 impl EpisodeDiff {
     /// The diff as text, step by step, then a summary.
     pub fn text(&self) -> String {
+        let mut head: String = self
+            .header
+            .iter()
+            .map(|h| format!("header {h}\n"))
+            .collect();
         if self.same {
-            return "same\n".into();
+            head.push_str("same\n");
+            return head;
         }
-        let mut rows: Vec<(u32, String)> = vec![];
+        let mut rows: Vec<(usize, String)> = vec![];
         for c in &self.changes {
             rows.push((
-                c.step,
+                c.pos,
                 format!(
                     "step {} {}: {} changed\n  - {}\n  + {}\n",
-                    c.step, c.at, c.what, c.a, c.b
+                    c.steps(),
+                    c.at,
+                    c.what,
+                    c.a.replace('\n', "\n    "),
+                    c.b.replace('\n', "\n    ")
                 ),
             ));
         }
@@ -237,10 +425,11 @@ impl EpisodeDiff {
                     l.replace('\n', "\n    ")
                 ));
             }
-            rows.push((g.step, s));
+            rows.push((g.pos, s));
         }
         rows.sort_by_key(|r| r.0);
-        let mut s: String = rows.into_iter().map(|r| r.1).collect();
+        let mut s = head;
+        s.extend(rows.into_iter().map(|r| r.1));
         let only_a: usize = self
             .gaps
             .iter()
@@ -268,30 +457,22 @@ impl EpisodeDiff {
     /// The first difference, in one line.
     pub fn first(&self) -> Option<String> {
         let c = self.changes.first().map(|c| {
-            (
-                c.step,
-                format!(
-                    "step {} {}: {} {:?} -> {:?}",
-                    c.step, c.at, c.what, c.a, c.b
-                ),
-            )
+            let text = format!("step {} {}: {} {} -> {}", c.steps(), c.at, c.what, c.a, c.b);
+            (c.pos, text)
         });
         let g = self.gaps.first().map(|g| {
-            (
+            let line = g.lines.first().cloned().unwrap_or_default();
+            let text = format!(
+                "step {}: only in {}: {}",
                 g.step,
-                format!(
-                    "step {}: only in {}: {:?}",
-                    g.step,
-                    g.side.to_uppercase(),
-                    g.lines.first().cloned().unwrap_or_default()
-                ),
-            )
+                g.side.to_uppercase(),
+                line
+            );
+            (g.pos, text)
         });
         match (c, g) {
             (Some(c), Some(g)) => Some(if c.0 <= g.0 { c.1 } else { g.1 }),
-            (Some(c), None) => Some(c.1),
-            (None, Some(g)) => Some(g.1),
-            (None, None) => None,
+            (c, g) => c.or(g).map(|x| x.1),
         }
     }
 }
@@ -377,11 +558,11 @@ impl RunDiff {
 /// Diffs two directories of transcripts, matched by their paths inside them.
 pub fn diff_runs(a: &Path, b: &Path) -> Result<RunDiff> {
     let rel = |root: &Path, p: &Path| p.strip_prefix(root).unwrap_or(p).display().to_string();
-    let fa: BTreeMap<String, std::path::PathBuf> = all_transcripts(a)?
+    let fa: BTreeMap<String, std::path::PathBuf> = transcript_files(a)?
         .into_iter()
         .map(|p| (rel(a, &p), p))
         .collect();
-    let fb: BTreeMap<String, std::path::PathBuf> = all_transcripts(b)?
+    let fb: BTreeMap<String, std::path::PathBuf> = transcript_files(b)?
         .into_iter()
         .map(|p| (rel(b, &p), p))
         .collect();

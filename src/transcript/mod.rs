@@ -54,17 +54,23 @@ pub fn import(fmt: &Format, input: &Path, out: &Path) -> Result<ImportReport> {
     Ok(report)
 }
 
-/// The transcripts (`*.jsonl`) in a directory, sorted by name; or the one file given.
+/// The transcripts (`*.jsonl`) under a directory, recursively, sorted by
+/// path; or the one file given.
 pub fn transcript_files(dir: &Path) -> Result<Vec<PathBuf>> {
     if dir.is_file() {
         return Ok(vec![dir.to_path_buf()]);
     }
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| Error::io(dir.display(), e))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().and_then(|e| e.to_str()) == Some("jsonl"))
-        .collect();
-    files.sort();
+    let mut files = vec![];
+    for entry in walkdir::WalkDir::new(dir).sort_by_file_name() {
+        let entry = entry.map_err(|e| {
+            let at = e.path().unwrap_or(dir).display().to_string();
+            Error::io(at, std::io::Error::other(e))
+        })?;
+        let p = entry.path();
+        if entry.file_type().is_file() && p.extension().and_then(|e| e.to_str()) == Some("jsonl") {
+            files.push(p.to_path_buf());
+        }
+    }
     Ok(files)
 }
 

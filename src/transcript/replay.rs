@@ -611,6 +611,19 @@ impl Planner for Fork<'_> {
     }
 }
 
+/// Episodes that diverged the same way: the same `what` at the same kind.
+#[derive(Clone, Debug, Serialize)]
+pub struct Group {
+    /// What diverged (`prompt`, `parse`, `feedback`, `flow`, `outcome`).
+    pub what: String,
+    /// The event kind it diverged at (`end` for the outcome).
+    pub kind: String,
+    /// How many episodes.
+    pub count: usize,
+    /// One of them.
+    pub example: String,
+}
+
 /// Divergences of a directory of transcripts, grouped.
 #[derive(Clone, Debug, Serialize)]
 pub struct RunReport {
@@ -618,8 +631,8 @@ pub struct RunReport {
     pub episodes: usize,
     /// Identical ones.
     pub identical: usize,
-    /// Diverged, by what and where: (what, kind, count, an example path).
-    pub groups: Vec<(String, String, usize, String)>,
+    /// Diverged, by what and where, largest group first.
+    pub groups: Vec<Group>,
     /// Every divergent episode.
     pub diverged: Vec<Report>,
 }
@@ -633,8 +646,11 @@ impl RunReport {
             self.identical,
             self.episodes - self.identical
         );
-        for (what, kind, n, example) in &self.groups {
-            s.push_str(&format!("  {n:>5}  {what} at `{kind}`  (e.g. {example})\n"));
+        for g in &self.groups {
+            s.push_str(&format!(
+                "  {:>5}  {} at `{}`  (e.g. {})\n",
+                g.count, g.what, g.kind, g.example
+            ));
         }
         s
     }
@@ -642,7 +658,7 @@ impl RunReport {
 
 /// Replays every transcript under a directory (tasks compiled once each).
 pub fn replay_dir(dir: &Path, mode: EnvMode, task: Option<&Path>) -> Result<RunReport> {
-    let files = all_transcripts(dir)?;
+    let files = super::transcript_files(dir)?;
     let mut c = Compiler::new();
     let mut tasks: HashMap<String, CompiledTask> = HashMap::new();
     let mut reports = vec![];
@@ -659,43 +675,26 @@ pub fn replay_dir(dir: &Path, mode: EnvMode, task: Option<&Path>) -> Result<RunR
         let ct = &tasks[&key];
         reports.push(replay(ct, &t, mode, &f.display().to_string())?);
     }
-    let mut groups: Vec<(String, String, usize, String)> = vec![];
+    let mut groups: Vec<Group> = vec![];
     for r in reports.iter().filter(|r| !r.identical) {
         let Some(d) = &r.divergence else { continue };
         let what = d.what.name().to_string();
         let kind = d.kind.clone().unwrap_or_else(|| "end".into());
-        match groups.iter_mut().find(|g| g.0 == what && g.1 == kind) {
-            Some(g) => g.2 += 1,
-            None => groups.push((what, kind, 1, r.path.clone())),
+        match groups.iter_mut().find(|g| g.what == what && g.kind == kind) {
+            Some(g) => g.count += 1,
+            None => groups.push(Group {
+                what,
+                kind,
+                count: 1,
+                example: r.path.clone(),
+            }),
         }
     }
-    groups.sort_by(|a, b| b.2.cmp(&a.2).then(a.0.cmp(&b.0)));
+    groups.sort_by(|a, b| b.count.cmp(&a.count).then(a.what.cmp(&b.what)));
     Ok(RunReport {
         episodes: reports.len(),
         identical: reports.iter().filter(|r| r.identical).count(),
         groups,
         diverged: reports.into_iter().filter(|r| !r.identical).collect(),
     })
-}
-
-/// Every `*.jsonl` under a directory, recursively, sorted.
-pub fn all_transcripts(dir: &Path) -> Result<Vec<PathBuf>> {
-    fn walk(d: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
-        let mut entries: Vec<PathBuf> = std::fs::read_dir(d)
-            .map_err(|e| Error::io(d.display(), e))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .collect();
-        entries.sort();
-        for p in entries {
-            if p.is_dir() {
-                walk(&p, out)?;
-            } else if p.extension().and_then(|x| x.to_str()) == Some("jsonl") {
-                out.push(p);
-            }
-        }
-        Ok(())
-    }
-    let mut out = vec![];
-    walk(dir, &mut out)?;
-    Ok(out)
 }
