@@ -8,7 +8,9 @@ prologue: |
   Robot: Hi there, I'm a robot operating in an office kitchen.
   You can ask me to do various tasks and I'll tell you the sequence of actions I would do to accomplish your task.
 episode_start: instruction
-stop: ["\n"]
+# The planner writes the action; the feedback after it on the same line is
+# the env's, so a model that goes on to write "[success: ..." is cut there.
+stop: ["\n", "[success:", "[scene:"]
 invalid:
   retries: 2
 kinds:

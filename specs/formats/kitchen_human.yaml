@@ -9,7 +9,9 @@ prologue: |
   Robot: Hi there, I'm a robot operating in an office kitchen.
   You can ask me to do various tasks and I'll tell you the sequence of actions I would do to accomplish your task.
 episode_start: instruction
-stop: ["\n", " Human:"]
+# The planner writes the action and "and continue" / "and ask: ..."; what
+# the human and the env say after it is cut from a completion that goes on.
+stop: ["\n", " Human:", "[success:", "[scene:"]
 invalid:
   retries: 2
 kinds:

@@ -29,6 +29,8 @@ pub struct OpenAi {
     spec: PlannerSpec,
     key: Option<String>,
     cache: Option<Cache>,
+    /// The server's echoed logprobs were checked for the one-token shift.
+    echo_checked: bool,
 }
 
 /// Why one attempt failed, and whether to try again.
@@ -76,6 +78,7 @@ impl OpenAi {
             spec: spec.clone(),
             key,
             cache,
+            echo_checked: false,
         })
     }
 
@@ -235,7 +238,7 @@ impl OpenAi {
 
     /// The log-likelihood of `option` after `prompt`, from echoed logprobs.
     fn score_one(
-        &self,
+        &mut self,
         prompt: &str,
         option: &str,
     ) -> std::result::Result<(f64, Completion), PlannerError> {
@@ -248,6 +251,18 @@ impl OpenAi {
             "logprobs": 1,
         });
         let (v, c) = self.request("completions", &body, &|v| logprobs(v).map(|_| ()))?;
+        if !self.echo_checked {
+            self.echo_checked = true;
+            if echo_shifted(&v) == Some(true) {
+                return Err(PlannerError(format!(
+                    "the server at {} echoes prompt logprobs shifted by one token (each token \
+                     scored by the logits after it, llama-cpp-python issue #1983, for models \
+                     without a BOS token), so SayCan scores would be meaningless; patch the \
+                     server with scripts/llama_logprobs_patch.py (scripts/local-llm.sh does)",
+                    self.base
+                )));
+            }
+        }
         let (tokens, offsets) = logprobs(&v).map_err(PlannerError)?;
         let start = prompt.chars().count();
         let end = start + option.chars().count();
@@ -266,6 +281,40 @@ impl OpenAi {
         }
         Ok((total, c))
     }
+}
+
+/// Whether echoed logprobs are shifted by one token, read from the
+/// `top_logprobs` of one response. A correct server gives at position i the
+/// distribution of token i, so a well-predicted token is often the only entry
+/// (the server always adds the token itself); a shifted one gives the
+/// distribution of token i+1, which then often holds the next token instead.
+/// `None` when there is too little evidence (no `top_logprobs`, a short text).
+fn echo_shifted(v: &Json) -> Option<bool> {
+    let lp = v["choices"].get(0).map(|c| &c["logprobs"])?;
+    let tokens: Vec<&str> = lp["tokens"]
+        .as_array()?
+        .iter()
+        .filter_map(|t| t.as_str())
+        .collect();
+    let top = lp["top_logprobs"].as_array()?;
+    let (mut same, mut next) = (0usize, 0usize);
+    for i in 1..tokens.len().min(top.len()) {
+        let Some(entries) = top[i].as_object() else {
+            continue;
+        };
+        if entries.len() == 1 && entries.contains_key(tokens[i]) {
+            same += 1;
+        }
+        if let Some(n) = tokens.get(i + 1)
+            && *n != tokens[i]
+            && entries.contains_key(*n)
+        {
+            next += 1;
+        }
+    }
+    // Measured on SmolLM2-135M with the kitchen prompt (384 tokens):
+    // unpatched same 3 / next 243, patched same 244 / next 7.
+    (same + next >= 20).then_some(next > 2 * same.max(1))
 }
 
 /// (token logprobs, text offsets) of `choices[0].logprobs`.
@@ -366,6 +415,15 @@ impl Planner for OpenAi {
         } else {
             text
         };
+        // Servers honour at most four stop strings (some none): cut here too.
+        if let Some(cut) = req
+            .stop
+            .iter()
+            .filter_map(|s| c.text.find(s.as_str()))
+            .min()
+        {
+            c.text.truncate(cut);
+        }
         Ok(c)
     }
 
