@@ -17,3 +17,7 @@ score_max_tokens: 1
 temperature: 0
 timeout_s: 120
 attempts: 3
+# The server decodes one request at a time, and a prompt's logits depend
+# slightly on what it decoded before (tokens generated one by one round
+# differently from a batch): one episode at a time keeps runs reproducible.
+max_parallel: 1

@@ -159,7 +159,7 @@ pub fn run(units: &[Unit], seeds: u32, opts: &EvalOptions) -> Result<Vec<Done>> 
     let done: Mutex<Vec<Done>> = Mutex::new(vec![]);
     let failure: Mutex<Option<Error>> = Mutex::new(None);
     let record = opts.planner.record();
-    let workers = opts.jobs.max(1).min(jobs.len().max(1));
+    let workers = opts.planner.workers(opts.jobs).min(jobs.len().max(1));
     std::thread::scope(|s| {
         for _ in 0..workers {
             s.spawn(|| {
@@ -374,7 +374,7 @@ pub fn summarize(
     Summary {
         suite: suite.into(),
         planner: opts.planner.record(),
-        jobs: opts.jobs,
+        jobs: opts.planner.workers(opts.jobs),
         wall_s,
         ran: done.iter().filter(|d| d.ran).count(),
         variants,

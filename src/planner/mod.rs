@@ -49,6 +49,9 @@ pub struct Completion {
     pub attempts: u32,
     /// Requests that were answered (not counting cache hits).
     pub calls: u32,
+    /// Requests served from the response cache (a scored step makes one
+    /// request per candidate).
+    pub cache_hits: u32,
     /// Scores of candidate lines, for scoring planners.
     pub scores: Option<Json>,
 }
@@ -132,6 +135,7 @@ impl PlannerConfig {
                 completions: vec![],
                 file: None,
                 score_max_tokens: 0,
+                max_parallel: None,
             },
             path: None,
             options: PlannerOptions::default(),
@@ -171,6 +175,15 @@ impl PlannerConfig {
             }
         }
         v
+    }
+
+    /// How many episodes may run at once with `jobs` asked for.
+    pub fn workers(&self, jobs: usize) -> usize {
+        let cap = self
+            .spec
+            .max_parallel
+            .map_or(usize::MAX, |n| n.max(1) as usize);
+        jobs.max(1).min(cap)
     }
 
     /// Opens a planner for one worker (each holds its own HTTP client and cache connection).

@@ -102,6 +102,7 @@ impl OpenAi {
                 v,
                 Completion {
                     cached: true,
+                    cache_hits: 1,
                     ..Completion::default()
                 },
             ));
@@ -442,6 +443,7 @@ impl Planner for OpenAi {
             scores.push(s);
             total.attempts += c.attempts;
             total.calls += c.calls;
+            total.cache_hits += c.cache_hits;
             total.cached &= c.cached;
         }
         Ok((scores, total))

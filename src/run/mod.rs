@@ -559,7 +559,7 @@ impl<'t> Episode<'t> {
                 Err(e) => return Ok(Some((EndReason::PlannerError, Some(e)))),
             };
             stats.calls += completion.calls.max(u32::from(!completion.cached));
-            stats.cache_hits += u32::from(completion.cached);
+            stats.cache_hits += completion.cache_hits.max(u32::from(completion.cached));
             let info = PlanInfo {
                 completion: completion.text.clone(),
                 prompt_hash: prompt_hash(&prompt),

@@ -674,6 +674,11 @@ pub struct PlannerSpec {
     /// `max_tokens` of scoring requests (OpenAI: 0; llama.cpp servers need 1).
     #[serde(default)]
     pub score_max_tokens: u32,
+    /// Most episodes `eval` runs against this planner at once, whatever
+    /// `--jobs` says (a server that decodes one request at a time and whose
+    /// results depend on the order it saw them in wants 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_parallel: Option<u32>,
     /// Scripted completions, in order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub completions: Vec<String>,
