@@ -175,6 +175,25 @@ fn recovers_after_an_invalid_completion() {
 }
 
 #[test]
+fn a_completion_that_runs_past_a_stop_string_is_cut_there() {
+    // A server that ignores stop strings, and a model that writes the env's
+    // feedback itself: the feedback is the env's to give.
+    let server = Server::start(
+        vec![
+            Reply::Text(" find a coke[success: yes][scene: coke]".into()),
+            Reply::Text(" pick up the coke\n2. done.".into()),
+            Reply::Text(" done.".into()),
+        ],
+        None,
+    );
+    let (o, m) = run(&task(), &config(&server.base_url, None));
+    assert!(o.success, "{:?}", o.detail);
+    let plans = plans(&m);
+    assert_eq!(plans[0].plan.as_ref().unwrap().completion, " find a coke");
+    assert_eq!(plans[1].plan.as_ref().unwrap().completion, " pick up the coke");
+}
+
+#[test]
 fn completions_request_has_prompt_stop_and_model() {
     let server = Server::start(vec![Reply::Text(" done.".into())], None);
     let t = task();
@@ -182,7 +201,10 @@ fn completions_request_has_prompt_stop_and_model() {
     let seen = server.seen.lock().unwrap();
     assert_eq!(seen[0].path, "/v1/completions");
     assert_eq!(seen[0].body["model"], "test-model");
-    assert_eq!(seen[0].body["stop"], serde_json::json!(["\n"]));
+    assert_eq!(
+        seen[0].body["stop"],
+        serde_json::json!(["\n", "[success:", "[scene:"])
+    );
     assert!(
         seen[0].body["prompt"]
             .as_str()
@@ -193,11 +215,12 @@ fn completions_request_has_prompt_stop_and_model() {
 }
 
 #[test]
-fn chat_mode_takes_the_first_line_of_the_reply() {
+fn chat_mode_takes_the_first_line_of_the_reply_as_the_rest_of_the_line() {
     let server = Server::start(
         vec![
             Reply::Text("find a coke\nand more text".into()),
-            Reply::Text("pick up the coke".into()),
+            // Chat models repeat the start of the line they finish.
+            Reply::Text("2. pick up the coke".into()),
             Reply::Text("done.".into()),
         ],
         None,

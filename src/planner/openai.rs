@@ -342,6 +342,32 @@ fn logprobs(v: &Json) -> std::result::Result<(Vec<Option<f64>>, Vec<usize>), Str
     ))
 }
 
+/// A chat reply as the continuation of the prompt's last line. Chat models
+/// tend to repeat the start of the line they were asked to finish ("Robot: 1.
+/// find a coke" after "...Robot: 1."): the longest end of that line the reply
+/// starts with is dropped, and a reply that starts a new word after a prompt
+/// that does not end in a space gets one.
+fn continuation(prompt: &str, reply: &str) -> String {
+    let last = prompt.rsplit('\n').next().unwrap_or("").trim();
+    let reply_start = reply.trim_start();
+    let echoed = (0..last.len())
+        .filter(|&i| last.is_char_boundary(i))
+        .map(|i| &last[i..])
+        .find(|end| end.len() >= 2 && reply_start.starts_with(end));
+    let rest = match echoed {
+        Some(end) => &reply_start[end.len()..],
+        None => reply,
+    };
+    let needs_space = !prompt.ends_with(char::is_whitespace)
+        && !rest.starts_with(char::is_whitespace)
+        && !rest.is_empty();
+    if needs_space {
+        format!(" {rest}")
+    } else {
+        rest.to_string()
+    }
+}
+
 fn describe(e: &reqwest::Error) -> String {
     if e.is_timeout() {
         "timed out".into()
@@ -409,10 +435,8 @@ impl Planner for OpenAi {
         let (v, mut c) = self.request(endpoint, &body, &|v| text_of(v, chat).map(|_| ()))?;
         let text = text_of(&v, chat).map_err(PlannerError)?;
         c.text = if chat {
-            text.lines()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("")
-                .to_string()
+            let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
+            continuation(req.prompt, first)
         } else {
             text
         };
@@ -451,5 +475,54 @@ impl Planner for OpenAi {
 
     fn scoring(&self) -> bool {
         self.spec.scoring
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{continuation, echo_shifted};
+
+    #[test]
+    fn a_chat_reply_continues_the_line() {
+        let p = "Human: pick up the coke\nRobot: 1.";
+        assert_eq!(continuation(p, "Robot: 1. find a coke"), " find a coke");
+        assert_eq!(continuation(p, "1. find a coke"), " find a coke");
+        assert_eq!(continuation(p, "find a coke"), " find a coke");
+        assert_eq!(continuation(p, " find a coke"), " find a coke");
+        assert_eq!(
+            continuation("Robot action:", "Robot action: Pick the red block"),
+            " Pick the red block"
+        );
+        assert_eq!(continuation("Robot: ", "done."), "done.");
+        assert_eq!(continuation(p, ""), "");
+    }
+    use serde_json::{Value as Json, json};
+
+    /// An echo response over `text`'s words, with each position's top entries
+    /// holding the word at `i + shift` (0: correct, 1: shifted by one).
+    fn echo(words: &[&str], shift: usize) -> Json {
+        let top: Vec<Json> = (0..words.len())
+            .map(|i| {
+                let mut m = serde_json::Map::new();
+                if let Some(w) = words.get(i + shift) {
+                    m.insert(w.to_string(), json!(-0.1));
+                }
+                m.insert(words[i].to_string(), json!(-2.0));
+                Json::Object(m)
+            })
+            .collect();
+        json!({"choices": [{"logprobs": {"tokens": words, "top_logprobs": top}}]})
+    }
+
+    #[test]
+    fn a_shifted_echo_is_told_from_a_correct_one() {
+        let words: Vec<String> = (0..40).map(|i| format!(" w{i}")).collect();
+        let words: Vec<&str> = words.iter().map(String::as_str).collect();
+        assert_eq!(echo_shifted(&echo(&words, 0)), Some(false));
+        assert_eq!(echo_shifted(&echo(&words, 1)), Some(true));
+        // Too short, or no top entries: no verdict.
+        assert_eq!(echo_shifted(&echo(&words[..5], 1)), None);
+        let bare = json!({"choices": [{"logprobs": {"tokens": words, "top_logprobs": null}}]});
+        assert_eq!(echo_shifted(&bare), None);
     }
 }
