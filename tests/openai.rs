@@ -190,7 +190,10 @@ fn a_completion_that_runs_past_a_stop_string_is_cut_there() {
     assert!(o.success, "{:?}", o.detail);
     let plans = plans(&m);
     assert_eq!(plans[0].plan.as_ref().unwrap().completion, " find a coke");
-    assert_eq!(plans[1].plan.as_ref().unwrap().completion, " pick up the coke");
+    assert_eq!(
+        plans[1].plan.as_ref().unwrap().completion,
+        " pick up the coke"
+    );
 }
 
 #[test]

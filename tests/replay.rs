@@ -517,3 +517,22 @@ fn snapshots_of_replay_and_diff_output() {
         insta::assert_snapshot!("diff_runs_json", json(&runs));
     });
 }
+
+#[test]
+fn recorded_real_model_episodes_replay_without_a_server() {
+    // SmolLM2-135M episodes recorded against the local llama-cpp-python
+    // server (tests/fixtures/real_llm/README.md); no server runs here.
+    let files =
+        monologue::transcript::transcript_files(Path::new("tests/fixtures/real_llm")).unwrap();
+    assert!(files.len() >= 2, "{files:?}");
+    let mut c = Compiler::new();
+    for f in files {
+        let t = Transcript::read(&f).unwrap();
+        assert_eq!(t.header.planner.as_ref().unwrap()["type"], "openai");
+        let task = task_of(&mut c, &t, None).unwrap();
+        for mode in [EnvMode::Recorded, EnvMode::Live] {
+            let r = replay(&task, &t, mode, "x").unwrap();
+            assert!(r.identical, "{} {mode:?}:\n{}", f.display(), r.text());
+        }
+    }
+}
