@@ -8,26 +8,22 @@ use monologue::env::physics::{MAX_SETTLE_STEPS, Table};
 use monologue::planner::PlannerConfig;
 use monologue::run::human::Scripted;
 use monologue::run::record::Memory;
-use monologue::spec::types::{ObjectKind, PlannerType, Shape};
+use monologue::spec::types::{ObjectKind, PlannerType};
 use std::path::Path;
 
+/// The block and bowl kinds of the shipped sim env (4 cm, 10 g; 12 x 5 cm, fixed).
+fn sim_kinds() -> (ObjectKind, ObjectKind) {
+    let env = Compiler::new()
+        .compile_env(Path::new("specs/envs/tabletop_sim.yaml"), None, None)
+        .unwrap();
+    (
+        env.vocab.kinds["block"].clone(),
+        env.vocab.kinds["bowl"].clone(),
+    )
+}
+
 fn scene() -> (Table, usize, usize, usize) {
-    let block = ObjectKind {
-        colored: true,
-        shape: Some(Shape::Box),
-        size: vec![0.04, 0.04, 0.04],
-        mass: Some(0.01),
-        fixed: false,
-        categories: vec![],
-    };
-    let bowl = ObjectKind {
-        colored: true,
-        shape: Some(Shape::Bowl),
-        size: vec![0.12, 0.05],
-        mass: None,
-        fixed: true,
-        categories: vec![],
-    };
+    let (block, bowl) = sim_kinds();
     let mut t = Table::new();
     let w = t.add("bowl", &bowl, 0.1, -0.5, 0.0);
     let b = t.add("block", &block, -0.1, -0.5, 0.0);

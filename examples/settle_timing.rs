@@ -3,30 +3,28 @@
 //! BENCHMARKS.md and benches/pybullet_compare.py.
 //! `cargo run --release --example settle_timing [N]` prints medians in microseconds.
 
+use monologue::compile::Compiler;
 use monologue::env::physics::{MAX_SETTLE_STEPS, Table};
-use monologue::spec::types::{ObjectKind, Shape};
+use monologue::spec::types::ObjectKind;
+use std::path::Path;
+
+/// The block and bowl kinds of the shipped sim env (4 cm, 10 g; 12 x 5 cm, fixed).
+fn sim_kinds() -> (ObjectKind, ObjectKind) {
+    let env = Compiler::new()
+        .compile_env(Path::new("specs/envs/tabletop_sim.yaml"), None, None)
+        .unwrap();
+    (
+        env.vocab.kinds["block"].clone(),
+        env.vocab.kinds["bowl"].clone(),
+    )
+}
 
 fn main() {
     let n: usize = std::env::args()
         .nth(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(200);
-    let block = ObjectKind {
-        colored: true,
-        shape: Some(Shape::Box),
-        size: vec![0.04, 0.04, 0.04],
-        mass: Some(0.01),
-        fixed: false,
-        categories: vec![],
-    };
-    let bowl = ObjectKind {
-        colored: true,
-        shape: Some(Shape::Bowl),
-        size: vec![0.12, 0.05],
-        mass: None,
-        fixed: true,
-        categories: vec![],
-    };
+    let (block, bowl) = sim_kinds();
     let mut times = vec![];
     let mut settles = vec![];
     let mut steps = vec![];

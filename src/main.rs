@@ -278,6 +278,26 @@ fn planner_config(c: &mut Compiler, path: Option<&Path>, llm: &LlmArgs) -> Resul
     }
 }
 
+/// Prints a report as pretty JSON (`--json`) or as its text.
+fn print_report(json: bool, report: &impl serde::Serialize, text: String) -> Result<()> {
+    if json {
+        let body = serde_json::to_string_pretty(report).map_err(|e| Error::run(e.to_string()))?;
+        outln!("{body}");
+    } else {
+        out!("{text}");
+    }
+    Ok(())
+}
+
+/// Exit 0 when a check held (identical, same, succeeded), else 1.
+fn verdict(held: bool) -> ExitCode {
+    if held {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
+}
+
 fn on_ctrl_c() {
     let _ = ctrlc::set_handler(monologue::run::interrupt);
 }
@@ -449,19 +469,8 @@ fn run(cmd: Command) -> Result<ExitCode> {
             };
             if episode.is_dir() {
                 let r = replay::replay_dir(&episode, mode, task.as_deref())?;
-                if json {
-                    outln!(
-                        "{}",
-                        serde_json::to_string_pretty(&r).map_err(|e| Error::run(e.to_string()))?
-                    );
-                } else {
-                    out!("{}", r.text());
-                }
-                return Ok(if r.identical == r.episodes {
-                    ExitCode::SUCCESS
-                } else {
-                    ExitCode::from(1)
-                });
+                print_report(json, &r, r.text())?;
+                return Ok(verdict(r.identical == r.episodes));
             }
             let recorded = monologue::transcript::record::Transcript::read(&episode)?;
             let mut c = Compiler::new();
@@ -479,26 +488,11 @@ fn run(cmd: Command) -> Result<ExitCode> {
                     o.reason.name(),
                     out.display()
                 );
-                return Ok(if o.success {
-                    ExitCode::SUCCESS
-                } else {
-                    ExitCode::from(1)
-                });
+                return Ok(verdict(o.success));
             }
             let r = replay::replay(&t, &recorded, mode, &episode.display().to_string())?;
-            if json {
-                outln!(
-                    "{}",
-                    serde_json::to_string_pretty(&r).map_err(|e| Error::run(e.to_string()))?
-                );
-            } else {
-                out!("{}", r.text());
-            }
-            Ok(if r.identical {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::from(1)
-            })
+            print_report(json, &r, r.text())?;
+            Ok(verdict(r.identical))
         }
         Command::Diff { a, b, json } => {
             use monologue::transcript::diff;
@@ -511,14 +505,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
             }
             let same = if a.is_dir() {
                 let d = diff::diff_runs(&a, &b)?;
-                if json {
-                    outln!(
-                        "{}",
-                        serde_json::to_string_pretty(&d).map_err(|e| Error::run(e.to_string()))?
-                    );
-                } else {
-                    out!("{}", d.text());
-                }
+                print_report(json, &d, d.text())?;
                 d.same
             } else {
                 let (ta, tb) = (
@@ -526,21 +513,10 @@ fn run(cmd: Command) -> Result<ExitCode> {
                     monologue::transcript::record::Transcript::read(&b)?,
                 );
                 let d = diff::diff(&ta, &tb);
-                if json {
-                    outln!(
-                        "{}",
-                        serde_json::to_string_pretty(&d).map_err(|e| Error::run(e.to_string()))?
-                    );
-                } else {
-                    out!("{}", d.text());
-                }
+                print_report(json, &d, d.text())?;
                 d.same
             };
-            Ok(if same {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::from(1)
-            })
+            Ok(verdict(same))
         }
         Command::Graph { task, format } => {
             let mut c = Compiler::new();
@@ -589,10 +565,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
         }
         Command::Schema { kind } => {
             let schema = monologue::spec::schema(kind.map(SpecKind::from));
-            outln!(
-                "{}",
-                serde_json::to_string_pretty(&schema).map_err(|e| Error::run(e.to_string()))?
-            );
+            print_report(true, &schema, String::new())?;
             Ok(ExitCode::SUCCESS)
         }
     }

@@ -347,16 +347,37 @@ impl Action {
         }
     }
 
+    /// An action whose arguments `names` are read from an event's data
+    /// (missing or non-string values are empty).
+    pub fn from_data<'a>(
+        skill: &str,
+        names: impl IntoIterator<Item = &'a String>,
+        data: &serde_json::Map<String, serde_json::Value>,
+    ) -> Action {
+        Action {
+            skill: skill.to_string(),
+            args: names
+                .into_iter()
+                .map(|a| {
+                    let v = data.get(a).and_then(|v| v.as_str()).unwrap_or("");
+                    (a.clone(), v.to_string())
+                })
+                .collect(),
+        }
+    }
+
     /// An argument's value.
     pub fn arg(&self, name: &str) -> &str {
         self.args.get(name).map(String::as_str).unwrap_or("")
     }
 }
 
-/// What executing an action did.
-#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+/// What executing an action did; recorded in the `act` event's data, next
+/// to the skill and its arguments.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ActResult {
     /// The action's effect holds afterwards (ground truth).
+    #[serde(default)]
     pub ok: bool,
     /// Why it failed, or what happened.
     #[serde(skip_serializing_if = "Option::is_none")]

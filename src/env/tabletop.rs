@@ -890,29 +890,14 @@ pub fn picture_at(
             .filter(|e| e.kind == "act" && e.step <= upto)
         {
             let skill = ev.data.get("skill").and_then(|s| s.as_str()).unwrap_or("");
-            let args = task
+            let names = task
                 .env
                 .spec
                 .skills
                 .get(skill)
-                .map(|a| a.keys().cloned().collect::<Vec<_>>())
-                .unwrap_or_default();
-            let action = Action {
-                skill: skill.to_string(),
-                args: args
-                    .iter()
-                    .map(|a| {
-                        (
-                            a.clone(),
-                            ev.data
-                                .get(a)
-                                .and_then(|v| v.as_str())
-                                .unwrap_or("")
-                                .to_string(),
-                        )
-                    })
-                    .collect(),
-            };
+                .into_iter()
+                .flat_map(|a| a.keys());
+            let action = Action::from_data(skill, names, &ev.data);
             env.execute(&action).map_err(Error::run)?;
         }
     }

@@ -246,22 +246,7 @@ pub fn action_of(task: &CompiledTask, ev: &Event) -> Option<Action> {
         None => k.forms.first()?,
     };
     let args = task.env.spec.skills.get(&form.skill)?;
-    Some(Action {
-        skill: form.skill.clone(),
-        args: args
-            .keys()
-            .map(|a| {
-                (
-                    a.clone(),
-                    ev.data
-                        .get(a)
-                        .and_then(|v| v.as_str())
-                        .unwrap_or("")
-                        .to_string(),
-                )
-            })
-            .collect(),
-    })
+    Some(Action::from_data(&form.skill, args.keys(), &ev.data))
 }
 
 /// Sub-goal sentences for the supports that changed between two worlds.

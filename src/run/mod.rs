@@ -291,12 +291,8 @@ impl<'t> Episode<'t> {
                     for (k, v) in &action.args {
                         ev.data.insert(k.clone(), v.clone().into());
                     }
-                    ev.data.insert("ok".into(), result.ok.into());
-                    if let Some(d) = &result.detail {
-                        ev.data.insert("detail".into(), d.clone().into());
-                    }
-                    if let Some(d) = &result.disturbance {
-                        ev.data.insert("disturbance".into(), d.clone().into());
+                    if let Ok(serde_json::Value::Object(r)) = serde_json::to_value(&result) {
+                        ev.data.extend(r);
                     }
                     self.last_act = Some(result);
                     self.record(ev, sink)?;
@@ -763,13 +759,31 @@ pub struct EpisodeScope<'a> {
 }
 
 impl EpisodeScope<'_> {
-    fn event_record(&self, kind: &str) -> Option<Value> {
-        let ev = self
-            .events
+    /// The last event of `kind` in the current step.
+    fn this_step(&self, kind: &str) -> Option<&Event> {
+        self.events
             .iter()
             .rev()
             .take_while(|e| e.step == self.step)
-            .find(|e| e.kind == kind)?;
+            .find(|e| e.kind == kind)
+    }
+
+    /// The skill an action event's form expresses.
+    fn skill(&self, ev: &Event) -> Value {
+        let fmt = &self.task.format.format;
+        fmt.kind(ACTION_KIND)
+            .and_then(|k| {
+                fmt.kinds[k]
+                    .forms
+                    .iter()
+                    .find(|f| Some(&f.name) == ev.form.as_ref())
+            })
+            .map(|f| Value::Str(f.skill.clone()))
+            .unwrap_or(Value::None)
+    }
+
+    fn event_record(&self, kind: &str) -> Option<Value> {
+        let ev = self.this_step(kind)?;
         let mut r: IndexMap<String, Value> = ev
             .data
             .iter()
@@ -781,18 +795,7 @@ impl EpisodeScope<'_> {
         );
         r.insert("step".into(), Value::Int(ev.step as i64));
         if kind == ACTION_KIND {
-            let fmt = &self.task.format.format;
-            let skill = fmt
-                .kind(kind)
-                .and_then(|k| {
-                    fmt.kinds[k]
-                        .forms
-                        .iter()
-                        .find(|f| Some(&f.name) == ev.form.as_ref())
-                })
-                .map(|f| Value::Str(f.skill.clone()))
-                .unwrap_or(Value::None);
-            r.insert("skill".into(), skill);
+            r.insert("skill".into(), self.skill(ev));
         }
         Some(Value::Record(r))
     }
@@ -804,28 +807,13 @@ impl Scope for EpisodeScope<'_> {
         if fmt.kind(name).is_none() && name != "act" {
             return None;
         }
-        let Some(ev) = self
-            .events
-            .iter()
-            .rev()
-            .take_while(|e| e.step == self.step)
-            .find(|e| e.kind == name)
-        else {
+        let Some(ev) = self.this_step(name) else {
             return Some(Value::None);
         };
         Some(match field {
             "form" => ev.form.clone().map(Value::Str).unwrap_or(Value::None),
             "step" => Value::Int(ev.step as i64),
-            "skill" if name == ACTION_KIND => fmt
-                .kind(name)
-                .and_then(|k| {
-                    fmt.kinds[k]
-                        .forms
-                        .iter()
-                        .find(|f| Some(&f.name) == ev.form.as_ref())
-                })
-                .map(|f| Value::Str(f.skill.clone()))
-                .unwrap_or(Value::None),
+            "skill" if name == ACTION_KIND => self.skill(ev),
             other => ev
                 .data
                 .get(other)

@@ -129,13 +129,24 @@ pub struct RecordedPlanner {
 impl RecordedPlanner {
     /// The completions of a recording's planner-written events.
     pub fn new(t: &Transcript) -> RecordedPlanner {
+        RecordedPlanner::until_step(t, u32::MAX)
+    }
+
+    /// The completions of the planner-written events up to step `k`.
+    pub fn until_step(t: &Transcript, k: u32) -> RecordedPlanner {
         RecordedPlanner {
             completions: t
                 .events
                 .iter()
+                .filter(|e| e.step <= k)
                 .filter_map(|e| e.plan.as_ref().map(|p| p.completion.clone()))
                 .collect(),
         }
+    }
+
+    /// No recorded completion is left.
+    pub fn is_empty(&self) -> bool {
+        self.completions.is_empty()
     }
 }
 
@@ -167,19 +178,9 @@ impl RecordedEnv {
         let mut acts = VecDeque::new();
         for e in &t.events {
             if e.kind == "act" {
-                acts.push_back(ActResult {
-                    ok: e.data.get("ok").and_then(|v| v.as_bool()).unwrap_or(false),
-                    detail: e
-                        .data
-                        .get("detail")
-                        .and_then(|v| v.as_str())
-                        .map(str::to_string),
-                    disturbance: e
-                        .data
-                        .get("disturbance")
-                        .and_then(|v| v.as_str())
-                        .map(str::to_string),
-                });
+                // Unknown fields (the skill and its arguments) are ignored.
+                let r = serde_json::from_value(Json::Object(e.data.clone()));
+                acts.push_back(r.unwrap_or_default());
             } else if e.plan.is_none() {
                 feedback
                     .entry(e.kind.clone())
@@ -502,10 +503,9 @@ pub fn replay(
     let mut sink = Memory::default();
     let env: Option<crate::run::EnvMaker> = match mode {
         EnvMode::Recorded => {
-            let r = recorded.clone();
             let vocab = task.env.vocab.clone();
             Some(Box::new(move |scene: &crate::env::scene::Scene| {
-                Box::new(RecordedEnv::new(&r, scene.world(vocab))) as Box<dyn Environment>
+                Box::new(RecordedEnv::new(recorded, scene.world(vocab))) as Box<dyn Environment>
             }))
         }
         EnvMode::Live => None,
@@ -560,14 +560,8 @@ pub fn fork(
         .header
         .seed
         .ok_or_else(|| Error::input("the transcript has no seed"))?;
-    let first: Vec<String> = recorded
-        .events
-        .iter()
-        .filter(|e| e.step <= k)
-        .filter_map(|e| e.plan.as_ref().map(|p| p.completion.clone()))
-        .collect();
     let mut forked = Fork {
-        recorded: first.into(),
+        recorded: RecordedPlanner::until_step(recorded, k),
         then: planner,
     };
     let mut human = crate::run::human::Scripted::new(&task.human);
@@ -579,21 +573,18 @@ pub fn fork(
     crate::run::run_episode_with(task, seed, &mut forked, &mut human, sink, setup)
 }
 
+/// The recorded completions first, then another planner.
 struct Fork<'a> {
-    recorded: VecDeque<String>,
+    recorded: RecordedPlanner,
     then: &'a mut dyn Planner,
 }
 
 impl Planner for Fork<'_> {
     fn complete(&mut self, req: &PlanRequest) -> std::result::Result<Completion, PlannerError> {
-        match self.recorded.pop_front() {
-            Some(text) => Ok(Completion {
-                text,
-                attempts: 1,
-                cached: true,
-                ..Completion::default()
-            }),
-            None => self.then.complete(req),
+        if self.recorded.is_empty() {
+            self.then.complete(req)
+        } else {
+            self.recorded.complete(req)
         }
     }
     fn score(
