@@ -1,13 +1,10 @@
 //! The `monologue` binary: exit codes, output shapes, help on every subcommand.
 
-use std::process::{Command, Output};
+mod common;
 
-fn monologue(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_monologue"))
-        .args(args)
-        .output()
-        .expect("run monologue")
-}
+use common::monologue;
+
+use std::process::Output;
 
 fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()

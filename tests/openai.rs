@@ -4,6 +4,8 @@
 
 mod common;
 
+use common::{run, tmp};
+
 use common::server::{Reply, Server};
 use monologue::compile::{CompiledTask, Compiler};
 use monologue::graph::EndReason;
@@ -11,7 +13,7 @@ use monologue::planner::{PlannerConfig, PlannerOptions};
 use monologue::run::human::Scripted;
 use monologue::run::record::{Memory, Recorder};
 use monologue::spec::types::{ApiMode, PlannerType};
-use monologue::transcript::record::{Outcome, Record, Transcript};
+use monologue::transcript::record::{Record, Transcript};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -19,13 +21,6 @@ fn task() -> CompiledTask {
     Compiler::new()
         .compile_task(Path::new("tests/fixtures/tasks/kitchen_coke.yaml"))
         .unwrap()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("monologue-openai-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 fn config(base: &str, cache: Option<PathBuf>) -> PlannerConfig {
@@ -44,22 +39,6 @@ fn config(base: &str, cache: Option<PathBuf>) -> PlannerConfig {
         ..PlannerOptions::default()
     };
     c
-}
-
-fn run(task: &CompiledTask, cfg: &PlannerConfig) -> (Outcome, Memory) {
-    let mut planner = cfg.open().unwrap();
-    let mut sink = Memory::default();
-    let mut human = Scripted::new(&task.human);
-    let o = monologue::run::run_episode(
-        task,
-        0,
-        planner.as_mut(),
-        cfg.record(),
-        &mut human,
-        &mut sink,
-    )
-    .unwrap();
-    (o, sink)
 }
 
 fn plans(m: &Memory) -> Vec<monologue::transcript::record::Event> {
@@ -93,7 +72,7 @@ fn recovers_from_each_fault_in_turn() {
     );
     let t = task();
     let started = Instant::now();
-    let (o, m) = run(&t, &config(&server.base_url, None));
+    let (o, m) = run(&t, 0, &config(&server.base_url, None));
     assert!(
         started.elapsed() >= Duration::from_secs(1),
         "Retry-After was not honoured"
@@ -113,7 +92,7 @@ fn gives_up_after_its_attempts_as_planner_error() {
     let t = task();
     let mut cfg = config(&server.base_url, None);
     cfg.spec.attempts = 3;
-    let (o, _) = run(&t, &cfg);
+    let (o, _) = run(&t, 0, &cfg);
     assert_eq!(o.reason, EndReason::PlannerError);
     assert!(
         o.detail
@@ -130,7 +109,7 @@ fn gives_up_after_its_attempts_as_planner_error() {
 #[test]
 fn client_errors_are_not_retried() {
     let server = Server::start(vec![], Some(Reply::Status(401, None)));
-    let (o, _) = run(&task(), &config(&server.base_url, None));
+    let (o, _) = run(&task(), 0, &config(&server.base_url, None));
     assert_eq!(o.reason, EndReason::PlannerError);
     assert_eq!(server.requests(), 1);
 }
@@ -139,7 +118,7 @@ fn client_errors_are_not_retried() {
 fn a_completion_no_pattern_matches_is_recorded_invalid_and_re_asked() {
     let server = Server::start(vec![], Some(Reply::Text(" dance around the table".into())));
     let t = task();
-    let (o, m) = run(&t, &config(&server.base_url, None));
+    let (o, m) = run(&t, 0, &config(&server.base_url, None));
     assert_eq!(o.reason, EndReason::Invalid);
     let invalid: Vec<_> = plans(&m)
         .into_iter()
@@ -169,7 +148,7 @@ fn recovers_after_an_invalid_completion() {
         ],
         None,
     );
-    let (o, _) = run(&task(), &config(&server.base_url, None));
+    let (o, _) = run(&task(), 0, &config(&server.base_url, None));
     assert_eq!(o.reason, EndReason::Stop);
     assert!(o.success);
 }
@@ -186,7 +165,7 @@ fn a_completion_that_runs_past_a_stop_string_is_cut_there() {
         ],
         None,
     );
-    let (o, m) = run(&task(), &config(&server.base_url, None));
+    let (o, m) = run(&task(), 0, &config(&server.base_url, None));
     assert!(o.success, "{:?}", o.detail);
     let plans = plans(&m);
     assert_eq!(plans[0].plan.as_ref().unwrap().completion, " find a coke");
@@ -200,7 +179,7 @@ fn a_completion_that_runs_past_a_stop_string_is_cut_there() {
 fn completions_request_has_prompt_stop_and_model() {
     let server = Server::start(vec![Reply::Text(" done.".into())], None);
     let t = task();
-    run(&t, &config(&server.base_url, None));
+    run(&t, 0, &config(&server.base_url, None));
     let seen = server.seen.lock().unwrap();
     assert_eq!(seen[0].path, "/v1/completions");
     assert_eq!(seen[0].body["model"], "test-model");
@@ -230,7 +209,7 @@ fn chat_mode_takes_the_first_line_of_the_reply_as_the_rest_of_the_line() {
     );
     let mut cfg = config(&server.base_url, None);
     cfg.spec.mode = ApiMode::Chat;
-    let (o, _) = run(&task(), &cfg);
+    let (o, _) = run(&task(), 0, &cfg);
     assert!(o.success, "{:?}", o.detail);
     let seen = server.seen.lock().unwrap();
     assert_eq!(seen[0].path, "/v1/chat/completions");
@@ -248,7 +227,7 @@ fn scoring_ranks_candidates_by_logprob_times_affordance() {
     let server = Server::start(vec![], Some(Reply::Scores(table)));
     let mut cfg = config(&server.base_url, None);
     cfg.spec.scoring = true;
-    let (_, m) = run(&task(), &cfg);
+    let (_, m) = run(&task(), 0, &cfg);
     let first = &plans(&m)[0];
     let scores = first
         .plan
@@ -282,11 +261,11 @@ fn a_cached_rerun_makes_no_request() {
         Some(Reply::Status(500, None)),
     );
     let t = task();
-    let (o1, _) = run(&t, &config(&server.base_url, Some(cache.clone())));
+    let (o1, _) = run(&t, 0, &config(&server.base_url, Some(cache.clone())));
     assert!(o1.success);
     assert_eq!((o1.planner_calls, o1.cache_hits), (3, 0));
     let before = server.requests();
-    let (o2, m2) = run(&t, &config(&server.base_url, Some(cache.clone())));
+    let (o2, m2) = run(&t, 0, &config(&server.base_url, Some(cache.clone())));
     assert_eq!(server.requests(), before, "the re-run made requests");
     assert!(o2.success);
     assert_eq!((o2.planner_calls, o2.cache_hits), (0, 3));
@@ -296,7 +275,7 @@ fn a_cached_rerun_makes_no_request() {
     let cache2 = dir.join("errors.sqlite");
     let mut cfg = config(&failing.base_url, Some(cache2.clone()));
     cfg.spec.attempts = 2;
-    run(&t, &cfg);
+    run(&t, 0, &cfg);
     assert!(
         monologue::planner::cache::Cache::open(&cache2)
             .unwrap()

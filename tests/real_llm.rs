@@ -10,12 +10,14 @@
 //! are checked against log-likelihoods computed with the llama_cpp Python API
 //! directly (scripts/reference_scores.py).
 
-use monologue::compile::{CompiledTask, Compiler};
+mod common;
+
+use common::{record, tmp};
+
+use monologue::compile::Compiler;
 use monologue::planner::{PlannerConfig, PlannerOptions};
-use monologue::run::human::Scripted;
-use monologue::run::record::Recorder;
 use monologue::transcript::diff::diff;
-use monologue::transcript::record::{EndReason, Transcript};
+use monologue::transcript::record::EndReason;
 use monologue::transcript::replay::{EnvMode, replay};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -34,13 +36,6 @@ fn server() -> Option<String> {
     url
 }
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("monologue-llm-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 fn planner(c: &mut Compiler, file: &str, url: &str, cache: &Path) -> PlannerConfig {
     let spec = c.load_planner(Path::new(file), None).unwrap();
     let options = PlannerOptions {
@@ -49,21 +44,6 @@ fn planner(c: &mut Compiler, file: &str, url: &str, cache: &Path) -> PlannerConf
         ..PlannerOptions::default()
     };
     PlannerConfig::new(spec, Some(PathBuf::from(file)), options)
-}
-
-fn record(task: &CompiledTask, seed: u64, cfg: &PlannerConfig, out: &Path) -> Transcript {
-    let mut p = cfg.open().unwrap();
-    let mut rec = Recorder::create(out, false).unwrap();
-    monologue::run::run_episode(
-        task,
-        seed,
-        p.as_mut(),
-        cfg.record(),
-        &mut Scripted::new(&task.human),
-        &mut rec,
-    )
-    .unwrap();
-    Transcript::read(out).unwrap()
 }
 
 const TASKS: [(&str, u64); 2] = [

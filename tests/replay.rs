@@ -4,45 +4,17 @@
 //! the first feedback that differs; forks continue with another planner; runs
 //! are replayed and diffed as wholes; the output is snapshot-tested.
 
-use monologue::compile::{CompiledTask, Compiler};
-use monologue::planner::PlannerConfig;
-use monologue::run::human::Scripted;
+mod common;
+
+use common::{bin, planner, record, tmp};
+
+use monologue::compile::Compiler;
 use monologue::run::record::Recorder;
 use monologue::spec::types::PlannerType;
 use monologue::transcript::diff::{diff, diff_runs};
 use monologue::transcript::record::Transcript;
 use monologue::transcript::replay::{EnvMode, What, fork, replay, replay_dir, task_of};
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("monologue-replay-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn planner(kind: PlannerType) -> PlannerConfig {
-    let mut cfg = PlannerConfig::oracle();
-    cfg.spec.planner = kind;
-    cfg
-}
-
-/// Runs one episode into a transcript file and reads it back.
-fn record(task: &CompiledTask, seed: u64, cfg: &PlannerConfig, out: &Path) -> Transcript {
-    let mut p = cfg.open().unwrap();
-    let mut rec = Recorder::create(out, false).unwrap();
-    monologue::run::run_episode(
-        task,
-        seed,
-        p.as_mut(),
-        cfg.record(),
-        &mut Scripted::new(&task.human),
-        &mut rec,
-    )
-    .unwrap();
-    Transcript::read(out).unwrap()
-}
 
 /// Every task file shipped under specs/tasks, relative to the package root.
 fn shipped_tasks() -> Vec<PathBuf> {
@@ -336,10 +308,6 @@ fn whole_runs_replay_and_diff() {
 
 fn r_count(dir: &Path) -> usize {
     monologue::transcript::transcript_files(dir).unwrap().len()
-}
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_monologue"))
 }
 
 #[test]

@@ -4,37 +4,16 @@
 
 mod common;
 
-use monologue::compile::{CompiledTask, Compiler};
+use common::{monologue, run, tmp};
+
+use monologue::compile::Compiler;
 use monologue::graph::EndReason;
 use monologue::planner::PlannerConfig;
-use monologue::run::human::Scripted;
 use monologue::run::record::Memory;
 use monologue::spec::types::{PlannerType, VariantSpec};
-use monologue::transcript::record::{Outcome, Record, Transcript};
+use monologue::transcript::record::{Record, Transcript};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("monologue-runtime-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn run(task: &CompiledTask, seed: u64, cfg: &PlannerConfig) -> (Outcome, Memory) {
-    let mut p = cfg.open().unwrap();
-    let mut sink = Memory::default();
-    let o = monologue::run::run_episode(
-        task,
-        seed,
-        p.as_mut(),
-        cfg.record(),
-        &mut Scripted::new(&task.human),
-        &mut sink,
-    )
-    .unwrap();
-    (o, sink)
-}
 
 fn kitchen_tasks() -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir("specs/tasks/kitchen")
@@ -217,13 +196,6 @@ fn a_scripted_planner_reads_its_file() {
     assert_eq!(o.reason, EndReason::Stop);
     assert!(!o.success);
     assert!(m.text.ends_with("Robot: 1. done."));
-}
-
-fn monologue(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_monologue"))
-        .args(args)
-        .output()
-        .unwrap()
 }
 
 #[test]

@@ -3,10 +3,13 @@
 //! every task without noise, feedback raises success as in the paper's
 //! table 1, and hidden objects are reported when revealed.
 
+mod common;
+
+use common::run;
+
 use monologue::compile::{CompiledTask, Compiler};
 use monologue::env::{Action, Environment};
 use monologue::planner::PlannerConfig;
-use monologue::run::human::Scripted;
 use monologue::run::record::Memory;
 use monologue::spec::types::{PlannerType, VariantSpec};
 use monologue::transcript::record::Record;
@@ -20,25 +23,6 @@ fn sim_tasks() -> Vec<PathBuf> {
         .collect();
     v.sort();
     v
-}
-
-fn run(
-    task: &CompiledTask,
-    seed: u64,
-    cfg: &PlannerConfig,
-) -> (monologue::transcript::record::Outcome, Memory) {
-    let mut p = cfg.open().unwrap();
-    let mut sink = Memory::default();
-    let o = monologue::run::run_episode(
-        task,
-        seed,
-        p.as_mut(),
-        cfg.record(),
-        &mut Scripted::new(&task.human),
-        &mut sink,
-    )
-    .unwrap();
-    (o, sink)
 }
 
 /// The env with no noise, failures or disturbances.
