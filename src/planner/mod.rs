@@ -43,8 +43,6 @@ pub struct PlanRequest<'a> {
 pub struct Completion {
     /// The raw completion.
     pub text: String,
-    /// Served from the response cache.
-    pub cached: bool,
     /// Requests it took.
     pub attempts: u32,
     /// Requests that were answered (not counting cache hits).
@@ -54,6 +52,14 @@ pub struct Completion {
     pub cache_hits: u32,
     /// Scores of candidate lines, for scoring planners.
     pub scores: Option<Json>,
+}
+
+impl Completion {
+    /// Served wholly from the response cache (or a recording): no request
+    /// was answered for it.
+    pub fn cached(&self) -> bool {
+        self.cache_hits > 0 && self.calls == 0
+    }
 }
 
 /// A planner failure: the episode ends as `planner_error` with this reason.

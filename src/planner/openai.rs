@@ -101,7 +101,6 @@ impl OpenAi {
             return Ok((
                 v,
                 Completion {
-                    cached: true,
                     cache_hits: 1,
                     ..Completion::default()
                 },
@@ -458,17 +457,13 @@ impl Planner for OpenAi {
         options: &[String],
     ) -> std::result::Result<(Vec<f64>, Completion), PlannerError> {
         let mut scores = vec![];
-        let mut total = Completion {
-            cached: true,
-            ..Completion::default()
-        };
+        let mut total = Completion::default();
         for o in options {
             let (s, c) = self.score_one(req.prompt, o)?;
             scores.push(s);
             total.attempts += c.attempts;
             total.calls += c.calls;
             total.cache_hits += c.cache_hits;
-            total.cached &= c.cached;
         }
         Ok((scores, total))
     }

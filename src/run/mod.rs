@@ -554,13 +554,13 @@ impl<'t> Episode<'t> {
                 Err(e) if interrupted() => return Ok(Some((EndReason::Interrupted, Some(e)))),
                 Err(e) => return Ok(Some((EndReason::PlannerError, Some(e)))),
             };
-            stats.calls += completion.calls.max(u32::from(!completion.cached));
-            stats.cache_hits += completion.cache_hits.max(u32::from(completion.cached));
+            stats.calls += completion.calls.max(u32::from(!completion.cached()));
+            stats.cache_hits += completion.cache_hits;
             let info = PlanInfo {
                 completion: completion.text.clone(),
                 prompt_hash: prompt_hash(&prompt),
                 latency_ms: started.elapsed().as_secs_f64() * 1000.0,
-                cached: completion.cached,
+                cached: completion.cached(),
                 attempts: Some(completion.attempts),
                 scores: completion.scores.clone(),
             };

@@ -156,7 +156,7 @@ impl Planner for RecordedPlanner {
             Some(text) => Ok(Completion {
                 text,
                 attempts: 1,
-                cached: true,
+                cache_hits: 1,
                 ..Completion::default()
             }),
             None => Err(PlannerError("the recording has no more completions".into())),
