@@ -7,7 +7,7 @@ use monologue::compile::Compiler;
 use monologue::env::physics::{MAX_SETTLE_STEPS, Table};
 use monologue::planner::PlannerConfig;
 use monologue::run::human::Scripted;
-use monologue::run::record::Memory;
+use monologue::run::sink::Memory;
 use monologue::spec::types::{ObjectKind, PlannerType};
 use std::path::Path;
 

@@ -7,7 +7,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use monologue::compile::Compiler;
 use monologue::planner::PlannerConfig;
 use monologue::run::human::Scripted;
-use monologue::run::record::Memory;
+use monologue::run::sink::Memory;
 use monologue::spec::types::{PlannerType, VariantSpec};
 use std::hint::black_box;
 use std::path::Path;

@@ -5,8 +5,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use monologue::compile::Compiler;
 use monologue::planner::PlannerConfig;
+use monologue::replay::{EnvMode, replay_dir};
 use monologue::spec::types::PlannerType;
-use monologue::transcript::replay::{EnvMode, replay_dir};
 use std::path::{Path, PathBuf};
 
 /// Runs kitchen_paper (11 seeds) and sim_paper (20 seeds) into `out`.
@@ -65,7 +65,7 @@ fn replay_and_diff(c: &mut Criterion) {
         "diff two 1,008-episode runs (text_feedback vs oracle)",
         |bench| {
             bench.iter(|| {
-                let d = monologue::transcript::diff::diff_runs(&a, &b).unwrap();
+                let d = monologue::replay::diff::diff_runs(&a, &b).unwrap();
                 assert!(!d.same);
             })
         },

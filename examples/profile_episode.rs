@@ -4,7 +4,7 @@
 use monologue::compile::Compiler;
 use monologue::planner::PlannerConfig;
 use monologue::run::human::Scripted;
-use monologue::run::record::Memory;
+use monologue::run::sink::Memory;
 use monologue::spec::types::PlannerType;
 use std::path::Path;
 

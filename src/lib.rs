@@ -1,11 +1,7 @@
 //! monologue: compile, run, record, replay and diff closed-loop LLM-planner
 //! episodes in the style of Inner Monologue.
-//!
-//! Pipeline: spec files ([`spec`]) -> embedded languages ([`lang`]) ->
-//! compiled formats and tasks ([`compile`], using [`prompt`] for patterns
-//! and templates) -> the episode graph ([`graph`]) -> episodes ([`run`],
-//! against [`env`]) -> transcripts ([`transcript`]).
 
+pub mod cancel;
 pub mod compile;
 pub mod env;
 pub mod error;
@@ -14,6 +10,8 @@ pub mod graph;
 pub mod lang;
 pub mod planner;
 pub mod prompt;
+pub mod record;
+pub mod replay;
 pub mod run;
 pub mod source;
 pub mod spec;

@@ -299,7 +299,7 @@ fn verdict(held: bool) -> ExitCode {
 }
 
 fn on_ctrl_c() {
-    let _ = ctrlc::set_handler(monologue::run::interrupt);
+    let _ = ctrlc::set_handler(monologue::cancel::interrupt);
 }
 
 fn format_path(arg: &str) -> PathBuf {
@@ -362,7 +362,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
                     .join(&t.name)
                     .join(format!("seed-{seed:04}.jsonl"))
             });
-            let mut rec = monologue::run::record::Recorder::create(&out, true)?;
+            let mut rec = monologue::run::sink::Recorder::create(&out, true)?;
             let mut h: Box<dyn monologue::run::human::Human> = match human {
                 HumanArg::Scripted => Box::new(monologue::run::human::Scripted::new(&t.human)),
                 HumanArg::Terminal => Box::new(monologue::run::human::Terminal),
@@ -424,7 +424,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
             let summary = monologue::eval::eval_suite(&mut c, &s, &opts)?;
             out!("{}", summary.markdown());
             eprintln!("summaries in {}/summary.md, .json, .csv", out.display());
-            Ok(if monologue::run::interrupted() {
+            Ok(if monologue::cancel::interrupted() {
                 ExitCode::from(130)
             } else {
                 ExitCode::SUCCESS
@@ -441,13 +441,13 @@ fn run(cmd: Command) -> Result<ExitCode> {
             let t = c.compile_task(&task)?;
             let recorded = transcript
                 .as_deref()
-                .map(monologue::transcript::record::Transcript::read)
+                .map(monologue::record::Transcript::read)
                 .transpose()?;
             let seed = recorded
                 .as_ref()
                 .and_then(|r| r.header.seed)
                 .unwrap_or(seed);
-            let bytes = monologue::env::tabletop::picture_at(&t, seed, recorded.as_ref(), step)?;
+            let bytes = monologue::replay::picture_at(&t, seed, recorded.as_ref(), step)?;
             std::fs::write(&png, bytes).map_err(|e| Error::io(png.display(), e))?;
             outln!("{}", png.display());
             Ok(ExitCode::SUCCESS)
@@ -462,7 +462,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
             llm,
             json,
         } => {
-            use monologue::transcript::replay;
+            use monologue::replay;
             let mode = match env {
                 EnvArg::Recorded => replay::EnvMode::Recorded,
                 EnvArg::Live => replay::EnvMode::Live,
@@ -472,13 +472,13 @@ fn run(cmd: Command) -> Result<ExitCode> {
                 print_report(json, &r, r.text())?;
                 return Ok(verdict(r.identical == r.episodes));
             }
-            let recorded = monologue::transcript::record::Transcript::read(&episode)?;
+            let recorded = monologue::record::Transcript::read(&episode)?;
             let mut c = Compiler::new();
             let t = replay::task_of(&mut c, &recorded, task.as_deref())?;
             if let (Some(k), Some(out)) = (fork_at, out) {
                 let config = planner_config(&mut c, planner.as_deref(), &llm)?;
                 let mut p = config.open()?;
-                let mut rec = monologue::run::record::Recorder::create(&out, true)?;
+                let mut rec = monologue::run::sink::Recorder::create(&out, true)?;
                 on_ctrl_c();
                 let o = replay::fork(&t, &recorded, k, p.as_mut(), config.record(), &mut rec)?;
                 eprintln!(
@@ -495,7 +495,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
             Ok(verdict(r.identical))
         }
         Command::Diff { a, b, json } => {
-            use monologue::transcript::diff;
+            use monologue::replay::diff;
             if a.is_dir() != b.is_dir() {
                 return Err(Error::input(format!(
                     "diff compares two transcripts or two run directories, not a {} and a {}",
@@ -509,8 +509,8 @@ fn run(cmd: Command) -> Result<ExitCode> {
                 d.same
             } else {
                 let (ta, tb) = (
-                    monologue::transcript::record::Transcript::read(&a)?,
-                    monologue::transcript::record::Transcript::read(&b)?,
+                    monologue::record::Transcript::read(&a)?,
+                    monologue::record::Transcript::read(&b)?,
                 );
                 let d = diff::diff(&ta, &tb);
                 print_report(json, &d, d.text())?;

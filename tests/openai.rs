@@ -10,10 +10,10 @@ use common::server::{Reply, Server};
 use monologue::compile::{CompiledTask, Compiler};
 use monologue::graph::EndReason;
 use monologue::planner::{PlannerConfig, PlannerOptions};
+use monologue::record::{Record, Transcript};
 use monologue::run::human::Scripted;
-use monologue::run::record::{Memory, Recorder};
+use monologue::run::sink::{Memory, Recorder};
 use monologue::spec::types::{ApiMode, PlannerType};
-use monologue::transcript::record::{Record, Transcript};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -41,7 +41,7 @@ fn config(base: &str, cache: Option<PathBuf>) -> PlannerConfig {
     c
 }
 
-fn plans(m: &Memory) -> Vec<monologue::transcript::record::Event> {
+fn plans(m: &Memory) -> Vec<monologue::record::Event> {
     m.records
         .iter()
         .filter_map(|r| match r {

@@ -16,9 +16,9 @@ use common::{record, tmp};
 
 use monologue::compile::Compiler;
 use monologue::planner::{PlannerConfig, PlannerOptions};
-use monologue::transcript::diff::diff;
-use monologue::transcript::record::EndReason;
-use monologue::transcript::replay::{EnvMode, replay};
+use monologue::record::EndReason;
+use monologue::replay::diff::diff;
+use monologue::replay::{EnvMode, replay};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
@@ -135,10 +135,7 @@ fn saycan_scores_match_the_models_own_log_likelihoods() {
         // The first step's prompt, and the scores monologue gave its candidates.
         let prompt = monologue::run::first_prompt(&task, seed).unwrap();
         let plan = t.events.iter().find_map(|e| e.plan.as_ref()).unwrap();
-        assert_eq!(
-            plan.prompt_hash,
-            monologue::transcript::record::prompt_hash(&prompt)
-        );
+        assert_eq!(plan.prompt_hash, monologue::record::prompt_hash(&prompt));
         let table = plan.scores.as_ref().unwrap().as_array().unwrap();
         let mut rows: Vec<(String, f64)> = table
             .iter()

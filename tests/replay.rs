@@ -9,11 +9,11 @@ mod common;
 use common::{bin, planner, record, tmp};
 
 use monologue::compile::Compiler;
-use monologue::run::record::Recorder;
+use monologue::record::Transcript;
+use monologue::replay::diff::{diff, diff_runs};
+use monologue::replay::{EnvMode, What, fork, replay, replay_dir, task_of};
+use monologue::run::sink::Recorder;
 use monologue::spec::types::PlannerType;
-use monologue::transcript::diff::{diff, diff_runs};
-use monologue::transcript::record::Transcript;
-use monologue::transcript::replay::{EnvMode, What, fork, replay, replay_dir, task_of};
 use std::path::{Path, PathBuf};
 
 /// Every task file shipped under specs/tasks, relative to the package root.
@@ -291,7 +291,7 @@ fn whole_runs_replay_and_diff() {
     // A run whose task no longer replays is grouped by where it diverges.
     let broken = dir.join("broken");
     std::fs::create_dir_all(&broken).unwrap();
-    let one = monologue::transcript::transcript_files(&a).unwrap()[0].clone();
+    let one = monologue::record::transcript_files(&a).unwrap()[0].clone();
     let mut t = Transcript::read(&one).unwrap();
     let first_plan = t.events.iter_mut().find(|e| e.plan.is_some()).unwrap();
     first_plan.plan.as_mut().unwrap().prompt_hash = "blake3:00".into();
@@ -307,7 +307,7 @@ fn whole_runs_replay_and_diff() {
 }
 
 fn r_count(dir: &Path) -> usize {
-    monologue::transcript::transcript_files(dir).unwrap().len()
+    monologue::record::transcript_files(dir).unwrap().len()
 }
 
 #[test]
@@ -490,8 +490,7 @@ fn snapshots_of_replay_and_diff_output() {
 fn recorded_real_model_episodes_replay_without_a_server() {
     // SmolLM2-135M episodes recorded against the local llama-cpp-python
     // server (tests/fixtures/real_llm/README.md); no server runs here.
-    let files =
-        monologue::transcript::transcript_files(Path::new("tests/fixtures/real_llm")).unwrap();
+    let files = monologue::record::transcript_files(Path::new("tests/fixtures/real_llm")).unwrap();
     assert!(files.len() >= 2, "{files:?}");
     let mut c = Compiler::new();
     for f in files {

@@ -4,7 +4,7 @@
 use monologue::compile::Compiler;
 use monologue::prompt::format::Format;
 use monologue::prompt::parse::{parse_text, render_text};
-use monologue::transcript::record::Transcript;
+use monologue::record::Transcript;
 use serde_json::{Value, json};
 use std::path::Path;
 
@@ -56,7 +56,7 @@ fn tmpdir(name: &str) -> std::path::PathBuf {
 
 /// Deletes every `text` field of every event in the JSONL files of a directory.
 fn strip_text(dir: &Path) {
-    for f in monologue::transcript::transcript_files(dir).unwrap() {
+    for f in monologue::record::transcript_files(dir).unwrap() {
         let body = std::fs::read_to_string(&f).unwrap();
         let mut out = String::new();
         for line in body.lines() {

@@ -9,9 +9,9 @@ use common::{monologue, run, tmp};
 use monologue::compile::Compiler;
 use monologue::graph::EndReason;
 use monologue::planner::PlannerConfig;
-use monologue::run::record::Memory;
+use monologue::record::{Record, Transcript};
+use monologue::run::sink::Memory;
 use monologue::spec::types::{PlannerType, VariantSpec};
-use monologue::transcript::record::{Record, Transcript};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

@@ -10,9 +10,9 @@ use common::run;
 use monologue::compile::{CompiledTask, Compiler};
 use monologue::env::{Action, Environment};
 use monologue::planner::PlannerConfig;
-use monologue::run::record::Memory;
+use monologue::record::Record;
+use monologue::run::sink::Memory;
 use monologue::spec::types::{PlannerType, VariantSpec};
-use monologue::transcript::record::Record;
 use std::path::{Path, PathBuf};
 
 fn sim_tasks() -> Vec<PathBuf> {

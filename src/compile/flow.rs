@@ -9,7 +9,7 @@ use crate::env::{HUMAN_CHANNEL, channel_fields, channels};
 use crate::error::{Diagnostic, names_hint};
 use crate::graph::{EndReason, Graph, Node, Op};
 use crate::lang::LangError;
-use crate::lang::eval::{self, Scope, Value};
+use crate::lang::evaluator::{self, Scope, Value};
 use crate::lang::expr::Expr;
 use crate::lang::flow::{Bound, Name, Stmt, StmtKind};
 use crate::lang::pattern::SlotType;
@@ -385,7 +385,7 @@ impl Lowerer<'_> {
                 if names::is_constant(cond) {
                     let all = self.all_channels();
                     let mut scope = Channels(self.feedback, &all);
-                    return match eval::eval(cond, &mut scope) {
+                    return match evaluator::eval(cond, &mut scope) {
                         Ok(v) => self.block(if v.truthy() { then } else { els }),
                         Err(e) => {
                             let d = self.c.lang_diag_s(self.src, e);

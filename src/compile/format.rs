@@ -5,10 +5,9 @@
 use super::{Compiler, key_at, node_at};
 use crate::error::{Diagnostic, Error, Result, names_hint};
 use crate::lang::{expr, flow, pattern};
-use crate::prompt::format::{
-    DEFAULT_PROMPT, Form, Format, FormatParts, Kind, Layout, RESERVED_KINDS,
-};
+use crate::prompt::format::{DEFAULT_PROMPT, Form, Format, FormatParts, Kind, Layout};
 use crate::prompt::parse::parse_text;
+use crate::record::RESERVED_KINDS;
 use crate::source::Span;
 use crate::spec::types::{FormSpec, FormatSpec, SpecKind};
 use crate::spec::{Loaded, Spanned, normalize};

@@ -1,6 +1,7 @@
 //! Spec + ASTs -> compiled formats, envs and tasks. Every static check
 //! lives here; anything that compiles can run without a spec error.
 
+mod action;
 mod flow;
 mod format;
 pub mod names;

@@ -6,7 +6,7 @@
 use crate::env::{Param, Signature, Vocab};
 use crate::error::names_hint;
 use crate::lang::LangError;
-use crate::lang::eval::BUILTINS;
+use crate::lang::evaluator::BUILTINS;
 use crate::lang::expr::{CmpOp, Expr, ExprKind, Lit};
 use std::collections::HashMap;
 

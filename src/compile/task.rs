@@ -17,11 +17,11 @@ use crate::lang::expr::{self, Expr};
 use crate::lang::flow;
 use crate::lang::pattern::SlotType;
 use crate::prompt::format::{ACTION_KIND, Matcher};
+use crate::record::{ACT, sha256_hex};
 use crate::source::Span;
 use crate::spec::types::{ArgType, HumanSpec, SpecKind, TaskSpec, VariantSpec};
 use crate::spec::yaml::{Node, NodeValue};
 use crate::spec::{Spanned, de, normalize};
-use crate::transcript::record::sha256_hex;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -286,10 +286,10 @@ impl Compiler {
             );
         }
         records.insert(
-            "act".into(),
+            ACT.into(),
             vec!["ok".into(), "skill".into(), "detail".into(), "step".into()],
         );
-        flow_scope.vars.push("act".into());
+        flow_scope.vars.push(ACT.into());
         flow_scope.records = records;
         flow_scope.statement_words = flow::STATEMENT_WORDS;
         flow_scope.forms = forms;

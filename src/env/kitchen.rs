@@ -380,10 +380,12 @@ mod tests {
     use crate::env::scene::{Fact, Scene};
 
     fn env() -> KitchenEnv {
-        let mut c = crate::compile::Compiler::new();
-        let e = c
-            .compile_env(std::path::Path::new("specs/envs/kitchen.yaml"), None, None)
+        let mut loader = crate::spec::Loader::new();
+        let loaded = loader
+            .load_env_with(std::path::Path::new("specs/envs/kitchen.yaml"), None, None)
             .unwrap();
+        let mut spec = loaded.spec;
+        let vocab = Arc::new(Vocab::new(&spec));
         let scene = Scene {
             objects: vec!["coke".into(), "sponge".into()],
             facts: vec![
@@ -393,10 +395,9 @@ mod tests {
             names: Default::default(),
             attempts: 1,
         };
-        let mut spec = (*e.spec).clone();
         spec.policy.failure_rate.clear();
         spec.policy.disturbances.clear();
-        KitchenEnv::new(&Arc::new(spec), e.vocab, &scene, 0)
+        KitchenEnv::new(&Arc::new(spec), vocab, &scene, 0)
     }
 
     #[test]

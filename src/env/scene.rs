@@ -4,7 +4,7 @@
 use super::Vocab;
 use super::world::{Support, World};
 use crate::lang::LangError;
-use crate::lang::eval::{self, Scope, Value};
+use crate::lang::evaluator::{self, Scope, Value};
 use crate::lang::expr::{Expr, ExprKind};
 use indexmap::IndexMap;
 use rand::seq::{IndexedRandom, SliceRandom};
@@ -220,7 +220,7 @@ pub fn sample(sampler: &Sampler, vocab: &Vocab, seed: u64) -> Result<Scene, Samp
                     rng: &mut rng,
                     names: &names,
                 };
-                eval::eval(expr, &mut scope).map_err(|error| SampleError {
+                evaluator::eval(expr, &mut scope).map_err(|error| SampleError {
                     field: format!("scene.draw.{name}"),
                     error,
                 })?
@@ -283,7 +283,7 @@ pub fn sample(sampler: &Sampler, vocab: &Vocab, seed: u64) -> Result<Scene, Samp
                 rng: &mut rng,
                 names: &names,
             };
-            let ok = eval::eval(req, &mut scope).map_err(|error| SampleError {
+            let ok = evaluator::eval(req, &mut scope).map_err(|error| SampleError {
                 field: "scene.require".into(),
                 error,
             })?;
@@ -298,7 +298,7 @@ pub fn sample(sampler: &Sampler, vocab: &Vocab, seed: u64) -> Result<Scene, Samp
                     rng: &mut rng,
                     names: &names,
                 };
-                eval::eval(expr, &mut scope).map_err(|error| SampleError {
+                evaluator::eval(expr, &mut scope).map_err(|error| SampleError {
                     field: format!("slots.{name}"),
                     error,
                 })?
@@ -341,8 +341,8 @@ fn apply_fact(
 ) -> Result<(), LangError> {
     match &e.kind {
         ExprKind::Call(f, args) if args.len() == 2 => {
-            let a = eval::eval_with(&args[0], scope, locals)?;
-            let b = eval::eval_with(&args[1], scope, locals)?;
+            let a = evaluator::eval_with(&args[0], scope, locals)?;
+            let b = evaluator::eval_with(&args[1], scope, locals)?;
             let (Some(a), Some(b)) = (a.as_name(), b.as_name()) else {
                 return Err(LangError::new(
                     "a start fact relates two named things",
@@ -363,7 +363,7 @@ fn apply_fact(
         ExprKind::Quant {
             var, domain, body, ..
         } => {
-            let d = eval::eval_with(domain, scope, locals)?;
+            let d = evaluator::eval_with(domain, scope, locals)?;
             let Value::List(items) = d else {
                 return Err(LangError::new("`all` needs a list", domain.span));
             };

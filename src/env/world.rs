@@ -3,7 +3,7 @@
 //! The kitchen runs on it directly; the tabletop derives it from physics.
 
 use super::{ObjInfo, Vocab};
-use crate::lang::eval::{Scope, Value};
+use crate::lang::evaluator::{Scope, Value};
 use indexmap::IndexMap;
 use serde::Serialize;
 use std::sync::Arc;

@@ -6,9 +6,9 @@ use crate::compile::{CompiledSuite, CompiledTask, Compiler};
 use crate::error::{Error, Result};
 use crate::graph::EndReason;
 use crate::planner::PlannerConfig;
+use crate::record::{Outcome, Transcript};
 use crate::run::human::Scripted;
-use crate::run::record::Recorder;
-use crate::transcript::record::{Outcome, Transcript};
+use crate::run::sink::Recorder;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -172,7 +172,7 @@ pub fn run(units: &[Unit], seeds: u32, opts: &EvalOptions) -> Result<Vec<Done>> 
                     }
                 };
                 loop {
-                    if stop.load(Ordering::SeqCst) || crate::run::interrupted() {
+                    if stop.load(Ordering::SeqCst) || crate::cancel::interrupted() {
                         return;
                     }
                     let k = next.fetch_add(1, Ordering::SeqCst);

@@ -3,47 +3,9 @@
 //! and replays align on its node ids.
 
 use crate::lang::expr::Expr;
+pub use crate::record::EndReason;
 use crate::source::Span;
-use serde::{Deserialize, Serialize};
 use std::fmt::Write;
-
-/// Why an episode ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EndReason {
-    /// The planner (or a flow condition) stopped.
-    Stop,
-    /// The goal was reached (a flow `end goal_reached`).
-    GoalReached,
-    /// The step bound ran out.
-    MaxSteps,
-    /// The planner kept writing lines no pattern matches.
-    Invalid,
-    /// The planner failed (server errors after all attempts).
-    PlannerError,
-    /// The environment failed.
-    EnvError,
-    /// The user interrupted the run.
-    Interrupted,
-}
-
-impl EndReason {
-    /// Reasons a flow's `end` statement may name.
-    pub const FLOW: [EndReason; 3] = [EndReason::Stop, EndReason::GoalReached, EndReason::MaxSteps];
-
-    /// The reason as written.
-    pub fn name(self) -> &'static str {
-        match self {
-            EndReason::Stop => "stop",
-            EndReason::GoalReached => "goal_reached",
-            EndReason::MaxSteps => "max_steps",
-            EndReason::Invalid => "invalid",
-            EndReason::PlannerError => "planner_error",
-            EndReason::EnvError => "env_error",
-            EndReason::Interrupted => "interrupted",
-        }
-    }
-}
 
 /// What a node does.
 #[derive(Clone, Debug)]

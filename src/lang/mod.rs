@@ -1,9 +1,9 @@
 //! The three embedded languages, each a pest grammar in grammar/ parsed into
 //! a typed AST: [`flow`] (episode control flow), [`pattern`] (line formats that
-//! render and parse), [`expr`] (predicates and values), plus [`eval`], the
+//! render and parse), [`expr`] (predicates and values), plus [`evaluator`], the
 //! expression evaluator. Pest types stay inside this module.
 
-pub mod eval;
+pub mod evaluator;
 pub mod expr;
 pub mod flow;
 pub mod pattern;

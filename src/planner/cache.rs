@@ -4,7 +4,7 @@
 //! and crash-safe; only valid responses are stored, never errors.
 
 use crate::error::{Error, Result};
-use crate::transcript::record::sha256_hex;
+use crate::record::sha256_hex;
 use rusqlite::{Connection, OptionalExtension, params};
 use serde_json::Value as Json;
 use std::path::{Path, PathBuf};

@@ -3,6 +3,7 @@
 //! the goal), `text_feedback` (sees only what the prompt shows), `scripted`.
 
 pub mod cache;
+pub mod lines;
 pub mod openai;
 pub mod oracle;
 pub mod scripted;
@@ -13,8 +14,8 @@ use crate::compile::CompiledTask;
 use crate::env::Environment;
 use crate::error::{Error, Result};
 use crate::lang::expr::Expr;
+use crate::record::Event;
 use crate::spec::types::{PlannerSpec, PlannerType};
-use crate::transcript::record::Event;
 use serde_json::Value as Json;
 use std::path::{Path, PathBuf};
 

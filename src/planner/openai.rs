@@ -110,7 +110,7 @@ impl OpenAi {
         let mut last = String::new();
         let mut rng = rand::rng();
         for attempt in 1..=self.spec.attempts.max(1) {
-            if crate::run::interrupted() {
+            if crate::cancel::interrupted() {
                 return Err(PlannerError("interrupted".into()));
             }
             let wait = match self.attempt(&url, body, check) {
@@ -145,7 +145,7 @@ impl OpenAi {
             let sleep = wait.unwrap_or(jittered).min(MAX_BACKOFF);
             let until = Instant::now() + sleep;
             while Instant::now() < until {
-                if crate::run::interrupted() {
+                if crate::cancel::interrupted() {
                     return Err(PlannerError("interrupted".into()));
                 }
                 std::thread::sleep((until - Instant::now()).min(Duration::from_millis(50)));
@@ -186,7 +186,7 @@ impl OpenAi {
         loop {
             match rx.recv_timeout(Duration::from_millis(50)) {
                 Ok(r) => return r.map_err(|e| Failure::Retry(e, None)),
-                Err(std::sync::mpsc::RecvTimeoutError::Timeout) if crate::run::interrupted() => {
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) if crate::cancel::interrupted() => {
                     return Err(Failure::Fatal("interrupted".into()));
                 }
                 Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {}

@@ -2,7 +2,7 @@
 //! noise-free model, and writes the next correct line. After a failure the
 //! world shows it, so it simply plans again (re-trying failed actions).
 
-use super::search::next_text;
+use super::lines::next_text;
 use super::{Completion, PlanRequest, Planner, PlannerError};
 
 /// The oracle planner.

@@ -1,18 +1,12 @@
-//! Planning on the env's noise-free model: breadth-first search from a world
-//! state to one where the goal holds, and writing actions, sub-goals and
-//! thoughts as the format's text.
+//! Planning on the env's noise-free model: weighted A* from a world state to
+//! one where the goal holds, guided by how much of the goal a state satisfies.
 
-use crate::compile::CompiledTask;
 use crate::env::world::{Support, World};
 use crate::env::{Action, Environment};
-use crate::lang::eval;
-use crate::lang::eval::Value;
+use crate::lang::evaluator;
+use crate::lang::evaluator::Value;
 use crate::lang::expr::Expr;
 use crate::lang::expr::ExprKind;
-use crate::lang::pattern::SlotType;
-use crate::prompt::format::ACTION_KIND;
-use crate::prompt::pattern::{Data, render};
-use crate::transcript::record::Event;
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashSet};
 
@@ -24,7 +18,7 @@ pub const MAX_STATES: usize = 50_000;
 /// Does the goal hold in this world?
 pub fn holds(goal: &Expr, world: &World) -> bool {
     let mut w = world.clone();
-    eval::eval(goal, &mut w)
+    evaluator::eval(goal, &mut w)
         .map(|v| v.truthy())
         .unwrap_or(false)
 }
@@ -58,7 +52,7 @@ pub fn progress(goal: &Expr, world: &World) -> f64 {
 
 fn soft(e: &Expr, w: &mut World, locals: &mut Vec<(String, Value)>) -> f64 {
     let crisp = |e: &Expr, w: &mut World, locals: &Vec<(String, Value)>| -> f64 {
-        eval::eval_with(e, w, locals)
+        evaluator::eval_with(e, w, locals)
             .map(|v| if v.truthy() { 1.0 } else { 0.0 })
             .unwrap_or(0.0)
     };
@@ -73,7 +67,7 @@ fn soft(e: &Expr, w: &mut World, locals: &mut Vec<(String, Value)>) -> f64 {
             domain,
             body,
         } => {
-            let Ok(Value::List(items)) = eval::eval_with(domain, w, locals) else {
+            let Ok(Value::List(items)) = evaluator::eval_with(domain, w, locals) else {
                 return 0.0;
             };
             if items.is_empty() {
@@ -92,7 +86,7 @@ fn soft(e: &Expr, w: &mut World, locals: &mut Vec<(String, Value)>) -> f64 {
             }
         }
         ExprKind::Call(f, args) if f == "stacked" && args.len() == 1 => {
-            let Ok(Value::List(items)) = eval::eval_with(&args[0], w, locals) else {
+            let Ok(Value::List(items)) = evaluator::eval_with(&args[0], w, locals) else {
                 return 0.0;
             };
             let names: Vec<String> = items
@@ -177,164 +171,4 @@ pub fn plan(model: &dyn Environment, start: &World, goal: &Expr) -> Option<(Vec<
         }
     }
     None
-}
-
-/// The skill that ends an episode: an argument-less `done` or `stop`.
-pub fn terminal_skill(task: &CompiledTask) -> Option<&str> {
-    task.env
-        .spec
-        .skills
-        .iter()
-        .find(|(n, args)| args.is_empty() && matches!(n.as_str(), "done" | "stop"))
-        .map(|(n, _)| n.as_str())
-}
-
-/// Writes an action as the planner's part of an action line (join + body +
-/// constant suffixes such as " and continue").
-pub fn action_text(
-    task: &CompiledTask,
-    kind: usize,
-    suffixes: &[(Vec<usize>, bool)],
-    a: &Action,
-) -> Option<String> {
-    let fmt = &task.format.format;
-    let k = &fmt.kinds[kind];
-    let mut body = None;
-    for f in k.forms.iter().filter(|f| f.skill == a.skill) {
-        let free: Vec<&str> = f
-            .pattern
-            .slots()
-            .filter(|s| !matches!(s.ty, SlotType::Choice(_)))
-            .map(|s| s.name.as_str())
-            .collect();
-        if free.len() == a.args.len() && free.iter().all(|s| a.args.contains_key(*s)) {
-            let data: Data = a
-                .args
-                .iter()
-                .map(|(k, v)| (k.clone(), v.clone().into()))
-                .collect();
-            if let Ok(t) = render(&f.pattern, &data) {
-                body = Some(t);
-                break;
-            }
-        }
-    }
-    let mut text = format!("{}{}", k.join, body?);
-    if Some(a.skill.as_str()) == terminal_skill(task) {
-        return Some(text);
-    }
-    for (kinds, _optional) in suffixes {
-        if let Some(t) = kinds.iter().find_map(|&s| {
-            fmt.kinds[s]
-                .forms
-                .iter()
-                .find(|f| f.pattern.is_constant())
-                .and_then(|f| render(&f.pattern, &Data::new()).ok())
-        }) {
-            text.push_str(&t);
-        }
-    }
-    Some(text)
-}
-
-/// The action an action event stands for.
-pub fn action_of(task: &CompiledTask, ev: &Event) -> Option<Action> {
-    let fmt = &task.format.format;
-    let k = &fmt.kinds[fmt.kind(&ev.kind)?];
-    let form = match &ev.form {
-        Some(f) => k.forms.iter().find(|x| &x.name == f)?,
-        None => k.forms.first()?,
-    };
-    let args = task.env.spec.skills.get(&form.skill)?;
-    Some(Action::from_data(&form.skill, args.keys(), &ev.data))
-}
-
-/// Sub-goal sentences for the supports that changed between two worlds.
-pub fn goal_sentences(task: &CompiledTask, start: &World, end: &World) -> Vec<String> {
-    let fmt = &task.format.format;
-    end.objects
-        .iter()
-        .filter(|o| start.object(&o.info.name).map(|s| &s.support) != Some(&o.support))
-        .filter_map(|o| match &o.support {
-            Support::Object(b) => fmt.relation_sentence("on", &o.info.name, b, true),
-            Support::Inside(b) => fmt.relation_sentence("in", &o.info.name, b, true),
-            Support::Location(l) => fmt.relation_sentence("on", &o.info.name, l, false),
-            _ => None,
-        })
-        .collect()
-}
-
-/// Text for a non-action planned kind (a goal list or a thought), given the
-/// world the planner believes in, the goal and the planned end state.
-pub fn other_text(
-    task: &CompiledTask,
-    kind: usize,
-    belief: &World,
-    goal: &Expr,
-    start: &World,
-    model: &dyn Environment,
-) -> String {
-    let fmt = &task.format.format;
-    let k = &fmt.kinds[kind];
-    let planned = plan(model, belief, goal).map(|(_, end)| end);
-    for f in &k.forms {
-        let slots: Vec<_> = f.pattern.slots().collect();
-        let text = match slots.as_slice() {
-            // A list slot: the goal as sub-goal sentences.
-            [s] if matches!(s.ty, SlotType::List { .. }) => {
-                let end = planned.clone().unwrap_or_else(|| belief.clone());
-                let mut data = Data::new();
-                data.insert(s.name.clone(), goal_sentences(task, start, &end).into());
-                render(&f.pattern, &data).ok()
-            }
-            // A constant form (`None.`): when the goal holds.
-            [] if holds(goal, belief) => render(&f.pattern, &Data::new()).ok(),
-            [] => None,
-            // Free text: what is still to do.
-            [s] if !holds(goal, belief) => {
-                let end = planned.clone().unwrap_or_else(|| belief.clone());
-                let todo: Vec<String> = goal_sentences(task, belief, &end)
-                    .iter()
-                    .map(|g| g.replacen(" is ", " is not ", 1))
-                    .collect();
-                let mut data = Data::new();
-                data.insert(
-                    s.name.clone(),
-                    if todo.is_empty() {
-                        "The goal is not reached yet.".to_string()
-                    } else {
-                        todo.join(" ")
-                    }
-                    .into(),
-                );
-                render(&f.pattern, &data).ok()
-            }
-            _ => None,
-        };
-        if let Some(t) = text {
-            return format!("{}{}", k.join, t);
-        }
-    }
-    String::new()
-}
-
-/// The next line a planner believing in `belief` writes for `kind`.
-pub fn next_text(
-    task: &CompiledTask,
-    kind: usize,
-    suffixes: &[(Vec<usize>, bool)],
-    model: &dyn Environment,
-    belief: &World,
-    goal: &Expr,
-    start: &World,
-) -> String {
-    if task.format.format.kinds[kind].name != ACTION_KIND {
-        return other_text(task, kind, belief, goal, start, model);
-    }
-    let next = plan(model, belief, goal).and_then(|(p, _)| p.into_iter().next());
-    let action = match next {
-        Some(a) => a,
-        None => Action::new(terminal_skill(task).unwrap_or("done"), &[]),
-    };
-    action_text(task, kind, suffixes, &action).unwrap_or_default()
 }

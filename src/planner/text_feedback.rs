@@ -10,11 +10,12 @@
 //! After the first call it never reads the true world: the belief changes
 //! only through the actions it chose and the feedback it was shown.
 
-use super::search::{action_of, next_text};
+use super::lines::next_text;
 use super::{Completion, PlanRequest, Planner, PlannerError};
 use crate::env::world::{Support, World};
 use crate::prompt::format::ACTION_KIND;
-use crate::transcript::record::Event;
+use crate::record::ACT;
+use crate::record::Event;
 
 /// The text-feedback planner.
 #[derive(Default)]
@@ -25,7 +26,7 @@ pub struct TextFeedback {
 }
 
 fn is_visible(e: &Event) -> bool {
-    !e.silent && e.kind != "act"
+    !e.silent && e.kind != ACT
 }
 
 fn names(v: Option<&serde_json::Value>) -> Vec<String> {
@@ -77,7 +78,7 @@ impl TextFeedback {
                 .take_while(|e| e.kind != ACTION_KIND)
                 .copied()
                 .collect();
-            let Some(action) = action_of(req.task, ev) else {
+            let Some(action) = req.task.action_of(ev) else {
                 continue;
             };
             let Ok(after) = req.env.model(&belief, &action) else {

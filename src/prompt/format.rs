@@ -5,11 +5,8 @@
 use super::pattern::{Data, RegexBuilder, render};
 use crate::lang::expr::Expr;
 use crate::lang::pattern::Pattern;
-use crate::transcript::record::Event;
+use crate::record::{ACT, Event, INVALID, UNPARSED};
 use regex::Regex;
-
-/// Event kinds every transcript may hold that no format defines.
-pub const RESERVED_KINDS: &[&str] = &["act", "invalid", "unparsed"];
 
 /// The kind whose events `act` executes and that counts steps.
 pub const ACTION_KIND: &str = "action";
@@ -399,7 +396,7 @@ impl Format {
     /// the kind it stands in for (recorded in its `as` field).
     pub fn event_layout(&self, ev: &Event) -> Layout {
         match (ev.kind.as_str(), ev.data.get("as").and_then(|k| k.as_str())) {
-            ("invalid", Some(k)) => self.layout(k),
+            (INVALID, Some(k)) => self.layout(k),
             _ => self.layout(&ev.kind),
         }
     }
@@ -410,8 +407,8 @@ impl Format {
             return Ok(String::new());
         }
         match ev.kind.as_str() {
-            "act" => return Ok(String::new()),
-            "unparsed" | "invalid" => {
+            ACT => return Ok(String::new()),
+            UNPARSED | INVALID => {
                 return ev
                     .data
                     .get("line")
@@ -540,7 +537,7 @@ impl<'f> TextBuilder<'f> {
 
     /// Appends an event (silent and non-text events add nothing).
     pub fn push(&mut self, ev: &Event) -> Result<(), String> {
-        if ev.silent || ev.kind == "act" {
+        if ev.silent || ev.kind == ACT {
             return Ok(());
         }
         let t = self.fmt.event_text(ev)?;

@@ -3,7 +3,7 @@
 //! including layout the format would not produce (recorded as gaps).
 
 use super::format::{ACTION_KIND, Format, TextBuilder};
-use crate::transcript::record::{Event, Source};
+use crate::record::{Event, Source, UNPARSED};
 
 /// An episode recovered from text.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -130,7 +130,7 @@ pub fn parse_text(fmt: &Format, text: &str) -> ParsedText {
                 let mut data = serde_json::Map::new();
                 data.insert("line".into(), rest[..end].to_string().into());
                 let ev = Event {
-                    kind: "unparsed".into(),
+                    kind: UNPARSED.into(),
                     data,
                     ..Event::default()
                 };
@@ -187,7 +187,7 @@ pub fn parse_text(fmt: &Format, text: &str) -> ParsedText {
             data.insert("line".into(), text[pos..end].to_string().into());
             st.push(
                 Event {
-                    kind: "unparsed".into(),
+                    kind: UNPARSED.into(),
                     data,
                     ..Event::default()
                 },

@@ -3,43 +3,30 @@
 //! node's patterns (an unparseable one becomes an `invalid` event and is
 //! re-asked per the format's policy); Act sends the typed action to the
 //! environment; Feedback turns the world into events through perception and
-//! the format. Every event goes to a [`record::Sink`] as it is made, and every
+//! the format. Every event goes to a [`sink::Sink`] as it is made, and every
 //! episode ends with a recorded reason.
 
 pub mod human;
-pub mod record;
+pub mod sink;
 
+use crate::cancel::interrupted;
 use crate::compile::CompiledTask;
 use crate::env::scene::{self, Scene};
 use crate::env::{ActResult, Environment, ObserveContext};
 use crate::error::{Error, Result};
 use crate::graph::{EndReason, Op};
-use crate::lang::eval::{self, Scope, Value};
+use crate::lang::evaluator::{self, Scope, Value};
 use crate::lang::expr::Expr;
 use crate::lang::pattern::SlotType;
-use crate::planner::search::{action_of, action_text};
 use crate::planner::{Completion, PlanRequest, Planner};
 use crate::prompt::format::{ACTION_KIND, TextBuilder};
 use crate::prompt::pattern::Data;
-use crate::transcript::record::{Event, FileRef, Header, Outcome, PlanInfo, SCHEMA, prompt_hash};
+use crate::record::{ACT, Event, FileRef, Header, INVALID, Outcome, PlanInfo, SCHEMA, prompt_hash};
 use human::Human;
 use indexmap::IndexMap;
-use record::Sink;
 use serde_json::Value as Json;
-use std::sync::atomic::{AtomicBool, Ordering};
+use sink::Sink;
 use std::time::Instant;
-
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-/// Marks that the user interrupted (Ctrl-C): running episodes end as `interrupted`.
-pub fn interrupt() {
-    INTERRUPTED.store(true, Ordering::SeqCst);
-}
-
-/// True once the user interrupted.
-pub fn interrupted() -> bool {
-    INTERRUPTED.load(Ordering::SeqCst)
-}
 
 /// One episode in progress.
 pub struct Episode<'t> {
@@ -146,14 +133,14 @@ impl<'t> Episode<'t> {
 
     /// Evaluates an expression in the episode's scope.
     pub fn eval(&mut self, e: &Expr) -> Result<Value> {
-        eval::eval(e, &mut self.scope())
+        evaluator::eval(e, &mut self.scope())
             .map_err(|err| Error::run(format!("evaluating a condition: {}", err.message)))
     }
 
     /// Does the goal hold now?
     pub fn goal_holds(&mut self) -> bool {
         let goal = self.goal.clone();
-        eval::eval(&goal, self.env.world_mut())
+        evaluator::eval(&goal, self.env.world_mut())
             .map(|v| v.truthy())
             .unwrap_or(false)
     }
@@ -163,7 +150,7 @@ impl<'t> Episode<'t> {
         let fmt = &self.task.format.format;
         ev.text = fmt.event_text(&ev).map_err(Error::run)?;
         let before = self.text.text.len();
-        if !ev.silent && ev.kind != "act" {
+        if !ev.silent && ev.kind != ACT {
             self.text.push_text(fmt.event_layout(&ev), &ev.text, ev.gap);
         }
         sink.event(&ev, &self.text.text[before..])?;
@@ -192,7 +179,7 @@ impl<'t> Episode<'t> {
                         .iter()
                         .map(|(k, v)| (k.clone(), Value::from_json(v)))
                         .collect();
-                    eval::eval_with(w, &mut self.scope(), &locals)
+                    evaluator::eval_with(w, &mut self.scope(), &locals)
                         .map_err(|e| {
                             Error::run(format!("kind `{}`: `when`: {}", k.name, e.message))
                         })?
@@ -275,7 +262,7 @@ impl<'t> Episode<'t> {
                         .rev()
                         .take_while(|e| e.step == self.step)
                         .find(|e| e.kind == ACTION_KIND);
-                    let Some(action) = planned.and_then(|e| action_of(self.task, e)) else {
+                    let Some(action) = planned.and_then(|e| self.task.action_of(e)) else {
                         return Ok(Stop::End(
                             EndReason::EnvError,
                             Some(format!("`act` at step {} has no planned action", self.step)),
@@ -285,7 +272,7 @@ impl<'t> Episode<'t> {
                         Ok(r) => r,
                         Err(e) => return Ok(Stop::End(EndReason::EnvError, Some(e))),
                     };
-                    let mut ev = self.event("act");
+                    let mut ev = self.event(ACT);
                     ev.silent = true;
                     ev.data.insert("skill".into(), action.skill.clone().into());
                     for (k, v) in &action.args {
@@ -449,7 +436,7 @@ impl<'t> Episode<'t> {
                     skill: skill.clone(),
                     args: c.into_iter().collect(),
                 };
-                if let Some(t) = action_text(task, kind, &[], &a) {
+                if let Some(t) = task.action_text(kind, &[], &a) {
                     out.push((a, t));
                 }
             }
@@ -592,7 +579,7 @@ impl<'t> Episode<'t> {
                     return Ok(None);
                 }
                 None => {
-                    let mut ev = self.event("invalid");
+                    let mut ev = self.event(INVALID);
                     let join = &fmt.kinds[kind].join;
                     ev.data
                         .insert("line".into(), format!("{cue_text}{join}{line}").into());
@@ -651,7 +638,7 @@ pub fn header(task: &CompiledTask, seed: u64, planner: Json, scene: &Scene) -> H
         planner: Some(planner),
         feedback: task.feedback.clone(),
         variant: None,
-        prefix_sha256: Some(crate::transcript::record::sha256_hex(
+        prefix_sha256: Some(crate::record::sha256_hex(
             task.format.format.prefix.as_bytes(),
         )),
         scene: serde_json::to_value(scene).ok(),
@@ -733,7 +720,7 @@ pub fn run_episode_with(
 /// The exact prompt of the first planning step of a task at a seed.
 pub fn first_prompt(task: &CompiledTask, seed: u64) -> Result<String> {
     let mut ep = Episode::new(task, seed)?;
-    let mut sink = record::Memory::default();
+    let mut sink = sink::Memory::default();
     let mut human = human::Scripted::new(&task.human);
     match ep.advance(&mut human, &mut sink)? {
         Stop::Plan(node) => ep.prompt(node),
@@ -804,7 +791,7 @@ impl EpisodeScope<'_> {
 impl Scope for EpisodeScope<'_> {
     fn field(&self, name: &str, field: &str) -> Option<Value> {
         let fmt = &self.task.format.format;
-        if fmt.kind(name).is_none() && name != "act" {
+        if fmt.kind(name).is_none() && name != ACT {
             return None;
         }
         let Some(ev) = self.this_step(name) else {
@@ -842,7 +829,7 @@ impl Scope for EpisodeScope<'_> {
             }
             _ => {}
         }
-        if self.task.format.format.kind(name).is_some() || name == "act" {
+        if self.task.format.format.kind(name).is_some() || name == ACT {
             return Some(self.event_record(name).unwrap_or(Value::None));
         }
         self.world.var(name)
@@ -850,7 +837,7 @@ impl Scope for EpisodeScope<'_> {
 
     fn call(&mut self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
         if name == "goal" && args.is_empty() {
-            return Some(eval::eval(self.goal, self.world).map_err(|e| e.message));
+            return Some(evaluator::eval(self.goal, self.world).map_err(|e| e.message));
         }
         self.world.call(name, args)
     }

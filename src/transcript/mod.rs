@@ -1,14 +1,11 @@
-//! Transcripts: the record format ([`record`]), and import/export between
-//! plain text in a format and one JSONL file per episode.
-
-pub mod diff;
-pub mod record;
-pub mod replay;
+//! Plain-text transcripts (like the paper's listings) in and out: import
+//! parses a text file in a format into one JSONL record file per episode;
+//! export renders record files back to text from their typed events alone.
 
 use crate::error::{Error, Result};
 use crate::prompt::format::Format;
 use crate::prompt::parse::{parse_text, render_text};
-use record::{Header, Source, Transcript};
+use crate::record::{self, Header, Source, Transcript, transcript_files};
 use std::path::{Path, PathBuf};
 
 /// What an import wrote.
@@ -52,26 +49,6 @@ pub fn import(fmt: &Format, input: &Path, out: &Path) -> Result<ImportReport> {
         report.files.push(path);
     }
     Ok(report)
-}
-
-/// The transcripts (`*.jsonl`) under a directory, recursively, sorted by
-/// path; or the one file given.
-pub fn transcript_files(dir: &Path) -> Result<Vec<PathBuf>> {
-    if dir.is_file() {
-        return Ok(vec![dir.to_path_buf()]);
-    }
-    let mut files = vec![];
-    for entry in walkdir::WalkDir::new(dir).sort_by_file_name() {
-        let entry = entry.map_err(|e| {
-            let at = e.path().unwrap_or(dir).display().to_string();
-            Error::io(at, std::io::Error::other(e))
-        })?;
-        let p = entry.path();
-        if entry.file_type().is_file() && p.extension().and_then(|e| e.to_str()) == Some("jsonl") {
-            files.push(p.to_path_buf());
-        }
-    }
-    Ok(files)
 }
 
 /// Renders the transcripts in `dir` back to text. Episodes imported from the

@@ -7,10 +7,10 @@ pub mod server;
 
 use monologue::compile::CompiledTask;
 use monologue::planner::PlannerConfig;
+use monologue::record::{Outcome, Transcript};
 use monologue::run::human::Scripted;
-use monologue::run::record::{Memory, Recorder};
+use monologue::run::sink::{Memory, Recorder};
 use monologue::spec::types::PlannerType;
-use monologue::transcript::record::{Outcome, Transcript};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -47,7 +47,7 @@ fn run_into(
     task: &CompiledTask,
     seed: u64,
     cfg: &PlannerConfig,
-    sink: &mut dyn monologue::run::record::Sink,
+    sink: &mut dyn monologue::run::sink::Sink,
 ) -> Outcome {
     let mut p = cfg.open().unwrap();
     monologue::run::run_episode(

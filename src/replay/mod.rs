@@ -5,17 +5,21 @@
 //! outcome). The first divergence is reported with a unified diff. Forking
 //! replays the first K steps and hands the rest to another planner.
 
-use super::record::{Event, Outcome, Transcript};
+pub mod diff;
+mod picture;
+
 use crate::compile::{CompiledTask, Compiler};
 use crate::env::world::World;
 use crate::env::{ActResult, Action, Environment, ObserveContext};
 use crate::error::{Error, Result};
 use crate::planner::{Completion, PlanRequest, Planner, PlannerError};
 use crate::prompt::format::{Format, TextBuilder};
+use crate::record::{ACT, Event, INVALID, Outcome, Transcript};
 use crate::run::human::{Human, Remark};
-use crate::run::record::{Memory, Sink};
+use crate::run::sink::{Memory, Sink};
 use crate::spec::Spanned;
 use crate::spec::types::VariantSpec;
+pub use picture::picture_at;
 use serde::Serialize;
 use serde_json::{Map, Value as Json};
 use std::collections::{HashMap, VecDeque};
@@ -177,7 +181,7 @@ impl RecordedEnv {
         let mut feedback: HashMap<String, VecDeque<Map<String, Json>>> = HashMap::new();
         let mut acts = VecDeque::new();
         for e in &t.events {
-            if e.kind == "act" {
+            if e.kind == ACT {
                 // Unknown fields (the skill and its arguments) are ignored.
                 let r = serde_json::from_value(Json::Object(e.data.clone()));
                 acts.push_back(r.unwrap_or_default());
@@ -314,7 +318,7 @@ pub fn task_of(c: &mut Compiler, t: &Transcript, task: Option<&Path>) -> Result<
 /// The episode text of events as they were rendered (their `text` fields), laid out by `fmt`.
 fn history(fmt: &Format, events: &[Event]) -> String {
     let mut tb = TextBuilder::new(fmt);
-    for e in events.iter().filter(|e| !e.silent && e.kind != "act") {
+    for e in events.iter().filter(|e| !e.silent && e.kind != ACT) {
         tb.push_text(fmt.event_layout(e), &e.text, e.gap);
     }
     tb.text + "\n"
@@ -407,7 +411,7 @@ pub fn compare(
                 .header
                 .prefix_sha256
                 .as_deref()
-                .is_some_and(|h| h != super::record::sha256_hex(prefix_now.as_bytes()));
+                .is_some_and(|h| h != crate::record::sha256_hex(prefix_now.as_bytes()));
             let why = if prefix_changed {
                 "the few-shot prefix changed since the recording".to_string()
             } else if hist.lines().count() > 2 {
@@ -431,7 +435,7 @@ pub fn compare(
             );
         }
         if a.form != b.form || a.data != b.data || a.silent != b.silent {
-            let what = if a.plan.is_some() || a.kind == "invalid" {
+            let what = if a.plan.is_some() || a.kind == INVALID {
                 What::Parse
             } else {
                 What::Feedback
@@ -521,7 +525,7 @@ pub fn replay(
         .records
         .into_iter()
         .filter_map(|r| match r {
-            super::record::Record::Event(e) => Some(e),
+            crate::record::Record::Event(e) => Some(e),
             _ => None,
         })
         .collect();
@@ -649,7 +653,7 @@ impl RunReport {
 
 /// Replays every transcript under a directory (tasks compiled once each).
 pub fn replay_dir(dir: &Path, mode: EnvMode, task: Option<&Path>) -> Result<RunReport> {
-    let files = super::transcript_files(dir)?;
+    let files = crate::record::transcript_files(dir)?;
     let mut c = Compiler::new();
     let mut tasks: HashMap<String, CompiledTask> = HashMap::new();
     let mut reports = vec![];

@@ -3,14 +3,22 @@
 //! other part of the crate may use it.
 
 use crate::error::{Error, Result};
-pub use crate::graph::EndReason;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value as Json};
 use std::io::{BufRead, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Current transcript schema version.
 pub const SCHEMA: u32 = 1;
+
+/// Event kind of an executed action's result (silent; not a format kind).
+pub const ACT: &str = "act";
+/// Event kind of a completion no pattern matched (holds the line as written).
+pub const INVALID: &str = "invalid";
+/// Event kind of an imported line no pattern matched (holds the line).
+pub const UNPARSED: &str = "unparsed";
+/// Event kinds every transcript may hold that no format defines.
+pub const RESERVED_KINDS: &[&str] = &[ACT, INVALID, UNPARSED];
 
 /// One line of a transcript file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -265,6 +273,26 @@ impl Transcript {
     }
 }
 
+/// The transcripts (`*.jsonl`) under a directory, recursively, sorted by
+/// path; or the one file given.
+pub fn transcript_files(dir: &Path) -> Result<Vec<PathBuf>> {
+    if dir.is_file() {
+        return Ok(vec![dir.to_path_buf()]);
+    }
+    let mut files = vec![];
+    for entry in walkdir::WalkDir::new(dir).sort_by_file_name() {
+        let entry = entry.map_err(|e| {
+            let at = e.path().unwrap_or(dir).display().to_string();
+            Error::io(at, std::io::Error::other(e))
+        })?;
+        let p = entry.path();
+        if entry.file_type().is_file() && p.extension().and_then(|e| e.to_str()) == Some("jsonl") {
+            files.push(p.to_path_buf());
+        }
+    }
+    Ok(files)
+}
+
 /// Writes one record as a JSON line.
 pub fn write_record(w: &mut impl Write, rec: &Record) -> std::io::Result<()> {
     serde_json::to_writer(&mut *w, rec)?;
@@ -281,4 +309,42 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
     use sha2::{Digest, Sha256};
     let digest = Sha256::digest(bytes);
     digest.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Why an episode ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EndReason {
+    /// The planner (or a flow condition) stopped.
+    Stop,
+    /// The goal was reached (a flow `end goal_reached`).
+    GoalReached,
+    /// The step bound ran out.
+    MaxSteps,
+    /// The planner kept writing lines no pattern matches.
+    Invalid,
+    /// The planner failed (server errors after all attempts).
+    PlannerError,
+    /// The environment failed.
+    EnvError,
+    /// The user interrupted the run.
+    Interrupted,
+}
+
+impl EndReason {
+    /// Reasons a flow's `end` statement may name.
+    pub const FLOW: [EndReason; 3] = [EndReason::Stop, EndReason::GoalReached, EndReason::MaxSteps];
+
+    /// The reason as written.
+    pub fn name(self) -> &'static str {
+        match self {
+            EndReason::Stop => "stop",
+            EndReason::GoalReached => "goal_reached",
+            EndReason::MaxSteps => "max_steps",
+            EndReason::Invalid => "invalid",
+            EndReason::PlannerError => "planner_error",
+            EndReason::EnvError => "env_error",
+            EndReason::Interrupted => "interrupted",
+        }
+    }
 }

@@ -3,7 +3,7 @@
 //! optionally the episode's text printed live as it grows.
 
 use crate::error::{Error, Result};
-use crate::transcript::record::{Event, Header, Outcome, Record, write_record};
+use crate::record::{Event, Header, Outcome, Record, write_record};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 

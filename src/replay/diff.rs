@@ -3,9 +3,9 @@
 //! alignment, so an inserted retry or a missing step re-synchronises instead
 //! of shifting everything after it.
 
-use super::record::{Event, Header, Outcome, Transcript};
-use super::transcript_files;
 use crate::error::Result;
+use crate::record::transcript_files;
+use crate::record::{Event, Header, Outcome, Transcript};
 use serde::Serialize;
 use similar::{Algorithm, DiffOp, capture_diff_slices};
 use std::collections::BTreeMap;

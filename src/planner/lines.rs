@@ -1,0 +1,103 @@
+//! The lines built-in planners write: the next action of a plan found by
+//! search, the sub-goal list of the planned end state, and the thought of
+//! what is still to do, each rendered in the task's format.
+
+use super::search::{holds, plan};
+use crate::compile::CompiledTask;
+use crate::env::world::{Support, World};
+use crate::env::{Action, Environment};
+use crate::lang::expr::Expr;
+use crate::lang::pattern::SlotType;
+use crate::prompt::format::ACTION_KIND;
+use crate::prompt::pattern::{Data, render};
+
+/// Sub-goal sentences for the supports that changed between two worlds.
+pub fn goal_sentences(task: &CompiledTask, start: &World, end: &World) -> Vec<String> {
+    let fmt = &task.format.format;
+    end.objects
+        .iter()
+        .filter(|o| start.object(&o.info.name).map(|s| &s.support) != Some(&o.support))
+        .filter_map(|o| match &o.support {
+            Support::Object(b) => fmt.relation_sentence("on", &o.info.name, b, true),
+            Support::Inside(b) => fmt.relation_sentence("in", &o.info.name, b, true),
+            Support::Location(l) => fmt.relation_sentence("on", &o.info.name, l, false),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Text for a non-action planned kind (a goal list or a thought), given the
+/// world the planner believes in, the goal and the planned end state.
+pub fn other_text(
+    task: &CompiledTask,
+    kind: usize,
+    belief: &World,
+    goal: &Expr,
+    start: &World,
+    model: &dyn Environment,
+) -> String {
+    let fmt = &task.format.format;
+    let k = &fmt.kinds[kind];
+    let planned = plan(model, belief, goal).map(|(_, end)| end);
+    for f in &k.forms {
+        let slots: Vec<_> = f.pattern.slots().collect();
+        let text = match slots.as_slice() {
+            // A list slot: the goal as sub-goal sentences.
+            [s] if matches!(s.ty, SlotType::List { .. }) => {
+                let end = planned.clone().unwrap_or_else(|| belief.clone());
+                let mut data = Data::new();
+                data.insert(s.name.clone(), goal_sentences(task, start, &end).into());
+                render(&f.pattern, &data).ok()
+            }
+            // A constant form (`None.`): when the goal holds.
+            [] if holds(goal, belief) => render(&f.pattern, &Data::new()).ok(),
+            [] => None,
+            // Free text: what is still to do.
+            [s] if !holds(goal, belief) => {
+                let end = planned.clone().unwrap_or_else(|| belief.clone());
+                let todo: Vec<String> = goal_sentences(task, belief, &end)
+                    .iter()
+                    .map(|g| g.replacen(" is ", " is not ", 1))
+                    .collect();
+                let mut data = Data::new();
+                data.insert(
+                    s.name.clone(),
+                    if todo.is_empty() {
+                        "The goal is not reached yet.".to_string()
+                    } else {
+                        todo.join(" ")
+                    }
+                    .into(),
+                );
+                render(&f.pattern, &data).ok()
+            }
+            _ => None,
+        };
+        if let Some(t) = text {
+            return format!("{}{}", k.join, t);
+        }
+    }
+    String::new()
+}
+
+/// The next line a planner believing in `belief` writes for `kind`.
+pub fn next_text(
+    task: &CompiledTask,
+    kind: usize,
+    suffixes: &[(Vec<usize>, bool)],
+    model: &dyn Environment,
+    belief: &World,
+    goal: &Expr,
+    start: &World,
+) -> String {
+    if task.format.format.kinds[kind].name != ACTION_KIND {
+        return other_text(task, kind, belief, goal, start, model);
+    }
+    let next = plan(model, belief, goal).and_then(|(p, _)| p.into_iter().next());
+    let action = match next {
+        Some(a) => a,
+        None => Action::new(task.terminal_skill().unwrap_or("done"), &[]),
+    };
+    task.action_text(kind, suffixes, &action)
+        .unwrap_or_default()
+}

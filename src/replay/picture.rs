@@ -1,0 +1,62 @@
+//! The table of a recorded tabletop episode, drawn: the scene sampled from
+//! the recorded seed, the recorded actions executed again on the physics
+//! table up to a step, then the picture.
+
+use crate::compile::CompiledTask;
+use crate::env::tabletop::PhysicsTabletop;
+use crate::env::{Action, Environment, scene};
+use crate::error::{Error, Result};
+use crate::record::{ACT, Transcript};
+use crate::spec::types::Backend;
+
+/// A picture of a tabletop task's table at the start, or after `step` of a
+/// recorded episode (its actions re-executed from the same seed).
+pub fn picture_at(
+    task: &CompiledTask,
+    seed: u64,
+    recorded: Option<&Transcript>,
+    step: Option<u32>,
+) -> Result<Vec<u8>> {
+    if task.env.vocab.backend != Backend::Tabletop {
+        return Err(Error::input(format!(
+            "{}: pictures are of tabletop tasks; this one is {}",
+            task.path.display(),
+            task.env.vocab.backend.name()
+        )));
+    }
+    let scene = scene::sample(&task.sampler, &task.env.vocab, seed).map_err(|e| {
+        Error::run(format!(
+            "sampling the scene ({}): {}",
+            e.field, e.error.message
+        ))
+    })?;
+    let mut env = PhysicsTabletop::new(&task.env.spec, task.env.vocab.clone(), &scene, seed);
+    let upto = step.unwrap_or(0);
+    if let Some(t) = recorded {
+        if let Some(path) = t.header.task.as_ref().map(|f| f.path.clone())
+            && crate::spec::normalize(std::path::Path::new(&path)) != task.path
+        {
+            return Err(Error::input(format!(
+                "the transcript is of {path}, not {}",
+                task.path.display()
+            )));
+        }
+        for ev in t.events.iter().filter(|e| e.kind == ACT && e.step <= upto) {
+            let skill = ev.data.get("skill").and_then(|s| s.as_str()).unwrap_or("");
+            let names = task
+                .env
+                .spec
+                .skills
+                .get(skill)
+                .into_iter()
+                .flat_map(|a| a.keys());
+            let action = Action::from_data(skill, names, &ev.data);
+            env.execute(&action).map_err(Error::run)?;
+        }
+    }
+    let title = match recorded {
+        Some(_) => format!("{}  seed {seed}  after step {upto}", task.name),
+        None => format!("{}  seed {seed}", task.name),
+    };
+    env.picture(&title)
+}
