@@ -5,7 +5,7 @@
 use super::{Compiler, key_at, node_at};
 use crate::error::{Diagnostic, Error, Result, names_hint};
 use crate::lang::{expr, flow, pattern};
-use crate::prompt::format::{DEFAULT_PROMPT, Form, Format, FormatParts, Kind, Layout};
+use crate::prompt::format::{DEFAULT_PROMPT, Form, Format, FormatParts, Kind, Layout, Roles};
 use crate::prompt::parse::parse_text;
 use crate::record::RESERVED_KINDS;
 use crate::source::Span;
@@ -356,6 +356,7 @@ impl Compiler {
         let prefix = prefix_file
             .map(|id| self.loader.sources.file(id).text.clone())
             .unwrap_or_default();
+        let roles = Roles::by_name(&kinds);
         let parts = FormatParts {
             name: spec.name.clone(),
             kinds,
@@ -367,6 +368,7 @@ impl Compiler {
             prompt,
             invalid_retries: spec.invalid.as_ref().map(|i| i.retries).unwrap_or(0),
             invalid_feedback,
+            roles,
             relations,
         };
         let format = Format::new(parts).map_err(|e| {

@@ -5,7 +5,9 @@
 //! away; the success detector and the object detector are noisy.
 
 use super::world::{Support, World};
-use super::{ActResult, Action, Environment, ObserveContext, Vocab, resolve_name, stream_rng};
+use super::{
+    ActResult, Action, EnvError, Environment, ObserveContext, Vocab, resolve_name, stream_rng,
+};
 use crate::spec::types::{DetectorMode, DisturbanceKind, EnvSpec};
 use rand::Rng;
 use rand::seq::IndexedRandom;
@@ -94,33 +96,47 @@ fn in_closed_drawer(w: &World, o: &str) -> bool {
 }
 
 /// The noise-free effect of an action, or why it cannot happen.
-pub fn apply(w: &World, a: &Action) -> Result<World, String> {
+pub fn apply(w: &World, a: &Action) -> Result<World, EnvError> {
     let mut n = w.clone();
     let here = w.robot.clone().unwrap_or_default();
     match a.skill.as_str() {
         "find" => {
             let Some(o) = object(w, a.arg("object")) else {
-                return Err(format!("there is no {} here", a.arg("object")));
+                return Err(EnvError::Inapplicable(format!(
+                    "there is no {} here",
+                    a.arg("object")
+                )));
             };
             if w.held.as_deref() == Some(o) {
                 return Ok(n);
             }
             if in_closed_drawer(w, o) {
-                return Err(format!("the {o} is in a closed drawer"));
+                return Err(EnvError::Inapplicable(format!(
+                    "the {o} is in a closed drawer"
+                )));
             }
             n.robot = w.base_location(o);
         }
         "pick_up" => {
             let Some(o) = object(w, a.arg("object")) else {
-                return Err(format!("there is no {} here", a.arg("object")));
+                return Err(EnvError::Inapplicable(format!(
+                    "there is no {} here",
+                    a.arg("object")
+                )));
             };
             match &w.held {
                 Some(h) if h == o => return Ok(n),
-                Some(h) => return Err(format!("the gripper already holds the {h}")),
+                Some(h) => {
+                    return Err(EnvError::Inapplicable(format!(
+                        "the gripper already holds the {h}"
+                    )));
+                }
                 None => {}
             }
             if in_closed_drawer(w, o) || w.base_location(o).as_deref() != Some(here.as_str()) {
-                return Err(format!("the {o} is not within reach"));
+                return Err(EnvError::Inapplicable(format!(
+                    "the {o} is not within reach"
+                )));
             }
             n.held = Some(o.to_string());
             if let Some(x) = n.object_mut(o) {
@@ -129,19 +145,22 @@ pub fn apply(w: &World, a: &Action) -> Result<World, String> {
         }
         "go_to" => {
             let Some(l) = location(w, a.arg("location")) else {
-                return Err(format!("there is no place called {}", a.arg("location")));
+                return Err(EnvError::Inapplicable(format!(
+                    "there is no place called {}",
+                    a.arg("location")
+                )));
             };
             n.robot = Some(l.to_string());
         }
         "put_down" => {
             let Some(h) = w.held.clone() else {
-                return Err("the gripper is empty".into());
+                return Err(EnvError::Inapplicable("the gripper is empty".into()));
             };
             if object(w, a.arg("object")) != Some(h.as_str()) {
-                return Err(format!(
+                return Err(EnvError::Inapplicable(format!(
                     "the gripper holds the {h}, not the {}",
                     a.arg("object")
-                ));
+                )));
             }
             let open_here = w
                 .vocab
@@ -159,7 +178,7 @@ pub fn apply(w: &World, a: &Action) -> Result<World, String> {
         }
         "bring" => {
             if w.held.is_none() {
-                return Err("the gripper is empty".into());
+                return Err(EnvError::Inapplicable("the gripper is empty".into()));
             }
             n.robot = w
                 .vocab
@@ -170,13 +189,18 @@ pub fn apply(w: &World, a: &Action) -> Result<World, String> {
         }
         "open" | "close" => {
             let Some((d, at)) = drawer(w, a.arg("drawer")) else {
-                return Err(format!("there is no {}", a.arg("drawer")));
+                return Err(EnvError::Inapplicable(format!(
+                    "there is no {}",
+                    a.arg("drawer")
+                )));
             };
             if at != here {
-                return Err(format!("the {d} is not within reach"));
+                return Err(EnvError::Inapplicable(format!(
+                    "the {d} is not within reach"
+                )));
             }
             if w.held.is_some() {
-                return Err("the gripper is full".into());
+                return Err(EnvError::Inapplicable("the gripper is full".into()));
             }
             let d = d.to_string();
             n.open.retain(|x| *x != d);
@@ -185,7 +209,7 @@ pub fn apply(w: &World, a: &Action) -> Result<World, String> {
             }
         }
         "done" | "stop" => {}
-        other => return Err(format!("the robot has no skill `{other}`")),
+        other => return Err(EnvError::UnknownSkill(other.to_string())),
     }
     Ok(n)
 }
@@ -199,13 +223,13 @@ impl Environment for KitchenEnv {
         &mut self.world
     }
 
-    fn execute(&mut self, a: &Action) -> Result<ActResult, String> {
+    fn execute(&mut self, a: &Action) -> Result<ActResult, EnvError> {
         let next = match apply(&self.world, a) {
             Ok(n) => n,
             Err(why) => {
                 return Ok(ActResult {
                     ok: false,
-                    detail: Some(why),
+                    detail: Some(why.to_string()),
                     disturbance: None,
                 });
             }
@@ -275,7 +299,7 @@ impl Environment for KitchenEnv {
         &mut self,
         channel: &str,
         ctx: &ObserveContext,
-    ) -> Result<Map<String, Json>, String> {
+    ) -> Result<Map<String, Json>, EnvError> {
         let mut data = Map::new();
         match channel {
             "success" => {
@@ -326,7 +350,7 @@ impl Environment for KitchenEnv {
                 }
                 data.insert("seen".into(), seen.into());
             }
-            other => return Err(format!("the kitchen has no feedback channel `{other}`")),
+            other => return Err(EnvError::UnknownChannel(other.to_string())),
         }
         Ok(data)
     }
@@ -355,7 +379,7 @@ impl Environment for KitchenEnv {
             .collect()
     }
 
-    fn model(&self, w: &World, a: &Action) -> Result<World, String> {
+    fn model(&self, w: &World, a: &Action) -> Result<World, EnvError> {
         apply(w, a)
     }
 

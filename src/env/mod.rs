@@ -387,6 +387,36 @@ pub struct ActResult {
     pub disturbance: Option<String>,
 }
 
+/// Why an environment could not do what it was asked. An action that
+/// fails is not an error but an [`ActResult`] with `ok: false`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum EnvError {
+    /// The backend has no skill of this name.
+    UnknownSkill(String),
+    /// The backend has no feedback channel of this name.
+    UnknownChannel(String),
+    /// The action cannot happen in this state (a precondition), and why.
+    Inapplicable(String),
+    /// A recording has nothing more of this to give.
+    Exhausted(String),
+    /// The backend itself failed (a lost body, a crashed process), and how.
+    Backend(String),
+}
+
+impl std::fmt::Display for EnvError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            EnvError::UnknownSkill(s) => write!(f, "the robot has no skill `{s}`"),
+            EnvError::UnknownChannel(c) => write!(f, "this env has no feedback channel `{c}`"),
+            EnvError::Inapplicable(why) | EnvError::Exhausted(why) | EnvError::Backend(why) => {
+                f.write_str(why)
+            }
+        }
+    }
+}
+
+impl std::error::Error for EnvError {}
+
 /// What perception may need besides the world: the last action's result and
 /// the planner's sub-goals (parsed with the format's relation patterns).
 #[derive(Clone, Debug, Default)]
@@ -404,17 +434,17 @@ pub trait Environment: Send {
     /// The world state, for evaluating predicates.
     fn world_mut(&mut self) -> &mut world::World;
     /// Executes an action; failures are results, not errors.
-    fn execute(&mut self, action: &Action) -> Result<ActResult, String>;
+    fn execute(&mut self, action: &Action) -> Result<ActResult, EnvError>;
     /// The fields of a feedback event on `channel` now.
     fn observe(
         &mut self,
         channel: &str,
         ctx: &ObserveContext,
-    ) -> Result<serde_json::Map<String, serde_json::Value>, String>;
+    ) -> Result<serde_json::Map<String, serde_json::Value>, EnvError>;
     /// Noise-free successors of a world state, for planning.
     fn successors(&self, world: &world::World) -> Vec<(Action, world::World)>;
     /// The noise-free effect of an action on a world state, or why it cannot happen.
-    fn model(&self, world: &world::World, action: &Action) -> Result<world::World, String>;
+    fn model(&self, world: &world::World, action: &Action) -> Result<world::World, EnvError>;
     /// SayCan-style affordance of an action now (1: feasible, 0: not).
     fn affordance(&self, action: &Action) -> f64;
 }

@@ -5,7 +5,9 @@
 
 use super::physics::{MAX_SETTLE_STEPS, Table};
 use super::world::{Memory, Support, World, object_fields};
-use super::{ActResult, Action, Environment, ObserveContext, Vocab, resolve_name, stream_rng};
+use super::{
+    ActResult, Action, EnvError, Environment, ObserveContext, Vocab, resolve_name, stream_rng,
+};
 use crate::spec::types::{DetectorMode, DisturbanceKind, EnvSpec, Shape};
 use nalgebra::{Isometry3, Perspective3, Point3, Vector3};
 use rand::Rng;
@@ -58,32 +60,46 @@ pub(crate) fn top_of(w: &World, name: &str) -> String {
 }
 
 /// The noise-free effect of pick-and-place, or why it cannot happen.
-pub fn apply(w: &World, a: &Action) -> Result<World, String> {
+pub fn apply(w: &World, a: &Action) -> Result<World, EnvError> {
     match a.skill.as_str() {
         "done" | "stop" => Ok(w.clone()),
         "pick_place" => {
             let Some(pick) = object(w, a.arg("pick")) else {
-                return Err(format!("there is no {} on the table", a.arg("pick")));
+                return Err(EnvError::Inapplicable(format!(
+                    "there is no {} on the table",
+                    a.arg("pick")
+                )));
             };
             if is_fixed(w, pick) || is_container(w, pick) {
-                return Err(format!("the {pick} cannot be picked up"));
+                return Err(EnvError::Inapplicable(format!(
+                    "the {pick} cannot be picked up"
+                )));
             }
             if let Some(o) = w.above(pick).next() {
-                return Err(format!("the {pick} is under the {}", o.info.name));
+                return Err(EnvError::Inapplicable(format!(
+                    "the {pick} is under the {}",
+                    o.info.name
+                )));
             }
             let place = a.arg("place");
             let support = if let Some(obj) = object(w, place) {
                 if obj == pick {
-                    return Err(format!("the {pick} cannot be placed on itself"));
+                    return Err(EnvError::Inapplicable(format!(
+                        "the {pick} cannot be placed on itself"
+                    )));
                 }
                 if is_container(w, obj) {
                     Support::Inside(obj.to_string())
                 } else if matches!(shape(w, obj), Some(Shape::Sphere | Shape::Cylinder)) {
-                    return Err(format!("nothing stays on the {obj}"));
+                    return Err(EnvError::Inapplicable(format!(
+                        "nothing stays on the {obj}"
+                    )));
                 } else {
                     let top = top_of(w, obj);
                     if top == pick {
-                        return Err(format!("the {pick} cannot be placed on itself"));
+                        return Err(EnvError::Inapplicable(format!(
+                            "the {pick} cannot be placed on itself"
+                        )));
                     }
                     Support::Object(top)
                 }
@@ -92,7 +108,9 @@ pub fn apply(w: &World, a: &Action) -> Result<World, String> {
             {
                 Support::Location(l.to_string())
             } else {
-                return Err(format!("there is no {place} on the table"));
+                return Err(EnvError::Inapplicable(format!(
+                    "there is no {place} on the table"
+                )));
             };
             let mut n = w.clone();
             if let Some(x) = n.object_mut(pick) {
@@ -100,7 +118,7 @@ pub fn apply(w: &World, a: &Action) -> Result<World, String> {
             }
             Ok(n)
         }
-        other => Err(format!("the robot has no skill `{other}`")),
+        other => Err(EnvError::UnknownSkill(other.to_string())),
     }
 }
 
@@ -591,7 +609,7 @@ impl Environment for PhysicsTabletop {
         &mut self.world
     }
 
-    fn execute(&mut self, a: &Action) -> Result<ActResult, String> {
+    fn execute(&mut self, a: &Action) -> Result<ActResult, EnvError> {
         if a.skill != "pick_place" {
             return Ok(ActResult {
                 ok: true,
@@ -603,7 +621,7 @@ impl Environment for PhysicsTabletop {
             self.last = None;
             return Ok(ActResult {
                 ok: false,
-                detail: Some(why),
+                detail: Some(why.to_string()),
                 disturbance: None,
             });
         }
@@ -638,7 +656,9 @@ impl Environment for PhysicsTabletop {
                 } else {
                     top_of(&self.world, &obj)
                 };
-                let j = self.index(&top).ok_or("the target vanished")?;
+                let j = self
+                    .index(&top)
+                    .ok_or_else(|| EnvError::Backend("the target vanished".into()))?;
                 let p = self.table.position(j);
                 ([p[0], p[1]], Some(j))
             }
@@ -647,14 +667,14 @@ impl Environment for PhysicsTabletop {
                     a.arg("place"),
                     self.world.vocab.locations.keys().map(String::as_str),
                 )
-                .ok_or("no such place")?;
+                .ok_or_else(|| EnvError::Inapplicable("no such place".into()))?;
                 let xy = self
                     .world
                     .vocab
                     .locations
                     .get(l)
                     .and_then(|l| l.xy)
-                    .ok_or_else(|| format!("the {l} has no coordinates"))?;
+                    .ok_or_else(|| EnvError::Backend(format!("the {l} has no coordinates")))?;
                 (xy, None)
             }
         };
@@ -718,7 +738,7 @@ impl Environment for PhysicsTabletop {
         &mut self,
         channel: &str,
         ctx: &ObserveContext,
-    ) -> Result<Map<String, Json>, String> {
+    ) -> Result<Map<String, Json>, EnvError> {
         let det = self.spec.perception.objects.clone();
         match channel {
             "objects" => {
@@ -820,7 +840,7 @@ impl Environment for PhysicsTabletop {
                 data.insert("done".into(), done.into());
                 Ok(data)
             }
-            other => Err(format!("the tabletop has no feedback channel `{other}`")),
+            other => Err(EnvError::UnknownChannel(other.to_string())),
         }
     }
 
@@ -828,7 +848,7 @@ impl Environment for PhysicsTabletop {
         successors(w)
     }
 
-    fn model(&self, w: &World, a: &Action) -> Result<World, String> {
+    fn model(&self, w: &World, a: &Action) -> Result<World, EnvError> {
         apply(w, a)
     }
 

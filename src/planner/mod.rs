@@ -63,15 +63,40 @@ impl Completion {
     }
 }
 
-/// A planner failure: the episode ends as `planner_error` with this reason.
+/// Why a planner gave no line: the episode ends as `planner_error` (or
+/// `interrupted`) with this reason.
 #[derive(Clone, Debug, PartialEq)]
-pub struct PlannerError(pub String);
+pub enum PlannerError {
+    /// The user interrupted while the planner was waiting.
+    Interrupted,
+    /// A request failed for good: after every attempt, or with a client error.
+    Request {
+        /// The endpoint.
+        url: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// The server answered, but not something a planner can use (and why).
+    Server(String),
+    /// A script or a recording has no more lines.
+    Exhausted(String),
+    /// The planner cannot do what the step needs (score without scoring, no candidates).
+    Unsupported(String),
+}
 
 impl std::fmt::Display for PlannerError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+        match self {
+            PlannerError::Interrupted => f.write_str("interrupted by the user"),
+            PlannerError::Request { url, message } => write!(f, "{url}: {message}"),
+            PlannerError::Server(why)
+            | PlannerError::Exhausted(why)
+            | PlannerError::Unsupported(why) => f.write_str(why),
+        }
     }
 }
+
+impl std::error::Error for PlannerError {}
 
 /// Something that writes the next line of an episode.
 pub trait Planner: Send {
@@ -84,7 +109,7 @@ pub trait Planner: Send {
         options: &[String],
     ) -> std::result::Result<(Vec<f64>, Completion), PlannerError> {
         let _ = (req, options);
-        Err(PlannerError(
+        Err(PlannerError::Unsupported(
             "this planner does not score candidates".into(),
         ))
     }

@@ -111,7 +111,7 @@ impl OpenAi {
         let mut rng = rand::rng();
         for attempt in 1..=self.spec.attempts.max(1) {
             if crate::cancel::interrupted() {
-                return Err(PlannerError("interrupted".into()));
+                return Err(PlannerError::Interrupted);
             }
             let wait = match self.attempt(&url, body, check) {
                 Ok((v, text)) => {
@@ -127,7 +127,7 @@ impl OpenAi {
                         },
                     ));
                 }
-                Err(Failure::Fatal(why)) => return Err(PlannerError(format!("{url}: {why}"))),
+                Err(Failure::Fatal(message)) => return Err(PlannerError::Request { url, message }),
                 Err(Failure::Retry(why, after)) => {
                     last = why;
                     after
@@ -146,15 +146,18 @@ impl OpenAi {
             let until = Instant::now() + sleep;
             while Instant::now() < until {
                 if crate::cancel::interrupted() {
-                    return Err(PlannerError("interrupted".into()));
+                    return Err(PlannerError::Interrupted);
                 }
                 std::thread::sleep((until - Instant::now()).min(Duration::from_millis(50)));
             }
         }
-        Err(PlannerError(format!(
-            "{url}: gave up after {} attempts; last error: {last}",
-            self.spec.attempts.max(1)
-        )))
+        Err(PlannerError::Request {
+            message: format!(
+                "gave up after {} attempts; last error: {last}",
+                self.spec.attempts.max(1)
+            ),
+            url,
+        })
     }
 
     /// One HTTP exchange on its own thread, so Ctrl-C does not wait for a slow server.
@@ -254,7 +257,7 @@ impl OpenAi {
         if !self.echo_checked {
             self.echo_checked = true;
             if echo_shifted(&v) == Some(true) {
-                return Err(PlannerError(format!(
+                return Err(PlannerError::Server(format!(
                     "the server at {} echoes prompt logprobs shifted by one token (each token \
                      scored by the logits after it, llama-cpp-python issue #1983, for models \
                      without a BOS token), so SayCan scores would be meaningless; patch the \
@@ -263,7 +266,7 @@ impl OpenAi {
                 )));
             }
         }
-        let (tokens, offsets) = logprobs(&v).map_err(PlannerError)?;
+        let (tokens, offsets) = logprobs(&v).map_err(PlannerError::Server)?;
         let start = prompt.chars().count();
         let end = start + option.chars().count();
         let mut total = 0.0;
@@ -275,7 +278,7 @@ impl OpenAi {
             }
         }
         if counted == 0 {
-            return Err(PlannerError(format!(
+            return Err(PlannerError::Server(format!(
                 "the server echoed no tokens for the option {option:?}"
             )));
         }
@@ -432,7 +435,7 @@ impl Planner for OpenAi {
             )
         };
         let (v, mut c) = self.request(endpoint, &body, &|v| text_of(v, chat).map(|_| ()))?;
-        let text = text_of(&v, chat).map_err(PlannerError)?;
+        let text = text_of(&v, chat).map_err(PlannerError::Server)?;
         c.text = if chat {
             let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
             continuation(req.prompt, first)

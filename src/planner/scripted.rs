@@ -27,7 +27,7 @@ impl Scripted {
 impl Planner for Scripted {
     fn complete(&mut self, _req: &PlanRequest) -> std::result::Result<Completion, PlannerError> {
         let Some(line) = self.lines.get(self.next) else {
-            return Err(PlannerError(format!(
+            return Err(PlannerError::Exhausted(format!(
                 "the script has no completion {} (it has {})",
                 self.next + 1,
                 self.lines.len()

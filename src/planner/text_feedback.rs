@@ -189,7 +189,7 @@ impl Planner for TextFeedback {
             self.update(req);
         }
         let (Some(belief), Some(start)) = (&self.belief, &self.start) else {
-            return Err(PlannerError("no belief".into()));
+            return Err(PlannerError::Unsupported("no belief".into()));
         };
         let text = next_text(
             req.task,

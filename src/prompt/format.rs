@@ -8,8 +8,53 @@ use crate::lang::pattern::Pattern;
 use crate::record::{ACT, Event, INVALID, UNPARSED};
 use regex::Regex;
 
-/// The kind whose events `act` executes and that counts steps.
+/// The kind whose events `act` executes and that counts steps, unless the
+/// format names another.
 pub const ACTION_KIND: &str = "action";
+
+/// The kinds that play a part the interpreter and the built-in planners
+/// rely on, by role rather than by name.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Roles {
+    /// The kind `act` executes and whose lines count steps (`action`).
+    pub action: Option<usize>,
+    /// The kind `say` fills with the task's instruction (`instruction`).
+    pub instruction: Option<usize>,
+    /// The kind whose list slot holds the planner's sub-goal sentences
+    /// (`goal`); scene feedback reports which of them hold.
+    pub subgoals: Option<usize>,
+    /// The kind whose `question` slot `ask human` answers (`ask`).
+    pub question: Option<usize>,
+    /// The kind `ask human` writes its answer as (`answer`).
+    pub answer: Option<usize>,
+    /// The kind `listen human` writes a remark as (`interjection`).
+    pub interjection: Option<usize>,
+}
+
+impl Roles {
+    /// The conventional kind name of each role.
+    pub const DEFAULT_NAMES: [(&'static str, &'static str); 6] = [
+        ("action", ACTION_KIND),
+        ("instruction", "instruction"),
+        ("subgoals", "goal"),
+        ("question", "ask"),
+        ("answer", "answer"),
+        ("interjection", "interjection"),
+    ];
+
+    /// Each role taken by the kind of its conventional name, if there is one.
+    pub fn by_name(kinds: &[Kind]) -> Roles {
+        let find = |n: &str| kinds.iter().position(|k| k.name == n);
+        Roles {
+            action: find(ACTION_KIND),
+            instruction: find("instruction"),
+            subgoals: find("goal"),
+            question: find("ask"),
+            answer: find("answer"),
+            interjection: find("interjection"),
+        }
+    }
+}
 
 /// One form (alternative pattern) of a kind.
 #[derive(Clone, Debug)]
@@ -154,6 +199,8 @@ pub struct Format {
     pub invalid_feedback: Option<usize>,
     /// Sub-goal sentence patterns: (predicate, pattern).
     pub relations: Vec<(String, Pattern)>,
+    /// Which kinds play the parts the interpreter and planners rely on.
+    pub roles: Roles,
     relation_matchers: Vec<Matcher>,
     line: Vec<(usize, Matcher)>,
     inline: Vec<(usize, Matcher)>,
@@ -189,6 +236,8 @@ pub struct FormatParts {
     pub invalid_feedback: Option<usize>,
     /// See [`Format::relations`].
     pub relations: Vec<(String, Pattern)>,
+    /// See [`Format::roles`].
+    pub roles: Roles,
 }
 
 impl Format {
@@ -213,6 +262,7 @@ impl Format {
             invalid_feedback: p.invalid_feedback,
             relation_matchers: vec![],
             relations: p.relations,
+            roles: p.roles,
             line: vec![],
             inline: vec![],
         };
@@ -319,6 +369,11 @@ impl Format {
             .get_template(PROMPT_TEMPLATE)
             .and_then(|t| t.render(ctx))
             .map_err(|e| e.to_string())
+    }
+
+    /// True if `kind` (an event's kind name) is the kind playing `role`.
+    pub fn is(&self, role: Option<usize>, kind: &str) -> bool {
+        role.is_some_and(|r| self.kinds[r].name == kind)
     }
 
     /// A kind by name.

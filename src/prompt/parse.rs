@@ -2,7 +2,7 @@
 //! rendering: rendering the result gives the text back byte for byte,
 //! including layout the format would not produce (recorded as gaps).
 
-use super::format::{ACTION_KIND, Format, TextBuilder};
+use super::format::{Format, TextBuilder};
 use crate::record::{Event, Source, UNPARSED};
 
 /// An episode recovered from text.
@@ -61,7 +61,7 @@ impl<'f> State<'f> {
         if self.cur.is_none() {
             self.open(false, 0, false);
         }
-        if ev.kind == ACTION_KIND {
+        if self.fmt.is(self.fmt.roles.action, &ev.kind) {
             self.step += 1;
         }
         ev.step = self.step;

@@ -51,7 +51,8 @@ pub fn picture_at(
                 .into_iter()
                 .flat_map(|a| a.keys());
             let action = Action::from_data(skill, names, &ev.data);
-            env.execute(&action).map_err(Error::run)?;
+            env.execute(&action)
+                .map_err(|e| Error::run(e.to_string()))?;
         }
     }
     let title = match recorded {

@@ -1,0 +1,182 @@
+//! Stand-ins that play a recording back: its completions as a planner, its
+//! answers and remarks as a human, its act results and observations as an
+//! environment.
+
+use crate::compile::CompiledTask;
+use crate::env::world::World;
+use crate::env::{ActResult, Action, EnvError, Environment, ObserveContext};
+use crate::error::Result;
+use crate::planner::{Completion, PlanRequest, Planner, PlannerError};
+use crate::record::{ACT, Transcript};
+use crate::run::human::{Human, Remark};
+use serde_json::{Map, Value as Json};
+use std::collections::{HashMap, VecDeque};
+
+/// Completions from a recording, in order.
+pub struct RecordedPlanner {
+    completions: VecDeque<String>,
+}
+
+impl RecordedPlanner {
+    /// The completions of a recording's planner-written events.
+    pub fn new(t: &Transcript) -> RecordedPlanner {
+        RecordedPlanner::until_step(t, u32::MAX)
+    }
+
+    /// The completions of the planner-written events up to step `k`.
+    pub fn until_step(t: &Transcript, k: u32) -> RecordedPlanner {
+        RecordedPlanner {
+            completions: t
+                .events
+                .iter()
+                .filter(|e| e.step <= k)
+                .filter_map(|e| e.plan.as_ref().map(|p| p.completion.clone()))
+                .collect(),
+        }
+    }
+
+    /// No recorded completion is left.
+    pub fn is_empty(&self) -> bool {
+        self.completions.is_empty()
+    }
+}
+
+impl Planner for RecordedPlanner {
+    fn complete(&mut self, _req: &PlanRequest) -> std::result::Result<Completion, PlannerError> {
+        match self.completions.pop_front() {
+            Some(text) => Ok(Completion {
+                text,
+                attempts: 1,
+                cache_hits: 1,
+                ..Completion::default()
+            }),
+            None => Err(PlannerError::Exhausted(
+                "the recording has no more completions".into(),
+            )),
+        }
+    }
+}
+
+/// Feedback and action results from a recording.
+pub struct RecordedEnv {
+    world: World,
+    feedback: HashMap<String, VecDeque<Map<String, Json>>>,
+    acts: VecDeque<ActResult>,
+}
+
+impl RecordedEnv {
+    /// The env of a recording, starting from the scene's world.
+    pub fn new(t: &Transcript, world: World) -> RecordedEnv {
+        let mut feedback: HashMap<String, VecDeque<Map<String, Json>>> = HashMap::new();
+        let mut acts = VecDeque::new();
+        for e in &t.events {
+            if e.kind == ACT {
+                // Unknown fields (the skill and its arguments) are ignored.
+                let r = serde_json::from_value(Json::Object(e.data.clone()));
+                acts.push_back(r.unwrap_or_default());
+            } else if e.plan.is_none() {
+                feedback
+                    .entry(e.kind.clone())
+                    .or_default()
+                    .push_back(e.data.clone());
+            }
+        }
+        RecordedEnv {
+            world,
+            feedback,
+            acts,
+        }
+    }
+}
+
+impl Environment for RecordedEnv {
+    fn world(&self) -> &World {
+        &self.world
+    }
+    fn world_mut(&mut self) -> &mut World {
+        &mut self.world
+    }
+    fn execute(&mut self, _a: &Action) -> std::result::Result<ActResult, EnvError> {
+        self.acts
+            .pop_front()
+            .ok_or_else(|| EnvError::Exhausted("the recording has no more actions".into()))
+    }
+    fn observe(
+        &mut self,
+        channel: &str,
+        _ctx: &ObserveContext,
+    ) -> std::result::Result<Map<String, Json>, EnvError> {
+        self.feedback
+            .get_mut(channel)
+            .and_then(VecDeque::pop_front)
+            .ok_or_else(|| {
+                EnvError::Exhausted(format!("the recording has no more `{channel}` feedback"))
+            })
+    }
+    fn successors(&self, _w: &World) -> Vec<(Action, World)> {
+        vec![]
+    }
+    fn model(&self, w: &World, _a: &Action) -> std::result::Result<World, EnvError> {
+        Ok(w.clone())
+    }
+    fn affordance(&self, _a: &Action) -> f64 {
+        1.0
+    }
+}
+
+/// A human answering and interjecting as recorded.
+pub struct RecordedHuman {
+    answers: VecDeque<String>,
+    remarks: HashMap<u32, VecDeque<String>>,
+    goals: HashMap<u32, usize>,
+}
+
+impl RecordedHuman {
+    /// The human of a recording; interjection goals come from the task's script.
+    pub fn new(t: &Transcript, task: &CompiledTask) -> RecordedHuman {
+        let mut remarks: HashMap<u32, VecDeque<String>> = HashMap::new();
+        for e in t.events.iter().filter(|e| e.kind == "interjection") {
+            if let Some(u) = e.data.get("utterance").and_then(|v| v.as_str()) {
+                remarks.entry(e.step).or_default().push_back(u.to_string());
+            }
+        }
+        RecordedHuman {
+            answers: t
+                .events
+                .iter()
+                .filter(|e| e.kind == "answer")
+                .filter_map(|e| {
+                    e.data
+                        .get("answer")
+                        .and_then(|v| v.as_str())
+                        .map(str::to_string)
+                })
+                .collect(),
+            remarks,
+            goals: task
+                .human
+                .interjections
+                .iter()
+                .enumerate()
+                .filter(|(_, i)| i.goal.is_some())
+                .map(|(k, i)| (i.at_step, k))
+                .collect(),
+        }
+    }
+}
+
+impl Human for RecordedHuman {
+    fn answer(&mut self, _q: &str) -> Result<String> {
+        Ok(self.answers.pop_front().unwrap_or_default())
+    }
+    fn remark(&mut self, step: u32) -> Result<Option<Remark>> {
+        Ok(self
+            .remarks
+            .get_mut(&step)
+            .and_then(VecDeque::pop_front)
+            .map(|say| Remark {
+                say,
+                goal: self.goals.get(&step).copied(),
+            }))
+    }
+}
