@@ -2,10 +2,18 @@
 //! work is in the library.
 
 use clap::{Parser, Subcommand, ValueEnum};
+use monologue::cancel::interrupted;
 use monologue::compile::{Compiler, check_paths};
 use monologue::error::{Error, Result};
+use monologue::eval::{EvalOptions, eval_suite};
 use monologue::planner::{PlannerConfig, PlannerOptions};
+use monologue::record::{EndReason, Transcript};
+use monologue::replay::{self, EnvMode, picture_at};
+use monologue::run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
+use monologue::run::sink::Recorder;
+use monologue::run::{first_prompt, run_episode};
 use monologue::spec::types::{SpecKind, VariantSpec};
+use monologue::transcript;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -313,33 +321,8 @@ fn format_path(arg: &str) -> PathBuf {
 
 fn run(cmd: Command) -> Result<ExitCode> {
     match cmd {
-        Command::Check { paths } => {
-            let paths = if paths.is_empty() {
-                vec![PathBuf::from("specs")]
-            } else {
-                paths
-            };
-            let (ok, diags) = check_paths(&paths)?;
-            if diags.is_empty() {
-                outln!("{ok} specs ok");
-                return Ok(ExitCode::SUCCESS);
-            }
-            for d in &diags {
-                eprintln!("{d}\n");
-            }
-            eprintln!(
-                "{ok} specs ok, {} error{}",
-                diags.len(),
-                if diags.len() == 1 { "" } else { "s" }
-            );
-            Ok(ExitCode::from(2))
-        }
-        Command::Render { task, seed } => {
-            let mut c = Compiler::new();
-            let t = c.compile_task(&task)?;
-            out!("{}", monologue::run::first_prompt(&t, seed)?);
-            Ok(ExitCode::SUCCESS)
-        }
+        Command::Check { paths } => check(paths),
+        Command::Render { task, seed } => render(&task, seed),
         Command::Run {
             task,
             planner,
@@ -348,54 +331,15 @@ fn run(cmd: Command) -> Result<ExitCode> {
             llm,
             human,
             no_disturbances,
-        } => {
-            let mut c = Compiler::new();
-            let variant = VariantSpec {
-                feedback: None,
-                disturbances: no_disturbances.then_some(false),
-            };
-            let t = c.compile_task_with(&task, None, &variant)?;
-            let config = planner_config(&mut c, planner.as_deref(), &llm)?;
-            let mut p = config.open()?;
-            let out = out.unwrap_or_else(|| {
-                PathBuf::from("runs")
-                    .join(&t.name)
-                    .join(format!("seed-{seed:04}.jsonl"))
-            });
-            let mut rec = monologue::run::sink::Recorder::create(&out, true)?;
-            let mut h: Box<dyn monologue::run::human::Human> = match human {
-                HumanArg::Scripted => Box::new(monologue::run::human::Scripted::new(&t.human)),
-                HumanArg::Terminal => Box::new(monologue::run::human::Terminal),
-            };
-            on_ctrl_c();
-            let o = monologue::run::run_episode(
-                &t,
-                seed,
-                p.as_mut(),
-                config.record(),
-                h.as_mut(),
-                &mut rec,
-            )?;
-            eprintln!(
-                "{}: {} after {} steps ({}{}); {} planner calls, {} cached -> {}",
-                t.name,
-                if o.success { "success" } else { "failure" },
-                o.steps,
-                o.reason.name(),
-                o.detail
-                    .as_ref()
-                    .map(|d| format!(": {d}"))
-                    .unwrap_or_default(),
-                o.planner_calls,
-                o.cache_hits,
-                out.display()
-            );
-            Ok(match (o.success, o.reason) {
-                (_, monologue::graph::EndReason::Interrupted) => ExitCode::from(130),
-                (true, _) => ExitCode::SUCCESS,
-                (false, _) => ExitCode::from(1),
-            })
-        }
+        } => run_one(
+            &task,
+            planner.as_deref(),
+            seed,
+            out,
+            &llm,
+            human,
+            no_disturbances,
+        ),
         Command::Eval {
             suite,
             out,
@@ -403,55 +347,14 @@ fn run(cmd: Command) -> Result<ExitCode> {
             jobs,
             planner,
             llm,
-        } => {
-            let mut c = Compiler::new();
-            let s = c.compile_suite(&suite)?;
-            let planner_path = planner.or_else(|| s.planner.clone());
-            let config = planner_config(&mut c, planner_path.as_deref(), &llm)?;
-            let jobs = jobs.unwrap_or_else(|| {
-                std::thread::available_parallelism()
-                    .map(|n| n.get())
-                    .unwrap_or(1)
-            });
-            let opts = monologue::eval::EvalOptions {
-                out: out.clone(),
-                jobs,
-                episodes,
-                planner: config,
-                progress: true,
-            };
-            on_ctrl_c();
-            let summary = monologue::eval::eval_suite(&mut c, &s, &opts)?;
-            out!("{}", summary.markdown());
-            eprintln!("summaries in {}/summary.md, .json, .csv", out.display());
-            Ok(if monologue::cancel::interrupted() {
-                ExitCode::from(130)
-            } else {
-                ExitCode::SUCCESS
-            })
-        }
+        } => eval(&suite, out, episodes, jobs, planner, &llm),
         Command::Scene {
             task,
             seed,
             step,
             transcript,
             png,
-        } => {
-            let mut c = Compiler::new();
-            let t = c.compile_task(&task)?;
-            let recorded = transcript
-                .as_deref()
-                .map(monologue::record::Transcript::read)
-                .transpose()?;
-            let seed = recorded
-                .as_ref()
-                .and_then(|r| r.header.seed)
-                .unwrap_or(seed);
-            let bytes = monologue::replay::picture_at(&t, seed, recorded.as_ref(), step)?;
-            std::fs::write(&png, bytes).map_err(|e| Error::io(png.display(), e))?;
-            outln!("{}", png.display());
-            Ok(ExitCode::SUCCESS)
-        }
+        } => scene(&task, seed, step, transcript.as_deref(), &png),
         Command::Replay {
             episode,
             env,
@@ -461,112 +364,264 @@ fn run(cmd: Command) -> Result<ExitCode> {
             out,
             llm,
             json,
-        } => {
-            use monologue::replay;
-            let mode = match env {
-                EnvArg::Recorded => replay::EnvMode::Recorded,
-                EnvArg::Live => replay::EnvMode::Live,
-            };
-            if episode.is_dir() {
-                let r = replay::replay_dir(&episode, mode, task.as_deref())?;
-                print_report(json, &r, r.text())?;
-                return Ok(verdict(r.identical == r.episodes));
+        } => match (fork_at, out) {
+            (Some(k), Some(out)) => {
+                fork(&episode, task.as_deref(), k, planner.as_deref(), &out, &llm)
             }
-            let recorded = monologue::record::Transcript::read(&episode)?;
-            let mut c = Compiler::new();
-            let t = replay::task_of(&mut c, &recorded, task.as_deref())?;
-            if let (Some(k), Some(out)) = (fork_at, out) {
-                let config = planner_config(&mut c, planner.as_deref(), &llm)?;
-                let mut p = config.open()?;
-                let mut rec = monologue::run::sink::Recorder::create(&out, true)?;
-                on_ctrl_c();
-                let o = replay::fork(&t, &recorded, k, p.as_mut(), config.record(), &mut rec)?;
-                eprintln!(
-                    "forked at step {k}: {} after {} steps ({}) -> {}",
-                    if o.success { "success" } else { "failure" },
-                    o.steps,
-                    o.reason.name(),
-                    out.display()
-                );
-                return Ok(verdict(o.success));
-            }
-            let r = replay::replay(&t, &recorded, mode, &episode.display().to_string())?;
-            print_report(json, &r, r.text())?;
-            Ok(verdict(r.identical))
-        }
-        Command::Diff { a, b, json } => {
-            use monologue::replay::diff;
-            if a.is_dir() != b.is_dir() {
-                return Err(Error::input(format!(
-                    "diff compares two transcripts or two run directories, not a {} and a {}",
-                    if a.is_dir() { "directory" } else { "file" },
-                    if b.is_dir() { "directory" } else { "file" },
-                )));
-            }
-            let same = if a.is_dir() {
-                let d = diff::diff_runs(&a, &b)?;
-                print_report(json, &d, d.text())?;
-                d.same
-            } else {
-                let (ta, tb) = (
-                    monologue::record::Transcript::read(&a)?,
-                    monologue::record::Transcript::read(&b)?,
-                );
-                let d = diff::diff(&ta, &tb);
-                print_report(json, &d, d.text())?;
-                d.same
-            };
-            Ok(verdict(same))
-        }
-        Command::Graph { task, format } => {
-            let mut c = Compiler::new();
-            let t = c.compile_task(&task)?;
-            match format {
-                GraphFormat::Dot => out!("{}", t.graph.to_dot(&t.name)),
-                GraphFormat::Mermaid => out!("{}", t.graph.to_mermaid()),
-            }
-            Ok(ExitCode::SUCCESS)
-        }
+            _ => replay(&episode, env, task.as_deref(), json),
+        },
+        Command::Diff { a, b, json } => diff(&a, &b, json),
+        Command::Graph { task, format } => graph(&task, format),
         Command::Import {
             format,
             input,
             out,
             strict,
-        } => {
-            let mut c = Compiler::new();
-            let f = c.compile_format(&format_path(&format), None)?;
-            let report = monologue::transcript::import(&f.format, &input, &out)?;
-            for line in &report.unparsed {
-                eprintln!(
-                    "{}:{line}: warning: no pattern of format `{}` matches this line; kept as an `unparsed` event",
-                    input.display(),
-                    f.format.name
-                );
-            }
-            outln!(
-                "{} episode{} -> {}",
-                report.files.len(),
-                if report.files.len() == 1 { "" } else { "s" },
-                out.display()
-            );
-            if strict && !report.unparsed.is_empty() {
-                return Err(Error::input(format!(
-                    "{} line(s) matched no pattern (--strict)",
-                    report.unparsed.len()
-                )));
-            }
-            Ok(ExitCode::SUCCESS)
-        }
-        Command::Export { format, dir } => {
-            let mut c = Compiler::new();
-            let f = c.compile_format(&format_path(&format), None)?;
-            out!("{}", monologue::transcript::export(&f.format, &dir)?);
-            Ok(ExitCode::SUCCESS)
-        }
-        Command::Schema { kind } => {
-            let schema = monologue::spec::schema(kind.map(SpecKind::from));
-            print_report(true, &schema, String::new())?;
-            Ok(ExitCode::SUCCESS)
-        }
+        } => import(&format, &input, &out, strict),
+        Command::Export { format, dir } => export(&format, &dir),
+        Command::Schema { kind } => schema(kind),
     }
+}
+
+fn check(paths: Vec<PathBuf>) -> Result<ExitCode> {
+    let paths = if paths.is_empty() {
+        vec![PathBuf::from("specs")]
+    } else {
+        paths
+    };
+    let (ok, diags) = check_paths(&paths)?;
+    if diags.is_empty() {
+        outln!("{ok} specs ok");
+        return Ok(ExitCode::SUCCESS);
+    }
+    for d in &diags {
+        eprintln!("{d}\n");
+    }
+    eprintln!(
+        "{ok} specs ok, {} error{}",
+        diags.len(),
+        if diags.len() == 1 { "" } else { "s" }
+    );
+    Ok(ExitCode::from(2))
+}
+
+fn render(task: &Path, seed: u64) -> Result<ExitCode> {
+    let t = Compiler::new().compile_task(task)?;
+    out!("{}", first_prompt(&t, seed)?);
+    Ok(ExitCode::SUCCESS)
+}
+
+fn run_one(
+    task: &Path,
+    planner: Option<&Path>,
+    seed: u64,
+    out: Option<PathBuf>,
+    llm: &LlmArgs,
+    human: HumanArg,
+    no_disturbances: bool,
+) -> Result<ExitCode> {
+    let mut c = Compiler::new();
+    let variant = VariantSpec {
+        feedback: None,
+        disturbances: no_disturbances.then_some(false),
+    };
+    let t = c.compile_task_with(task, None, &variant)?;
+    let config = planner_config(&mut c, planner, llm)?;
+    let mut p = config.open()?;
+    let out = out.unwrap_or_else(|| {
+        PathBuf::from("runs")
+            .join(&t.name)
+            .join(format!("seed-{seed:04}.jsonl"))
+    });
+    let mut rec = Recorder::create(&out, true)?;
+    let mut h: Box<dyn Human> = match human {
+        HumanArg::Scripted => Box::new(ScriptedHuman::new(&t.human)),
+        HumanArg::Terminal => Box::new(TerminalHuman),
+    };
+    on_ctrl_c();
+    let o = run_episode(&t, seed, p.as_mut(), config.record(), h.as_mut(), &mut rec)?;
+    eprintln!(
+        "{}: {} after {} steps ({}{}); {} planner calls, {} cached -> {}",
+        t.name,
+        if o.success { "success" } else { "failure" },
+        o.steps,
+        o.reason.name(),
+        o.detail
+            .as_ref()
+            .map(|d| format!(": {d}"))
+            .unwrap_or_default(),
+        o.planner_calls,
+        o.cache_hits,
+        out.display()
+    );
+    Ok(match (o.success, o.reason) {
+        (_, EndReason::Interrupted) => ExitCode::from(130),
+        (true, _) => ExitCode::SUCCESS,
+        (false, _) => ExitCode::from(1),
+    })
+}
+
+fn eval(
+    suite: &Path,
+    out: PathBuf,
+    episodes: Option<u32>,
+    jobs: Option<usize>,
+    planner: Option<PathBuf>,
+    llm: &LlmArgs,
+) -> Result<ExitCode> {
+    let mut c = Compiler::new();
+    let s = c.compile_suite(suite)?;
+    let planner_path = planner.or_else(|| s.planner.clone());
+    let config = planner_config(&mut c, planner_path.as_deref(), llm)?;
+    let jobs = jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
+    let opts = EvalOptions {
+        out: out.clone(),
+        jobs,
+        episodes,
+        planner: config,
+        progress: true,
+    };
+    on_ctrl_c();
+    let summary = eval_suite(&mut c, &s, &opts)?;
+    out!("{}", summary.markdown());
+    eprintln!("summaries in {}/summary.md, .json, .csv", out.display());
+    Ok(if interrupted() {
+        ExitCode::from(130)
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
+fn scene(
+    task: &Path,
+    seed: u64,
+    step: Option<u32>,
+    transcript: Option<&Path>,
+    png: &Path,
+) -> Result<ExitCode> {
+    let t = Compiler::new().compile_task(task)?;
+    let recorded = transcript.map(Transcript::read).transpose()?;
+    let seed = recorded
+        .as_ref()
+        .and_then(|r| r.header.seed)
+        .unwrap_or(seed);
+    let bytes = picture_at(&t, seed, recorded.as_ref(), step)?;
+    std::fs::write(png, bytes).map_err(|e| Error::io(png.display(), e))?;
+    outln!("{}", png.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+fn replay(episode: &Path, env: EnvArg, task: Option<&Path>, json: bool) -> Result<ExitCode> {
+    let mode = match env {
+        EnvArg::Recorded => EnvMode::Recorded,
+        EnvArg::Live => EnvMode::Live,
+    };
+    if episode.is_dir() {
+        let r = replay::replay_dir(episode, mode, task)?;
+        print_report(json, &r, r.text())?;
+        return Ok(verdict(r.identical == r.episodes));
+    }
+    let recorded = Transcript::read(episode)?;
+    let t = replay::task_of(&mut Compiler::new(), &recorded, task)?;
+    let r = replay::replay(&t, &recorded, mode, &episode.display().to_string())?;
+    print_report(json, &r, r.text())?;
+    Ok(verdict(r.identical))
+}
+
+fn fork(
+    episode: &Path,
+    task: Option<&Path>,
+    k: u32,
+    planner: Option<&Path>,
+    out: &Path,
+    llm: &LlmArgs,
+) -> Result<ExitCode> {
+    let recorded = Transcript::read(episode)?;
+    let mut c = Compiler::new();
+    let t = replay::task_of(&mut c, &recorded, task)?;
+    let config = planner_config(&mut c, planner, llm)?;
+    let mut p = config.open()?;
+    let mut rec = Recorder::create(out, true)?;
+    on_ctrl_c();
+    let o = replay::fork(&t, &recorded, k, p.as_mut(), config.record(), &mut rec)?;
+    eprintln!(
+        "forked at step {k}: {} after {} steps ({}) -> {}",
+        if o.success { "success" } else { "failure" },
+        o.steps,
+        o.reason.name(),
+        out.display()
+    );
+    Ok(verdict(o.success))
+}
+
+fn diff(a: &Path, b: &Path, json: bool) -> Result<ExitCode> {
+    if a.is_dir() != b.is_dir() {
+        let kind = |p: &Path| if p.is_dir() { "directory" } else { "file" };
+        return Err(Error::input(format!(
+            "diff compares two transcripts or two run directories, not a {} and a {}",
+            kind(a),
+            kind(b),
+        )));
+    }
+    let same = if a.is_dir() {
+        let d = replay::diff::diff_runs(a, b)?;
+        print_report(json, &d, d.text())?;
+        d.same
+    } else {
+        let (ta, tb) = (Transcript::read(a)?, Transcript::read(b)?);
+        let d = replay::diff::diff(&ta, &tb);
+        print_report(json, &d, d.text())?;
+        d.same
+    };
+    Ok(verdict(same))
+}
+
+fn graph(task: &Path, format: GraphFormat) -> Result<ExitCode> {
+    let t = Compiler::new().compile_task(task)?;
+    match format {
+        GraphFormat::Dot => out!("{}", t.graph.to_dot(&t.name)),
+        GraphFormat::Mermaid => out!("{}", t.graph.to_mermaid()),
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn import(format: &str, input: &Path, out: &Path, strict: bool) -> Result<ExitCode> {
+    let f = Compiler::new().compile_format(&format_path(format), None)?;
+    let report = transcript::import(&f.format, input, out)?;
+    for line in &report.unparsed {
+        eprintln!(
+            "{}:{line}: warning: no pattern of format `{}` matches this line; kept as an `unparsed` event",
+            input.display(),
+            f.format.name
+        );
+    }
+    outln!(
+        "{} episode{} -> {}",
+        report.files.len(),
+        if report.files.len() == 1 { "" } else { "s" },
+        out.display()
+    );
+    if strict && !report.unparsed.is_empty() {
+        return Err(Error::input(format!(
+            "{} line(s) matched no pattern (--strict)",
+            report.unparsed.len()
+        )));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn export(format: &str, dir: &Path) -> Result<ExitCode> {
+    let f = Compiler::new().compile_format(&format_path(format), None)?;
+    out!("{}", transcript::export(&f.format, dir)?);
+    Ok(ExitCode::SUCCESS)
+}
+
+fn schema(kind: Option<KindArg>) -> Result<ExitCode> {
+    let schema = monologue::spec::schema(kind.map(SpecKind::from));
+    print_report(true, &schema, String::new())?;
+    Ok(ExitCode::SUCCESS)
 }

@@ -11,7 +11,7 @@ use crate::graph::{EndReason, Graph, Node, Op};
 use crate::lang::LangError;
 use crate::lang::evaluator::{self, Scope, Value};
 use crate::lang::expr::Expr;
-use crate::lang::flow::{Bound, Name, Stmt, StmtKind};
+use crate::lang::flow::{Bound, Name, Stmt, StmtKind, SuffixGroup};
 use crate::lang::pattern::SlotType;
 use crate::prompt::format::ACTION_KIND;
 use crate::source::Span;
@@ -150,6 +150,44 @@ impl Lowerer<'_> {
         }
     }
 
+    /// Lowers a whole flow, then checks that every path ends and every
+    /// statement is reachable.
+    pub fn lower(&mut self, stmts: &[Stmt]) {
+        match self.block(stmts) {
+            Some((_, holes)) if !holes.is_empty() && self.diags.is_empty() => {
+                let last = stmts.last().map(|s| s.span).unwrap_or((0, 0));
+                let e = LangError::new(
+                    "the flow can reach its end without an `end` statement",
+                    last,
+                )
+                .hint("finish every path with `end max_steps`, `end stop` or `end goal_reached`");
+                let d = self.c.lang_diag_s(self.src, e);
+                self.diags.push(d);
+            }
+            None if self.diags.is_empty() => {
+                let d = self
+                    .c
+                    .diag(
+                        self.src.span,
+                        "every statement of this flow was switched off by its feedback channels",
+                    )
+                    .with_hint("check the task's `feedback:` list");
+                self.diags.push(d);
+            }
+            _ => {}
+        }
+        let reach = self.graph.reachable();
+        if let Some(i) = reach.iter().position(|r| !r)
+            && self.diags.is_empty()
+        {
+            let d = self
+                .c
+                .diag(self.graph.nodes[i].span, "this statement is unreachable")
+                .with_hint("no path from the start of the flow gets here");
+            self.diags.push(d);
+        }
+    }
+
     /// Lowers a block; returns its entry and the edges that leave it.
     pub fn block(&mut self, stmts: &[Stmt]) -> Option<(usize, Vec<Hole>)> {
         let mut entry: Option<usize> = None;
@@ -212,210 +250,22 @@ impl Lowerer<'_> {
         }
     }
 
+    /// Lowers one statement; returns its entry and the edges that leave it
+    /// (`None` when it lowers to nothing: a channel that is off, an error).
     fn stmt(&mut self, s: &Stmt) -> Option<(usize, Vec<Hole>)> {
-        let text = |r: (usize, usize)| {
-            self.src.value[r.0..r.1]
-                .split_whitespace()
-                .collect::<Vec<_>>()
-                .join(" ")
-        };
         match &s.kind {
-            StmtKind::Say(n) => {
-                let k = self.kind(n, "the flow says")?;
-                let provided: &[&str] = if n.name == "instruction" {
-                    &["instruction"]
-                } else {
-                    &[]
-                };
-                self.check_bound(k, provided, &format!("say {}", n.name), s.span);
-                let i = self.node(Op::Say { kind: k }, 1, s.span, format!("say {}", n.name));
-                Some((i, vec![(i, 0)]))
-            }
-            StmtKind::Feedback(ch) => {
-                let Some(fields) = channel_fields(&self.env.vocab, &ch.name) else {
-                    let valid = channels(self.env.vocab.backend);
-                    self.err(
-                        ch.span,
-                        format!(
-                            "the {} backend has no feedback channel `{}`",
-                            self.env.vocab.backend.name(),
-                            ch.name
-                        ),
-                        names_hint(&ch.name, "channels", valid),
-                    );
-                    return None;
-                };
-                let fields: Vec<&str> = fields.iter().map(String::as_str).collect();
-                if !self.feedback.contains(&ch.name) {
-                    return None;
-                }
-                let k = self.kind(ch, "the flow gives feedback as")?;
-                self.check_bound(k, &fields, &format!("feedback {}", ch.name), s.span);
-                let i = self.node(
-                    Op::Feedback {
-                        channel: ch.name.clone(),
-                        kind: k,
-                    },
-                    1,
-                    s.span,
-                    format!("feedback {}", ch.name),
-                );
-                Some((i, vec![(i, 0)]))
-            }
-            StmtKind::AskHuman | StmtKind::ListenHuman => {
-                if !self.feedback.iter().any(|f| f == HUMAN_CHANNEL) {
-                    return None;
-                }
-                let ask = matches!(s.kind, StmtKind::AskHuman);
-                let (kname, field) = if ask {
-                    ("answer", "answer")
-                } else {
-                    ("interjection", "utterance")
-                };
-                let n = Name {
-                    name: kname.into(),
-                    span: s.span,
-                };
-                let k = self.kind(
-                    &n,
-                    if ask {
-                        "`ask human` writes"
-                    } else {
-                        "`listen human` writes"
-                    },
-                )?;
-                self.check_bound(
-                    k,
-                    &[field],
-                    if ask { "ask human" } else { "listen human" },
-                    s.span,
-                );
-                let op = if ask {
-                    Op::AskHuman { kind: k }
-                } else {
-                    Op::ListenHuman { kind: k }
-                };
-                let i = self.node(
-                    op,
-                    1,
-                    s.span,
-                    if ask {
-                        "ask human".into()
-                    } else {
-                        "listen human".into()
-                    },
-                );
-                Some((i, vec![(i, 0)]))
-            }
-            StmtKind::Plan { kind, suffixes } => {
-                let k = self.kind(kind, "the flow plans")?;
-                let kd = &self.fmt.format.kinds[k];
-                if kd.cue.is_none() {
-                    self.err(
-                        kind.span,
-                        format!(
-                            "kind `{}` has no `cue`, so the planner cannot write it",
-                            kind.name
-                        ),
-                        "give the kind a `cue:` (the text the planner continues)",
-                    );
-                }
-                if kd.layout.inline {
-                    self.err(
-                        kind.span,
-                        format!("kind `{}` is inline; a plan starts a line", kind.name),
-                        "plan a line kind, and put inline kinds in `( ... )` after it",
-                    );
-                }
-                if let Some(src) = self.fmt.cue_sources[k].clone()
-                    && let Some(cue) = &kd.cue
-                {
-                    for slot in cue.slots() {
-                        if slot.name != "step" && !matches!(slot.ty, SlotType::Choice(_)) {
-                            let e = LangError::new(
-                                format!("cue slot `{}` is never bound", slot.name),
-                                slot.span,
-                            )
-                            .hint("a cue may use `{step:int}` (the step number) and choices");
-                            self.diags.push(self.c.lang_diag(src.span, &src.text, e));
-                        }
-                    }
-                }
-                let mut groups = vec![];
-                for g in suffixes {
-                    let mut ks = vec![];
-                    for n in &g.kinds {
-                        if let Some(sk) = self.kind(n, "the flow plans") {
-                            if !self.fmt.format.kinds[sk].layout.inline {
-                                self.err(
-                                    n.span,
-                                    format!(
-                                        "`{}` follows a planned line, so it must be an inline kind",
-                                        n.name
-                                    ),
-                                    "set `inline: true` on the kind",
-                                );
-                            }
-                            ks.push(sk);
-                        }
-                    }
-                    groups.push((ks, g.optional));
-                }
-                let label = text(s.span);
-                let i = self.node(
-                    Op::Plan {
-                        kind: k,
-                        suffixes: groups,
-                    },
-                    1,
-                    s.span,
-                    label,
-                );
-                Some((i, vec![(i, 0)]))
-            }
+            StmtKind::Say(n) => self.say(n, s.span),
+            StmtKind::Feedback(ch) => self.feedback(ch, s.span),
+            StmtKind::AskHuman => self.human(true, s.span),
+            StmtKind::ListenHuman => self.human(false, s.span),
+            StmtKind::Plan { kind, suffixes } => self.plan(kind, suffixes, s.span),
             StmtKind::Act => {
-                if self.fmt.format.kind(ACTION_KIND).is_none() {
+                if self.fmt.format.roles.action.is_none() {
                     self.err(s.span, format!("`act` executes `{ACTION_KIND}` events, but format `{}` has no `{ACTION_KIND}` kind", self.fmt.format.name), "add an `action` kind with one form per skill");
                 }
-                let i = self.node(Op::Act, 1, s.span, "act".into());
-                Some((i, vec![(i, 0)]))
+                Some(self.simple(Op::Act, s.span, "act".into()))
             }
-            StmtKind::If { cond, then, els } => {
-                self.check_expr(cond);
-                if names::is_constant(cond) {
-                    let all = self.all_channels();
-                    let mut scope = Channels(self.feedback, &all);
-                    return match evaluator::eval(cond, &mut scope) {
-                        Ok(v) => self.block(if v.truthy() { then } else { els }),
-                        Err(e) => {
-                            let d = self.c.lang_diag_s(self.src, e);
-                            self.diags.push(d);
-                            None
-                        }
-                    };
-                }
-                let label = format!("if {}", text(cond.span));
-                let b = self.node(
-                    Op::Branch {
-                        cond: cond.clone(),
-                        text: text(cond.span),
-                    },
-                    2,
-                    s.span,
-                    label,
-                );
-                let mut out = vec![];
-                for (slot, body) in [(0usize, then), (1, els)] {
-                    match self.block(body) {
-                        Some((e, h)) => {
-                            self.graph.nodes[b].next[slot] = e;
-                            out.extend(h);
-                        }
-                        None => out.push((b, slot)),
-                    }
-                }
-                Some((b, out))
-            }
+            StmtKind::If { cond, then, els } => self.if_(cond, then, els, s.span),
             StmtKind::Repeat { bound, body } => {
                 let n = self.bound(bound, s.span, "repeat")?;
                 let l = self.node(
@@ -424,98 +274,266 @@ impl Lowerer<'_> {
                     s.span,
                     format!("repeat at most {n}"),
                 );
-                match self.block(body) {
-                    Some((e, h)) => {
-                        self.graph.nodes[l].next[0] = e;
-                        self.patch(&h, l);
-                    }
-                    None => {
-                        self.err(
-                            s.span,
-                            "this loop has an empty body",
-                            "put statements inside `{ ... }`",
-                        );
-                        return None;
-                    }
-                }
+                self.loop_body(l, l, 0, body, s.span)?;
                 Some((l, vec![(l, 1)]))
             }
             StmtKind::While { cond, bound, body } => {
                 self.check_expr(cond);
                 let n = self.bound(bound, s.span, "while")?;
                 let l = self.node(Op::Loop { bound: n }, 2, s.span, format!("at most {n}"));
-                let b = self.node(
-                    Op::Branch {
-                        cond: cond.clone(),
-                        text: text(cond.span),
-                    },
-                    2,
-                    cond.span,
-                    format!("while {}", text(cond.span)),
-                );
+                let b = self.branch(cond, cond.span, format!("while {}", self.text(cond.span)));
                 self.graph.nodes[l].next[0] = b;
-                match self.block(body) {
-                    Some((e, h)) => {
-                        self.graph.nodes[b].next[0] = e;
-                        self.patch(&h, l);
-                    }
-                    None => {
-                        self.err(
-                            s.span,
-                            "this loop has an empty body",
-                            "put statements inside `{ ... }`",
-                        );
-                        return None;
-                    }
-                }
+                self.loop_body(l, b, 0, body, s.span)?;
                 Some((l, vec![(l, 1), (b, 1)]))
             }
-            StmtKind::End { reason, cond } => {
-                let Some(r) = EndReason::FLOW
-                    .iter()
-                    .copied()
-                    .find(|r| r.name() == reason.name)
-                else {
-                    let valid: Vec<&str> = EndReason::FLOW.iter().map(|r| r.name()).collect();
-                    self.err(
-                        reason.span,
-                        format!("`{}` is not an end reason a flow can give", reason.name),
-                        names_hint(&reason.name, "reasons", &valid),
-                    );
-                    return None;
-                };
-                match cond {
-                    None => {
-                        let e = self.node(
-                            Op::End { reason: r },
-                            0,
-                            s.span,
-                            format!("end {}", r.name()),
+            StmtKind::End { reason, cond } => self.end(reason, cond.as_ref(), s.span),
+        }
+    }
+
+    /// A statement's source text, whitespace collapsed (for labels).
+    fn text(&self, r: (usize, usize)) -> String {
+        self.src.value[r.0..r.1]
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+
+    /// A node with one way out.
+    fn simple(&mut self, op: Op, at: (usize, usize), label: String) -> (usize, Vec<Hole>) {
+        let i = self.node(op, 1, at, label);
+        (i, vec![(i, 0)])
+    }
+
+    /// A branch node on `cond`.
+    fn branch(&mut self, cond: &Expr, at: (usize, usize), label: String) -> usize {
+        let op = Op::Branch {
+            cond: cond.clone(),
+            text: self.text(cond.span),
+        };
+        self.node(op, 2, at, label)
+    }
+
+    /// A loop's body, entered from `from.next[edge]` and running back to the head `head`.
+    fn loop_body(
+        &mut self,
+        head: usize,
+        from: usize,
+        edge: usize,
+        body: &[Stmt],
+        at: (usize, usize),
+    ) -> Option<()> {
+        let Some((entry, holes)) = self.block(body) else {
+            self.err(
+                at,
+                "this loop has an empty body",
+                "put statements inside `{ ... }`",
+            );
+            return None;
+        };
+        self.graph.nodes[from].next[edge] = entry;
+        self.patch(&holes, head);
+        Some(())
+    }
+
+    fn say(&mut self, n: &Name, at: (usize, usize)) -> Option<(usize, Vec<Hole>)> {
+        let k = self.kind(n, "the flow says")?;
+        let provided: &[&str] = if self.fmt.format.roles.instruction == Some(k) {
+            &["instruction"]
+        } else {
+            &[]
+        };
+        self.check_bound(k, provided, &format!("say {}", n.name), at);
+        Some(self.simple(Op::Say { kind: k }, at, format!("say {}", n.name)))
+    }
+
+    fn feedback(&mut self, ch: &Name, at: (usize, usize)) -> Option<(usize, Vec<Hole>)> {
+        let Some(fields) = channel_fields(&self.env.vocab, &ch.name) else {
+            let valid = channels(self.env.vocab.backend);
+            self.err(
+                ch.span,
+                format!(
+                    "the {} backend has no feedback channel `{}`",
+                    self.env.vocab.backend.name(),
+                    ch.name
+                ),
+                names_hint(&ch.name, "channels", valid),
+            );
+            return None;
+        };
+        let fields: Vec<&str> = fields.iter().map(String::as_str).collect();
+        if !self.feedback.contains(&ch.name) {
+            return None;
+        }
+        let k = self.kind(ch, "the flow gives feedback as")?;
+        self.check_bound(k, &fields, &format!("feedback {}", ch.name), at);
+        let op = Op::Feedback {
+            channel: ch.name.clone(),
+            kind: k,
+        };
+        Some(self.simple(op, at, format!("feedback {}", ch.name)))
+    }
+
+    /// `ask human` (`ask`: true) or `listen human`.
+    fn human(&mut self, ask: bool, at: (usize, usize)) -> Option<(usize, Vec<Hole>)> {
+        if !self.feedback.iter().any(|f| f == HUMAN_CHANNEL) {
+            return None;
+        }
+        let (stmt, kname, field) = if ask {
+            ("ask human", "answer", "answer")
+        } else {
+            ("listen human", "interjection", "utterance")
+        };
+        let n = Name {
+            name: kname.into(),
+            span: at,
+        };
+        let k = self.kind(&n, &format!("`{stmt}` writes"))?;
+        self.check_bound(k, &[field], stmt, at);
+        let op = if ask {
+            Op::AskHuman { kind: k }
+        } else {
+            Op::ListenHuman { kind: k }
+        };
+        Some(self.simple(op, at, stmt.into()))
+    }
+
+    fn plan(
+        &mut self,
+        kind: &Name,
+        suffixes: &[SuffixGroup],
+        at: (usize, usize),
+    ) -> Option<(usize, Vec<Hole>)> {
+        let k = self.kind(kind, "the flow plans")?;
+        self.check_plannable(k, kind);
+        let mut groups = vec![];
+        for g in suffixes {
+            let mut ks = vec![];
+            for n in &g.kinds {
+                if let Some(sk) = self.kind(n, "the flow plans") {
+                    if !self.fmt.format.kinds[sk].layout.inline {
+                        self.err(
+                            n.span,
+                            format!(
+                                "`{}` follows a planned line, so it must be an inline kind",
+                                n.name
+                            ),
+                            "set `inline: true` on the kind",
                         );
-                        Some((e, vec![]))
                     }
-                    Some(c) => {
-                        self.check_expr(c);
-                        let b = self.node(
-                            Op::Branch {
-                                cond: c.clone(),
-                                text: text(c.span),
-                            },
-                            2,
-                            s.span,
-                            format!("if {}", text(c.span)),
-                        );
-                        let e = self.node(
-                            Op::End { reason: r },
-                            0,
-                            s.span,
-                            format!("end {}", r.name()),
-                        );
-                        self.graph.nodes[b].next[0] = e;
-                        Some((b, vec![(b, 1)]))
-                    }
+                    ks.push(sk);
+                }
+            }
+            groups.push((ks, g.optional));
+        }
+        let op = Op::Plan {
+            kind: k,
+            suffixes: groups,
+        };
+        let label = self.text(at);
+        Some(self.simple(op, at, label))
+    }
+
+    /// A planned kind has a cue that binds only the step, and starts a line.
+    fn check_plannable(&mut self, k: usize, kind: &Name) {
+        let kd = &self.fmt.format.kinds[k];
+        if kd.cue.is_none() {
+            self.err(
+                kind.span,
+                format!(
+                    "kind `{}` has no `cue`, so the planner cannot write it",
+                    kind.name
+                ),
+                "give the kind a `cue:` (the text the planner continues)",
+            );
+        }
+        if kd.layout.inline {
+            self.err(
+                kind.span,
+                format!("kind `{}` is inline; a plan starts a line", kind.name),
+                "plan a line kind, and put inline kinds in `( ... )` after it",
+            );
+        }
+        let kd = &self.fmt.format.kinds[k];
+        if let Some(src) = self.fmt.cue_sources[k].clone()
+            && let Some(cue) = &kd.cue
+        {
+            for slot in cue.slots() {
+                if slot.name != "step" && !matches!(slot.ty, SlotType::Choice(_)) {
+                    let e = LangError::new(
+                        format!("cue slot `{}` is never bound", slot.name),
+                        slot.span,
+                    )
+                    .hint("a cue may use `{step:int}` (the step number) and choices");
+                    self.diags.push(self.c.lang_diag(src.span, &src.text, e));
                 }
             }
         }
+    }
+
+    /// `if`: folded when it only reads `channels.*`, else a branch.
+    fn if_(
+        &mut self,
+        cond: &Expr,
+        then: &[Stmt],
+        els: &[Stmt],
+        at: (usize, usize),
+    ) -> Option<(usize, Vec<Hole>)> {
+        self.check_expr(cond);
+        if names::is_constant(cond) {
+            let all = self.all_channels();
+            let mut scope = Channels(self.feedback, &all);
+            return match evaluator::eval(cond, &mut scope) {
+                Ok(v) => self.block(if v.truthy() { then } else { els }),
+                Err(e) => {
+                    let d = self.c.lang_diag_s(self.src, e);
+                    self.diags.push(d);
+                    None
+                }
+            };
+        }
+        let b = self.branch(cond, at, format!("if {}", self.text(cond.span)));
+        let mut out = vec![];
+        for (slot, body) in [(0usize, then), (1, els)] {
+            match self.block(body) {
+                Some((e, h)) => {
+                    self.graph.nodes[b].next[slot] = e;
+                    out.extend(h);
+                }
+                None => out.push((b, slot)),
+            }
+        }
+        Some((b, out))
+    }
+
+    /// `end REASON` and `end REASON if COND` (`stop if` is the latter).
+    fn end(
+        &mut self,
+        reason: &Name,
+        cond: Option<&Expr>,
+        at: (usize, usize),
+    ) -> Option<(usize, Vec<Hole>)> {
+        let Some(r) = EndReason::FLOW
+            .iter()
+            .copied()
+            .find(|r| r.name() == reason.name)
+        else {
+            let valid: Vec<&str> = EndReason::FLOW.iter().map(|r| r.name()).collect();
+            self.err(
+                reason.span,
+                format!("`{}` is not an end reason a flow can give", reason.name),
+                names_hint(&reason.name, "reasons", &valid),
+            );
+            return None;
+        };
+        let label = format!("end {}", r.name());
+        let Some(c) = cond else {
+            let e = self.node(Op::End { reason: r }, 0, at, label);
+            return Some((e, vec![]));
+        };
+        self.check_expr(c);
+        let b = self.branch(c, at, format!("if {}", self.text(c.span)));
+        let e = self.node(Op::End { reason: r }, 0, at, label);
+        self.graph.nodes[b].next[0] = e;
+        Some((b, vec![(b, 1)]))
     }
 }

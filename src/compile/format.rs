@@ -4,12 +4,15 @@
 
 use super::{Compiler, key_at, node_at};
 use crate::error::{Diagnostic, Error, Result, names_hint};
+use crate::lang::LangError;
+use crate::lang::pattern::Pattern;
 use crate::lang::{expr, flow, pattern};
 use crate::prompt::format::{DEFAULT_PROMPT, Form, Format, FormatParts, Kind, Layout, Roles};
 use crate::prompt::parse::parse_text;
 use crate::record::RESERVED_KINDS;
-use crate::source::Span;
-use crate::spec::types::{FormSpec, FormatSpec, SpecKind};
+use crate::source::{FileId, Span};
+use crate::spec::types::{FormSpec, FormatSpec, KindSpec, SpecKind};
+use crate::spec::yaml::Node;
 use crate::spec::{Loaded, Spanned, normalize};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -60,6 +63,15 @@ fn is_ident(s: &str) -> bool {
         && c.all(|x| x.is_ascii_alphanumeric() || x == '_')
 }
 
+/// A kind compiled, with where its parts were written.
+struct KindOut {
+    kind: Kind,
+    name_span: Span,
+    cue_source: Option<PatternSource>,
+    form_sources: Vec<PatternSource>,
+    when_sources: Vec<Option<Spanned<String>>>,
+}
+
 impl Compiler {
     /// Compiles a format file (cached by path).
     pub fn compile_format(
@@ -72,189 +84,291 @@ impl Compiler {
             return Ok(f.clone());
         }
         let loaded: Loaded<FormatSpec> = self.loader.load(path, from, SpecKind::Format)?;
-        let spec = &loaded.spec;
-        let root = &loaded.node;
+        let (spec, root) = (&loaded.spec, &loaded.node);
         let mut diags: Vec<Diagnostic> = vec![];
-        let mut kinds = vec![];
-        let mut kind_spans = vec![];
-        let mut cue_sources = vec![];
-        let mut form_sources = vec![];
-        let mut when_sources = vec![];
-        for (name, ks) in &spec.kinds {
-            let name_span = key_at(root, &["kinds", name])
-                .map(|k| k.span)
-                .unwrap_or(ks.span);
-            if RESERVED_KINDS.contains(&name.as_str()) {
-                diags.push(
-                    self.diag(name_span, format!("`{name}` is a reserved event kind"))
-                        .with_hint(format!(
-                            "reserved kinds: {}; pick another name",
-                            RESERVED_KINDS.join(", ")
-                        )),
-                );
-            } else if !is_ident(name) {
-                diags.push(
-                    self.diag(name_span, format!("kind name `{name}` is not a plain name"))
-                        .with_hint("use letters, digits and `_` (flows refer to kinds by name)"),
-                );
-            }
-            let mut forms = vec![];
-            let mut fsrc = vec![];
-            let mut wsrc = vec![];
-            let single = ks.pattern.is_some();
-            match (&ks.pattern, ks.forms.is_empty()) {
-                (Some(_), false) => diags.push(
-                    self.diag(
-                        ks.span,
-                        format!("kind `{name}` has both `pattern` and `forms`"),
-                    )
-                    .with_hint("use `pattern` for one form, `forms` for several"),
-                ),
-                (None, true) => diags.push(
-                    self.diag(name_span, format!("kind `{name}` has no pattern"))
-                        .with_hint("add `pattern: ...` or `forms: {name: pattern, ...}`"),
-                ),
-                _ => {}
-            }
-            let mut entries: Vec<(String, FormSpec)> = vec![];
-            if let Some(p) = &ks.pattern {
-                let single = FormSpec {
-                    pattern: p.value.clone(),
-                    pattern_span: Some(p.span),
-                    when: None,
-                    skill: None,
-                };
-                entries.push(("default".into(), single));
-            }
-            for (fname, f) in &ks.forms {
-                let mut f2 = f.value.clone();
-                f2.pattern_span = Some(f.pattern_span.unwrap_or(f.span));
-                entries.push((fname.clone(), f2));
-            }
-            for (fname, form_spec) in entries {
-                let FormSpec {
-                    pattern: text,
-                    pattern_span,
-                    when,
-                    skill,
-                } = form_spec;
-                let span = pattern_span.unwrap_or(ks.span);
-                let pat = match pattern::parse(&text) {
-                    Ok(p) => p,
-                    Err(e) => {
-                        diags.push(self.lang_diag(span, &text, e));
-                        continue;
-                    }
-                };
-                if ks.inline && pat.parts.is_empty() {
-                    diags.push(
-                        self.diag(span, format!("inline kind `{name}` has an empty pattern"))
-                            .with_hint("an inline event must write some text"),
-                    );
+        let kinds: Vec<KindOut> = spec
+            .kinds
+            .iter()
+            .map(|(name, ks)| self.format_kind(name, ks, root, &mut diags))
+            .collect();
+        let episode_start = self.episode_start(spec, &mut diags);
+        let invalid_feedback = spec
+            .invalid
+            .as_ref()
+            .and_then(|i| i.feedback.as_ref())
+            .and_then(|s| self.kind_named(spec, s, &mut diags));
+        self.check_framing(spec, &mut diags);
+        let prompt = self.prompt_template(spec, &mut diags);
+        if let Some(f) = &spec.flow
+            && let Err(e) = flow::parse(&f.value)
+        {
+            diags.push(self.lang_diag_s(f, e));
+        }
+        let relations = self.relations(spec, &mut diags);
+        let prefix_file = self.prefix_file(spec, &mut diags);
+        if !diags.is_empty() {
+            return Err(Error::spec(diags));
+        }
+        let prefix = prefix_file
+            .map(|id| self.loader.sources.file(id).text.clone())
+            .unwrap_or_default();
+        let kind_list: Vec<Kind> = kinds.iter().map(|k| k.kind.clone()).collect();
+        let parts = FormatParts {
+            name: spec.name.clone(),
+            roles: Roles::by_name(&kind_list),
+            kinds: kind_list,
+            prologue: spec.prologue.as_ref().map(|p| p.value.clone()),
+            separator: spec.separator.as_ref().map(|s| s.value.clone()),
+            episode_start,
+            stop: spec.stop.clone(),
+            prefix: prefix.clone(),
+            prompt,
+            invalid_retries: spec.invalid.as_ref().map(|i| i.retries).unwrap_or(0),
+            invalid_feedback,
+            relations,
+        };
+        let format = Format::new(parts).map_err(|e| {
+            let span = node_at(root, &["kinds"])
+                .map(|n| n.span)
+                .unwrap_or(root.span);
+            Error::spec(vec![self.diag(span, e)])
+        })?;
+        if let Some(id) = prefix_file {
+            self.check_prefix_parses(&format, id, spec)?;
+        }
+        let mut compiled = CompiledFormat {
+            format,
+            path: key.clone(),
+            flow: spec.flow.clone(),
+            kind_spans: vec![],
+            cue_sources: vec![],
+            form_sources: vec![],
+            when_sources: vec![],
+        };
+        for k in kinds {
+            compiled.kind_spans.push(k.name_span);
+            compiled.cue_sources.push(k.cue_source);
+            compiled.form_sources.push(k.form_sources);
+            compiled.when_sources.push(k.when_sources);
+        }
+        let compiled = Arc::new(compiled);
+        self.formats.insert(key, compiled.clone());
+        Ok(compiled)
+    }
+
+    /// One kind: its name, forms, cue and layout, checked.
+    fn format_kind(
+        &self,
+        name: &str,
+        ks: &Spanned<KindSpec>,
+        root: &Node,
+        diags: &mut Vec<Diagnostic>,
+    ) -> KindOut {
+        let name_span = key_at(root, &["kinds", name])
+            .map(|k| k.span)
+            .unwrap_or(ks.span);
+        self.check_kind_name(name, name_span, diags);
+        self.check_kind_patterns(name, ks, name_span, diags);
+        let (forms, form_sources, when_sources) = self.forms(name, ks, diags);
+        let cue = ks
+            .cue
+            .as_ref()
+            .and_then(|c| match pattern::parse(&c.value) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    diags.push(self.lang_diag_s(c, e));
+                    None
                 }
-                let when_expr = match &when {
-                    Some(w) => match expr::parse(&w.value) {
-                        Ok(e) => Some(e),
-                        Err(e) => {
-                            diags.push(self.lang_diag_s(w, e));
-                            None
-                        }
-                    },
-                    None => None,
-                };
-                forms.push(Form {
-                    skill: skill.unwrap_or_else(|| fname.clone()),
-                    name: fname,
-                    pattern: pat,
-                    when: when_expr,
-                });
-                fsrc.push(super::format::PatternSource { span, text });
-                wsrc.push(when);
-            }
-            let cue = match &ks.cue {
-                Some(c) => match pattern::parse(&c.value) {
-                    Ok(p) => Some(p),
-                    Err(e) => {
-                        diags.push(self.lang_diag_s(c, e));
-                        None
-                    }
-                },
-                None => None,
-            };
-            if ks.inline && ks.cue.is_some() {
-                diags.push(self.diag(name_span, format!("inline kind `{name}` cannot have a cue")).with_hint("a cue starts a line the planner continues; inline kinds follow another event"));
-            }
-            if ks.inline && ks.continues {
-                diags.push(self.diag(
-                    name_span,
-                    format!("kind `{name}` cannot be both `inline` and `continues`"),
-                ));
-            }
-            if ks.join.is_some() && ks.cue.is_none() {
-                diags.push(
-                    self.diag(name_span, format!("kind `{name}` has `join` but no `cue`"))
-                        .with_hint("`join` is the text between a cue and the planner's part"),
-                );
-            }
-            cue_sources.push(ks.cue.as_ref().map(|c| PatternSource {
-                span: c.span,
-                text: c.value.clone(),
-            }));
-            kinds.push(Kind {
-                name: name.clone(),
+            });
+        self.check_kind_layout(name, ks, name_span, diags);
+        KindOut {
+            kind: Kind {
+                name: name.to_string(),
                 cue,
                 join: ks.join.clone().unwrap_or_else(|| " ".into()),
                 forms,
-                single,
+                single: ks.pattern.is_some(),
                 layout: Layout {
                     inline: ks.inline,
                     continues: ks.continues,
                     blank_before: ks.blank_before,
                     blank_after: ks.blank_after,
                 },
-            });
-            kind_spans.push(name_span);
-            form_sources.push(fsrc);
-            when_sources.push(wsrc);
+            },
+            name_span,
+            cue_source: ks.cue.as_ref().map(|c| PatternSource {
+                span: c.span,
+                text: c.value.clone(),
+            }),
+            form_sources,
+            when_sources,
         }
-        let kind_names: Vec<&str> = spec.kinds.keys().map(String::as_str).collect();
-        let find_kind =
-            |s: &Spanned<String>, diags: &mut Vec<Diagnostic>, this: &Compiler| -> Option<usize> {
-                match spec.kinds.get_index_of(s.value.as_str()) {
-                    Some(i) => Some(i),
-                    None => {
-                        diags.push(this.loader.unknown_name(
-                            s.span,
-                            "event kind",
-                            &s.value,
-                            &kind_names,
-                        ));
-                        None
-                    }
+    }
+
+    fn check_kind_name(&self, name: &str, span: Span, diags: &mut Vec<Diagnostic>) {
+        if RESERVED_KINDS.contains(&name) {
+            diags.push(
+                self.diag(span, format!("`{name}` is a reserved event kind"))
+                    .with_hint(format!(
+                        "reserved kinds: {}; pick another name",
+                        RESERVED_KINDS.join(", ")
+                    )),
+            );
+        } else if !is_ident(name) {
+            diags.push(
+                self.diag(span, format!("kind name `{name}` is not a plain name"))
+                    .with_hint("use letters, digits and `_` (flows refer to kinds by name)"),
+            );
+        }
+    }
+
+    /// A kind has a pattern or forms, not both.
+    fn check_kind_patterns(
+        &self,
+        name: &str,
+        ks: &Spanned<KindSpec>,
+        name_span: Span,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        match (&ks.pattern, ks.forms.is_empty()) {
+            (Some(_), false) => diags.push(
+                self.diag(
+                    ks.span,
+                    format!("kind `{name}` has both `pattern` and `forms`"),
+                )
+                .with_hint("use `pattern` for one form, `forms` for several"),
+            ),
+            (None, true) => diags.push(
+                self.diag(name_span, format!("kind `{name}` has no pattern"))
+                    .with_hint("add `pattern: ...` or `forms: {name: pattern, ...}`"),
+            ),
+            _ => {}
+        }
+    }
+
+    /// Inline kinds have no cue and do not continue; `join` needs a cue.
+    fn check_kind_layout(
+        &self,
+        name: &str,
+        ks: &Spanned<KindSpec>,
+        name_span: Span,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        if ks.inline && ks.cue.is_some() {
+            diags.push(self.diag(name_span, format!("inline kind `{name}` cannot have a cue")).with_hint("a cue starts a line the planner continues; inline kinds follow another event"));
+        }
+        if ks.inline && ks.continues {
+            diags.push(self.diag(
+                name_span,
+                format!("kind `{name}` cannot be both `inline` and `continues`"),
+            ));
+        }
+        if ks.join.is_some() && ks.cue.is_none() {
+            diags.push(
+                self.diag(name_span, format!("kind `{name}` has `join` but no `cue`"))
+                    .with_hint("`join` is the text between a cue and the planner's part"),
+            );
+        }
+    }
+
+    /// The forms of a kind (a single `pattern:` is the form `default`),
+    /// with their pattern and guard sources.
+    #[allow(clippy::type_complexity)]
+    fn forms(
+        &self,
+        name: &str,
+        ks: &Spanned<KindSpec>,
+        diags: &mut Vec<Diagnostic>,
+    ) -> (Vec<Form>, Vec<PatternSource>, Vec<Option<Spanned<String>>>) {
+        let mut entries: Vec<(String, FormSpec)> = vec![];
+        if let Some(p) = &ks.pattern {
+            let single = FormSpec {
+                pattern: p.value.clone(),
+                pattern_span: Some(p.span),
+                when: None,
+                skill: None,
+            };
+            entries.push(("default".into(), single));
+        }
+        for (fname, f) in &ks.forms {
+            let mut f2 = f.value.clone();
+            f2.pattern_span = Some(f.pattern_span.unwrap_or(f.span));
+            entries.push((fname.clone(), f2));
+        }
+        let (mut forms, mut sources, mut whens) = (vec![], vec![], vec![]);
+        for (fname, form_spec) in entries {
+            let FormSpec {
+                pattern: text,
+                pattern_span,
+                when,
+                skill,
+            } = form_spec;
+            let span = pattern_span.unwrap_or(ks.span);
+            let pat = match pattern::parse(&text) {
+                Ok(p) => p,
+                Err(e) => {
+                    diags.push(self.lang_diag(span, &text, e));
+                    continue;
                 }
             };
-        let episode_start = spec
-            .episode_start
-            .as_ref()
-            .and_then(|s| find_kind(s, &mut diags, self));
-        if let Some(i) = episode_start
-            && spec.kinds[i].inline
-        {
-            let s = spec
-                .episode_start
-                .as_ref()
-                .map(|s| s.span)
-                .unwrap_or(root.span);
+            if ks.inline && pat.parts.is_empty() {
+                diags.push(
+                    self.diag(span, format!("inline kind `{name}` has an empty pattern"))
+                        .with_hint("an inline event must write some text"),
+                );
+            }
+            let when_expr = when.as_ref().and_then(|w| match expr::parse(&w.value) {
+                Ok(e) => Some(e),
+                Err(e) => {
+                    diags.push(self.lang_diag_s(w, e));
+                    None
+                }
+            });
+            forms.push(Form {
+                skill: skill.unwrap_or_else(|| fname.clone()),
+                name: fname,
+                pattern: pat,
+                when: when_expr,
+            });
+            sources.push(PatternSource { span, text });
+            whens.push(when);
+        }
+        (forms, sources, whens)
+    }
+
+    /// The index of the kind a format field names.
+    fn kind_named(
+        &self,
+        spec: &FormatSpec,
+        s: &Spanned<String>,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<usize> {
+        let found = spec.kinds.get_index_of(s.value.as_str());
+        if found.is_none() {
+            let names: Vec<&str> = spec.kinds.keys().map(String::as_str).collect();
             diags.push(
-                self.diag(s, "an inline kind cannot start an episode")
+                self.loader
+                    .unknown_name(s.span, "event kind", &s.value, &names),
+            );
+        }
+        found
+    }
+
+    /// `episode_start:` names a line kind.
+    fn episode_start(&self, spec: &FormatSpec, diags: &mut Vec<Diagnostic>) -> Option<usize> {
+        let start = spec.episode_start.as_ref()?;
+        let i = self.kind_named(spec, start, diags)?;
+        if spec.kinds[i].inline {
+            diags.push(
+                self.diag(start.span, "an inline kind cannot start an episode")
                     .with_hint("episodes start with a line"),
             );
         }
-        let invalid_feedback = spec
-            .invalid
-            .as_ref()
-            .and_then(|i| i.feedback.as_ref())
-            .and_then(|s| find_kind(s, &mut diags, self));
+        Some(i)
+    }
+
+    /// The separator is one line; the prologue ends with a line break.
+    fn check_framing(&self, spec: &FormatSpec, diags: &mut Vec<Diagnostic>) {
         if let Some(sep) = &spec.separator
             && (sep.value.is_empty() || sep.value.contains('\n'))
         {
@@ -271,44 +385,36 @@ impl Compiler {
                     .with_hint("write it as a `|` block, or end the string with \\n"),
             );
         }
-        let prompt =
-            match &spec.prompt {
-                Some(t) => {
-                    match crate::prompt::template_variables(&t.value) {
-                        Ok(vars) => {
-                            for v in vars {
-                                if !PROMPT_VARS.contains(&v.as_str()) {
-                                    let at = find_word(&t.value, &v).unwrap_or(0);
-                                    diags.push(
-                                        self.lang_diag_s(
-                                            t,
-                                            crate::lang::LangError::new(
-                                                format!("undefined template variable `{v}`"),
-                                                (at, at + v.len()),
-                                            )
-                                            .hint(names_hint(&v, "variables", PROMPT_VARS)),
-                                        ),
-                                    );
-                                }
-                            }
-                        }
-                        Err((msg, range)) => {
-                            let r = range.map(|r| (r.start, r.end)).unwrap_or((0, 0));
-                            diags.push(self.lang_diag_s(
-                                t,
-                                crate::lang::LangError::new(format!("template syntax: {msg}"), r),
-                            ));
-                        }
-                    }
-                    t.value.clone()
+    }
+
+    /// The prompt template, which may use only the prompt variables.
+    fn prompt_template(&self, spec: &FormatSpec, diags: &mut Vec<Diagnostic>) -> String {
+        let Some(t) = &spec.prompt else {
+            return DEFAULT_PROMPT.to_string();
+        };
+        match crate::prompt::template_variables(&t.value) {
+            Ok(vars) => {
+                for v in vars.iter().filter(|v| !PROMPT_VARS.contains(&v.as_str())) {
+                    let at = find_word(&t.value, v).unwrap_or(0);
+                    let e = LangError::new(
+                        format!("undefined template variable `{v}`"),
+                        (at, at + v.len()),
+                    )
+                    .hint(names_hint(v, "variables", PROMPT_VARS));
+                    diags.push(self.lang_diag_s(t, e));
                 }
-                None => DEFAULT_PROMPT.to_string(),
-            };
-        if let Some(f) = &spec.flow
-            && let Err(e) = flow::parse(&f.value)
-        {
-            diags.push(self.lang_diag_s(f, e));
+            }
+            Err((msg, range)) => {
+                let r = range.map(|r| (r.start, r.end)).unwrap_or((0, 0));
+                let e = LangError::new(format!("template syntax: {msg}"), r);
+                diags.push(self.lang_diag_s(t, e));
+            }
         }
+        t.value.clone()
+    }
+
+    /// Sub-goal sentence patterns: a predicate and slots `a` and `b`.
+    fn relations(&self, spec: &FormatSpec, diags: &mut Vec<Diagnostic>) -> Vec<(String, Pattern)> {
         let mut relations = vec![];
         for r in &spec.relations {
             let preds = ["on", "in", "at"];
@@ -337,51 +443,31 @@ impl Compiler {
                 Err(e) => diags.push(self.lang_diag_s(&r.pattern, e)),
             }
         }
-        let prefix_file = match &spec.prefix {
-            Some(p) => {
-                let path = self.loader.resolve_spanned(p);
-                match self.loader.read_text(&path, Some(p.span)) {
-                    Ok(id) => Some(id),
-                    Err(e) => {
-                        diags.extend(e.diagnostics().iter().cloned());
-                        None
-                    }
-                }
+        relations
+    }
+
+    /// The few-shot prefix file, read.
+    fn prefix_file(&mut self, spec: &FormatSpec, diags: &mut Vec<Diagnostic>) -> Option<FileId> {
+        let p = spec.prefix.as_ref()?;
+        let path = self.loader.resolve_spanned(p);
+        match self.loader.read_text(&path, Some(p.span)) {
+            Ok(id) => Some(id),
+            Err(e) => {
+                diags.extend(e.diagnostics().iter().cloned());
+                None
             }
-            None => None,
-        };
-        if !diags.is_empty() {
-            return Err(Error::spec(diags));
         }
-        let prefix = prefix_file
-            .map(|id| self.loader.sources.file(id).text.clone())
-            .unwrap_or_default();
-        let roles = Roles::by_name(&kinds);
-        let parts = FormatParts {
-            name: spec.name.clone(),
-            kinds,
-            prologue: spec.prologue.as_ref().map(|p| p.value.clone()),
-            separator: spec.separator.as_ref().map(|s| s.value.clone()),
-            episode_start,
-            stop: spec.stop.clone(),
-            prefix: prefix.clone(),
-            prompt,
-            invalid_retries: spec.invalid.as_ref().map(|i| i.retries).unwrap_or(0),
-            invalid_feedback,
-            roles,
-            relations,
-        };
-        let format = Format::new(parts).map_err(|e| {
-            let span = node_at(root, &["kinds"])
-                .map(|n| n.span)
-                .unwrap_or(root.span);
-            Error::spec(vec![self.diag(span, e)])
-        })?;
-        if let Some(id) = prefix_file {
-            let parsed = parse_text(&format, &prefix);
-            let file = self.loader.sources.file(id);
-            let mut diags = vec![];
-            for line in parsed.unparsed {
+    }
+
+    /// Every line of the prefix parses in the format it is the prefix of.
+    fn check_prefix_parses(&self, format: &Format, id: FileId, spec: &FormatSpec) -> Result<()> {
+        let file = self.loader.sources.file(id);
+        let parsed = parse_text(format, &file.text);
+        let kind_names: Vec<&str> = spec.kinds.keys().map(String::as_str).collect();
+        let diags: Vec<Diagnostic> = parsed
+            .unparsed
+            .iter()
+            .map(|&line| {
                 let start: usize = file
                     .text
                     .split_inclusive('\n')
@@ -389,35 +475,24 @@ impl Compiler {
                     .map(str::len)
                     .sum();
                 let len = file.line_text(line).len();
-                diags.push(
-                    self.diag(
-                        Span::new(id, start, start + len),
-                        format!(
-                            "this line of the few-shot prefix matches no pattern of format `{}`",
-                            spec.name
-                        ),
-                    )
-                    .with_hint(format!(
-                        "the prefix must be a transcript in its own format; kinds tried: {}",
-                        kind_names.join(", ")
-                    )),
-                );
-            }
-            if !diags.is_empty() {
-                return Err(Error::spec(diags));
-            }
+                self.diag(
+                    Span::new(id, start, start + len),
+                    format!(
+                        "this line of the few-shot prefix matches no pattern of format `{}`",
+                        spec.name
+                    ),
+                )
+                .with_hint(format!(
+                    "the prefix must be a transcript in its own format; kinds tried: {}",
+                    kind_names.join(", ")
+                ))
+            })
+            .collect();
+        if diags.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::spec(diags))
         }
-        let compiled = Arc::new(CompiledFormat {
-            format,
-            path: key.clone(),
-            flow: spec.flow.clone(),
-            kind_spans,
-            cue_sources,
-            form_sources,
-            when_sources,
-        });
-        self.formats.insert(key, compiled.clone());
-        Ok(compiled)
     }
 }
 

@@ -6,6 +6,7 @@ use super::flow::Lowerer;
 use super::format::find_word;
 use super::names::{self, NameScope};
 use super::{CompiledEnv, CompiledFormat, Compiler, node_at};
+use crate::env::Vocab;
 use crate::env::scene::{Sampler, fact_shape_ok};
 use crate::env::{
     HUMAN_CHANNEL, SAMPLER_FUNCTIONS, WORLD_FUNCTIONS, channels, kind_functions, world_vars,
@@ -16,9 +17,9 @@ use crate::lang::LangError;
 use crate::lang::expr::{self, Expr};
 use crate::lang::flow;
 use crate::lang::pattern::SlotType;
-use crate::prompt::format::{ACTION_KIND, Matcher};
+use crate::prompt::format::Matcher;
 use crate::record::{ACT, sha256_hex};
-use crate::source::Span;
+use crate::source::{FileId, Span};
 use crate::spec::types::{ArgType, HumanSpec, SpecKind, TaskSpec, VariantSpec};
 use crate::spec::yaml::{Node, NodeValue};
 use crate::spec::{Spanned, de, normalize};
@@ -98,8 +99,87 @@ impl Compiler {
         from: Option<Span>,
         variant: &VariantSpec,
     ) -> Result<CompiledTask> {
-        let (file, mut node) = self.loader.node(path, from)?;
-        node = apply_variant(node, variant);
+        let (file, node, spec) = self.load_task(path, from, variant)?;
+        let fpath = self.loader.resolve_spanned(&spec.format);
+        let format = self.compile_format(&fpath, Some(spec.format.span))?;
+        let epath = self.loader.resolve_spanned(&spec.env);
+        let env = self.compile_env(&epath, Some(spec.env.span), node.get("overrides"))?;
+        let sha256 = sha256_hex(self.loader.sources.file(file).text.as_bytes());
+        let mut diags: Vec<Diagnostic> = vec![];
+
+        let feedback = self.feedback_channels(&spec, &env, &mut diags);
+        if spec.max_steps == 0 {
+            let span = node_at(&node, &["max_steps"])
+                .map(|n| n.span)
+                .unwrap_or(node.span);
+            diags.push(self.diag(span, "`max_steps` must be at least 1"));
+        }
+        self.check_actions(&format, &env, &mut diags);
+        let vocab = env.vocab.clone();
+        let (sampler, task_names) = self.sampler(&spec, &vocab, &mut diags);
+        self.check_instruction(&spec, &task_names, &mut diags);
+        let world_scope = world_scope(&vocab, &task_names);
+        let goal = self.checked_expr(&spec.goal, &world_scope, &mut diags);
+        let interjection_goals: Vec<Option<Expr>> = spec
+            .human
+            .iter()
+            .flat_map(|h| h.interjections.iter())
+            .map(|i| {
+                i.goal
+                    .as_ref()
+                    .and_then(|g| self.checked_expr(g, &world_scope, &mut diags))
+            })
+            .collect();
+        let flow_scope = flow_scope(&world_scope, &format);
+        self.check_guards(&format, &flow_scope, &mut diags);
+        let graph = self.lower_flow(
+            &spec,
+            &node,
+            &format,
+            &env,
+            &feedback,
+            &flow_scope,
+            &mut diags,
+        );
+        if !diags.is_empty() {
+            return Err(Error::spec(diags));
+        }
+        let plans = self.plan_matchers(&format, &graph)?;
+        let Some(goal) = goal else {
+            return Err(Error::spec(vec![
+                self.diag(spec.goal.span, "the goal did not compile"),
+            ]));
+        };
+        let templates = self.instruction_template(&spec)?;
+        Ok(CompiledTask {
+            name: spec.name.clone(),
+            path: normalize(path),
+            sha256,
+            env,
+            format,
+            feedback,
+            sampler,
+            instruction: spec.instruction.value.clone(),
+            templates,
+            goal,
+            goal_text: spec.goal.value.clone(),
+            max_steps: spec.max_steps,
+            graph,
+            plans,
+            human: spec.human.clone().unwrap_or_default(),
+            interjection_goals,
+        })
+    }
+
+    /// The task's YAML with the variant applied, deserialized.
+    fn load_task(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        variant: &VariantSpec,
+    ) -> Result<(FileId, Node, TaskSpec)> {
+        let (file, node) = self.loader.node(path, from)?;
+        let node = apply_variant(node, variant);
         let kind = self.loader.kind_of(file, &node)?;
         if kind != SpecKind::Task {
             return Err(Error::spec(vec![self.diag(
@@ -113,24 +193,26 @@ impl Compiler {
         }
         let spec: TaskSpec = de::from_node(&node)
             .map_err(|e| Error::spec(vec![self.loader.de_diag(e, node.span)]))?;
-        let fpath = self.loader.resolve_spanned(&spec.format);
-        let format = self.compile_format(&fpath, Some(spec.format.span))?;
-        let epath = self.loader.resolve_spanned(&spec.env);
-        let env = self.compile_env(&epath, Some(spec.env.span), node.get("overrides"))?;
-        let sha256 = sha256_hex(self.loader.sources.file(file).text.as_bytes());
-        let mut diags: Vec<Diagnostic> = vec![];
+        Ok((file, node, spec))
+    }
 
-        // Feedback channels.
-        let mut valid_channels: Vec<&str> = channels(env.vocab.backend).to_vec();
-        valid_channels.push(HUMAN_CHANNEL);
+    /// The feedback channels that are on: each one the backend has, once.
+    fn feedback_channels(
+        &self,
+        spec: &TaskSpec,
+        env: &CompiledEnv,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Vec<String> {
+        let mut valid: Vec<&str> = channels(env.vocab.backend).to_vec();
+        valid.push(HUMAN_CHANNEL);
         let mut feedback: Vec<String> = vec![];
         for ch in &spec.feedback {
-            if !valid_channels.contains(&ch.value.as_str()) {
+            if !valid.contains(&ch.value.as_str()) {
                 diags.push(self.loader.unknown_name(
                     ch.span,
                     "feedback channel",
                     &ch.value,
-                    &valid_channels,
+                    &valid,
                 ));
             } else if feedback.contains(&ch.value) {
                 diags.push(self.diag(ch.span, format!("channel `{}` is listed twice", ch.value)));
@@ -138,52 +220,56 @@ impl Compiler {
                 feedback.push(ch.value.clone());
             }
         }
-        if spec.max_steps == 0 {
-            let span = node_at(&node, &["max_steps"])
-                .map(|n| n.span)
-                .unwrap_or(node.span);
-            diags.push(self.diag(span, "`max_steps` must be at least 1"));
-        }
-        self.check_actions(&format, &env, &mut diags);
+        feedback
+    }
 
-        // Scene sampler and slots.
-        let vocab = env.vocab.clone();
+    /// An expression parsed and name-checked in a scope.
+    fn checked_expr(
+        &self,
+        s: &Spanned<String>,
+        scope: &NameScope,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<Expr> {
+        match expr::parse(&s.value) {
+            Ok(e) => {
+                for err in names::check(&e, scope) {
+                    diags.push(self.lang_diag_s(s, err));
+                }
+                Some(e)
+            }
+            Err(e) => {
+                diags.push(self.lang_diag_s(s, e));
+                None
+            }
+        }
+    }
+
+    /// The scene sampler (draws, start facts, requirement, slots) and the
+    /// names it defines for the instruction, goal and flow.
+    fn sampler(
+        &self,
+        spec: &TaskSpec,
+        vocab: &Vocab,
+        diags: &mut Vec<Diagnostic>,
+    ) -> (Sampler, Vec<String>) {
         let mut sampler = Sampler::default();
-        let mut sampler_scope = NameScope {
+        let mut scope = NameScope {
             vars: vec!["objects".into(), "locations".into(), "colors".into()],
             funcs: SAMPLER_FUNCTIONS.to_vec(),
-            vocab: Some(&vocab),
+            vocab: Some(vocab),
             ..NameScope::default()
         };
-        let parse_checked = |this: &Compiler,
-                             s: &Spanned<String>,
-                             scope: &NameScope,
-                             diags: &mut Vec<Diagnostic>|
-         -> Option<Expr> {
-            match expr::parse(&s.value) {
-                Ok(e) => {
-                    for err in names::check(&e, scope) {
-                        diags.push(this.lang_diag_s(s, err));
-                    }
-                    Some(e)
-                }
-                Err(e) => {
-                    diags.push(this.lang_diag_s(s, e));
-                    None
-                }
-            }
-        };
         for (name, s) in &spec.scene.draw {
-            if let Some(e) = parse_checked(self, s, &sampler_scope, &mut diags) {
-                for err in names::check_drawn_literals(&e, &vocab) {
+            if let Some(e) = self.checked_expr(s, &scope, diags) {
+                for err in names::check_drawn_literals(&e, vocab) {
                     diags.push(self.lang_diag_s(s, err));
                 }
                 sampler.draws.push((name.clone(), e));
             }
-            sampler_scope.vars.push(name.clone());
+            scope.vars.push(name.clone());
         }
         for s in &spec.scene.start {
-            if let Some(e) = parse_checked(self, s, &sampler_scope, &mut diags) {
+            if let Some(e) = self.checked_expr(s, &scope, diags) {
                 if fact_shape_ok(&e) {
                     sampler.start.push(e);
                 } else {
@@ -192,113 +278,71 @@ impl Compiler {
             }
         }
         if let Some(r) = &spec.scene.require {
-            sampler.require = parse_checked(self, r, &sampler_scope, &mut diags);
+            sampler.require = self.checked_expr(r, &scope, diags);
         }
         for (name, s) in &spec.slots {
-            if let Some(e) = parse_checked(self, s, &sampler_scope, &mut diags) {
+            if let Some(e) = self.checked_expr(s, &scope, diags) {
                 sampler.slots.push((name.clone(), e));
             }
-            sampler_scope.vars.push(name.clone());
+            scope.vars.push(name.clone());
         }
-        let task_names: Vec<String> = spec
+        let names = spec
             .scene
             .draw
             .keys()
             .chain(spec.slots.keys())
             .cloned()
             .collect();
+        (sampler, names)
+    }
 
-        // Instruction template.
-        match crate::prompt::template_variables(&spec.instruction.value) {
+    /// The instruction template uses only the task's draws and slots.
+    fn check_instruction(&self, spec: &TaskSpec, names: &[String], diags: &mut Vec<Diagnostic>) {
+        let instruction = &spec.instruction;
+        match crate::prompt::template_variables(&instruction.value) {
             Ok(vars) => {
-                for v in vars {
-                    if !task_names.contains(&v) {
-                        let at = find_word(&spec.instruction.value, &v).unwrap_or(0);
-                        let valid: Vec<&str> = task_names.iter().map(String::as_str).collect();
-                        diags.push(
-                            self.lang_diag_s(
-                                &spec.instruction,
-                                LangError::new(
-                                    format!("undefined template variable `{v}`"),
-                                    (at, at + v.len()),
-                                )
-                                .hint(names_hint(&v, "slots", &valid)),
-                            ),
-                        );
-                    }
+                for v in vars.iter().filter(|v| !names.contains(v)) {
+                    let at = find_word(&instruction.value, v).unwrap_or(0);
+                    let valid: Vec<&str> = names.iter().map(String::as_str).collect();
+                    let e = LangError::new(
+                        format!("undefined template variable `{v}`"),
+                        (at, at + v.len()),
+                    )
+                    .hint(names_hint(v, "slots", &valid));
+                    diags.push(self.lang_diag_s(instruction, e));
                 }
             }
             Err((msg, range)) => {
                 let r = range.map(|r| (r.start, r.end)).unwrap_or((0, 0));
-                diags.push(self.lang_diag_s(
-                    &spec.instruction,
-                    LangError::new(format!("template syntax: {msg}"), r),
-                ));
+                let e = LangError::new(format!("template syntax: {msg}"), r);
+                diags.push(self.lang_diag_s(instruction, e));
             }
         }
+    }
 
-        // Goal (world scope).
-        let mut world_scope = NameScope {
-            vars: world_vars(&vocab),
-            funcs: WORLD_FUNCTIONS.to_vec(),
-            kind_funcs: kind_functions(&vocab),
-            vocab: Some(&vocab),
-            ..NameScope::default()
-        };
-        world_scope.vars.extend(task_names.iter().cloned());
-        let goal = parse_checked(self, &spec.goal, &world_scope, &mut diags);
-        let interjection_goals: Vec<Option<Expr>> = spec
-            .human
-            .iter()
-            .flat_map(|h| h.interjections.iter())
-            .map(|i| {
-                i.goal
-                    .as_ref()
-                    .and_then(|g| parse_checked(self, g, &world_scope, &mut diags))
-            })
-            .collect();
+    /// The instruction template, compiled once.
+    fn instruction_template(&self, spec: &TaskSpec) -> Result<minijinja::Environment<'static>> {
+        let mut env = crate::prompt::template_env();
+        env.add_template_owned("instruction", spec.instruction.value.clone())
+            .map_err(|e| {
+                Error::spec(vec![
+                    self.diag(spec.instruction.span, format!("instruction template: {e}")),
+                ])
+            })?;
+        Ok(env)
+    }
 
-        // Flow scope: world + events + episode names.
-        let mut flow_scope = world_scope.clone();
-        flow_scope
-            .vars
-            .extend(["step", "max_steps", "channels", "goal"].map(String::from));
-        let fmtd = &format.format;
-        let mut records: HashMap<String, Vec<String>> = HashMap::new();
-        let mut forms: HashMap<String, Vec<String>> = HashMap::new();
-        for k in &fmtd.kinds {
-            let mut fields: Vec<String> = vec!["form".into(), "step".into()];
-            if k.name == ACTION_KIND {
-                fields.push("skill".into());
-            }
-            for p in k.cue.iter().chain(k.forms.iter().map(|f| &f.pattern)) {
-                for s in p.slots() {
-                    if !fields.contains(&s.name) {
-                        fields.push(s.name.clone());
-                    }
-                }
-            }
-            flow_scope.vars.push(k.name.clone());
-            records.insert(k.name.clone(), fields);
-            forms.insert(
-                k.name.clone(),
-                k.forms.iter().map(|f| f.name.clone()).collect(),
-            );
-        }
-        records.insert(
-            ACT.into(),
-            vec!["ok".into(), "skill".into(), "detail".into(), "step".into()],
-        );
-        flow_scope.vars.push(ACT.into());
-        flow_scope.records = records;
-        flow_scope.statement_words = flow::STATEMENT_WORDS;
-        flow_scope.forms = forms;
-
-        // `when` guards of forms see the form's slots and the flow scope.
-        for (ki, k) in fmtd.kinds.iter().enumerate() {
+    /// Forms' `when` guards see the form's slots and the flow scope.
+    fn check_guards(
+        &self,
+        format: &CompiledFormat,
+        scope: &NameScope,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        for (ki, k) in format.format.kinds.iter().enumerate() {
             for (fi, f) in k.forms.iter().enumerate() {
                 if let (Some(w), Some(src)) = (&f.when, &format.when_sources[ki][fi]) {
-                    let mut s = flow_scope.clone();
+                    let mut s = scope.clone();
                     s.vars.extend(f.pattern.slots().map(|x| x.name.clone()));
                     for err in names::check(w, &s) {
                         diags.push(self.lang_diag_s(src, err));
@@ -306,110 +350,77 @@ impl Compiler {
                 }
             }
         }
+    }
 
-        // Flow.
-        let flow_src = match spec.flow.clone().or_else(|| format.flow.clone()) {
-            Some(f) => Some(f),
-            None => {
-                diags.push(
-                    self.diag(
-                        node.span,
-                        "this task has no flow, and its format gives none",
-                    )
-                    .with_hint("add `flow: |` with the episode's statements"),
-                );
-                None
-            }
+    /// The flow (the task's, else the format's) lowered into the episode graph.
+    #[allow(clippy::too_many_arguments)]
+    fn lower_flow(
+        &self,
+        spec: &TaskSpec,
+        node: &Node,
+        format: &CompiledFormat,
+        env: &CompiledEnv,
+        feedback: &[String],
+        scope: &NameScope,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Graph {
+        let Some(src) = spec.flow.as_ref().or(format.flow.as_ref()) else {
+            diags.push(
+                self.diag(
+                    node.span,
+                    "this task has no flow, and its format gives none",
+                )
+                .with_hint("add `flow: |` with the episode's statements"),
+            );
+            return Graph::default();
         };
-        let mut graph = Graph::default();
-        if let Some(src) = &flow_src {
-            match flow::parse(&src.value) {
-                Err(e) => diags.push(self.lang_diag_s(src, e)),
-                Ok(stmts) if stmts.is_empty() => diags.push(
+        let stmts = match flow::parse(&src.value) {
+            Err(e) => {
+                diags.push(self.lang_diag_s(src, e));
+                return Graph::default();
+            }
+            Ok(stmts) if stmts.is_empty() => {
+                diags.push(
                     self.diag(src.span, "the flow is empty")
                         .with_hint("a flow needs at least `say instruction` and an `end`"),
-                ),
-                Ok(stmts) => {
-                    let mut l = Lowerer {
-                        c: self,
-                        fmt: &format,
-                        env: &env,
-                        feedback: &feedback,
-                        max_steps: spec.max_steps.max(1),
-                        src,
-                        scope: &flow_scope,
-                        graph: Graph::default(),
-                        diags: vec![],
-                    };
-                    match l.block(&stmts) {
-                        Some((_, holes)) if !holes.is_empty() && l.diags.is_empty() => {
-                            let last = stmts.last().map(|s| s.span).unwrap_or((0, 0));
-                            let d = self
-                                .lang_diag_s(src, LangError::new("the flow can reach its end without an `end` statement", last).hint("finish every path with `end max_steps`, `end stop` or `end goal_reached`"));
-                            l.diags.push(d);
-                        }
-                        None if l.diags.is_empty() => l.diags.push(self.diag(src.span, "every statement of this flow was switched off by its feedback channels").with_hint("check the task's `feedback:` list")),
-                        _ => {}
-                    }
-                    let reach = l.graph.reachable();
-                    for (i, r) in reach.iter().enumerate() {
-                        if !r && l.diags.is_empty() {
-                            let span = l.graph.nodes[i].span;
-                            l.diags.push(
-                                self.diag(span, "this statement is unreachable")
-                                    .with_hint("no path from the start of the flow gets here"),
-                            );
-                        }
-                    }
-                    diags.extend(l.diags);
-                    graph = l.graph;
-                }
+                );
+                return Graph::default();
             }
-        }
-        if !diags.is_empty() {
-            return Err(Error::spec(diags));
-        }
+            Ok(stmts) => stmts,
+        };
+        let mut l = Lowerer {
+            c: self,
+            fmt: format,
+            env,
+            feedback,
+            max_steps: spec.max_steps.max(1),
+            src,
+            scope,
+            graph: Graph::default(),
+            diags: vec![],
+        };
+        l.lower(&stmts);
+        diags.extend(l.diags);
+        l.graph
+    }
+
+    /// A completion matcher for every Plan node.
+    fn plan_matchers(
+        &self,
+        format: &CompiledFormat,
+        graph: &Graph,
+    ) -> Result<Vec<Option<PlanNode>>> {
         let mut plans: Vec<Option<PlanNode>> = vec![None; graph.nodes.len()];
         for (i, n) in graph.nodes.iter().enumerate() {
             if let Op::Plan { kind, suffixes } = &n.op {
-                let matcher = fmtd
+                let matcher = format
+                    .format
                     .plan_matcher(*kind, suffixes)
                     .map_err(|e| Error::spec(vec![self.diag(n.span, e)]))?;
                 plans[i] = Some(PlanNode { matcher });
             }
         }
-        let Some(goal) = goal else {
-            return Err(Error::spec(vec![
-                self.diag(spec.goal.span, "the goal did not compile"),
-            ]));
-        };
-        Ok(CompiledTask {
-            name: spec.name.clone(),
-            path: normalize(path),
-            sha256,
-            env,
-            format: format.clone(),
-            feedback,
-            sampler,
-            instruction: spec.instruction.value.clone(),
-            templates: {
-                let mut env = crate::prompt::template_env();
-                env.add_template_owned("instruction", spec.instruction.value.clone())
-                    .map_err(|e| {
-                        Error::spec(vec![
-                            self.diag(spec.instruction.span, format!("instruction template: {e}")),
-                        ])
-                    })?;
-                env
-            },
-            goal,
-            goal_text: spec.goal.value.clone(),
-            max_steps: spec.max_steps,
-            graph,
-            plans,
-            human: spec.human.clone().unwrap_or_default(),
-            interjection_goals,
-        })
+        Ok(plans)
     }
 
     /// The format's action forms must express the env's skills with their arguments.
@@ -419,7 +430,7 @@ impl Compiler {
         env: &CompiledEnv,
         diags: &mut Vec<Diagnostic>,
     ) {
-        let Some(ai) = format.format.kind(ACTION_KIND) else {
+        let Some(ai) = format.format.roles.action else {
             return;
         };
         let skills: Vec<&str> = env.spec.skills.keys().map(String::as_str).collect();
@@ -506,6 +517,60 @@ impl Compiler {
             }
         }
     }
+}
+
+/// What goals see: the world's names, the task's draws and slots, the
+/// world functions.
+fn world_scope<'a>(vocab: &'a Vocab, task_names: &[String]) -> NameScope<'a> {
+    let mut scope = NameScope {
+        vars: world_vars(vocab),
+        funcs: WORLD_FUNCTIONS.to_vec(),
+        kind_funcs: kind_functions(vocab),
+        vocab: Some(vocab),
+        ..NameScope::default()
+    };
+    scope.vars.extend(task_names.iter().cloned());
+    scope
+}
+
+/// What flow conditions see: the world scope, the episode's names, and each
+/// kind as a record of its slots (the action kind also has `skill`).
+fn flow_scope<'a>(world: &NameScope<'a>, format: &CompiledFormat) -> NameScope<'a> {
+    let fmt = &format.format;
+    let mut scope = world.clone();
+    scope
+        .vars
+        .extend(["step", "max_steps", "channels", "goal"].map(String::from));
+    let mut records: HashMap<String, Vec<String>> = HashMap::new();
+    let mut forms: HashMap<String, Vec<String>> = HashMap::new();
+    for (ki, k) in fmt.kinds.iter().enumerate() {
+        let mut fields: Vec<String> = vec!["form".into(), "step".into()];
+        if fmt.roles.action == Some(ki) {
+            fields.push("skill".into());
+        }
+        for p in k.cue.iter().chain(k.forms.iter().map(|f| &f.pattern)) {
+            for s in p.slots() {
+                if !fields.contains(&s.name) {
+                    fields.push(s.name.clone());
+                }
+            }
+        }
+        scope.vars.push(k.name.clone());
+        records.insert(k.name.clone(), fields);
+        forms.insert(
+            k.name.clone(),
+            k.forms.iter().map(|f| f.name.clone()).collect(),
+        );
+    }
+    records.insert(
+        ACT.into(),
+        vec!["ok".into(), "skill".into(), "detail".into(), "step".into()],
+    );
+    scope.vars.push(ACT.into());
+    scope.records = records;
+    scope.statement_words = flow::STATEMENT_WORDS;
+    scope.forms = forms;
+    scope
 }
 
 /// Merges a suite variant's changes into a task's YAML: `feedback:` replaced,
