@@ -5,9 +5,9 @@
 #[path = "../tests/common/server.rs"]
 mod server;
 
-use monologue::compile::Compiler;
-use monologue::planner::{PlannerConfig, PlannerOptions};
-use monologue::spec::types::PlannerType;
+use monologue::internals::compile::Compiler;
+use monologue::internals::planner::{PlannerConfig, PlannerOptions};
+use monologue::internals::spec::types::PlannerType;
 use server::{Reply, Server};
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -25,7 +25,7 @@ fn main() {
     let suite = comp
         .compile_suite(Path::new("specs/suites/kitchen_paper.yaml"))
         .unwrap();
-    let units = monologue::eval::units(&mut comp, &suite).unwrap();
+    let units = monologue::internals::eval::units(&mut comp, &suite).unwrap();
     let mut planner = PlannerConfig::oracle();
     planner.spec.name = "loopback-200ms".into();
     planner.spec.planner = PlannerType::Openai;
@@ -40,7 +40,7 @@ fn main() {
         let dir =
             std::env::temp_dir().join(format!("monologue-bench-llm-{}-{jobs}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
-        let opts = monologue::eval::EvalOptions {
+        let opts = monologue::internals::eval::EvalOptions {
             out: dir.clone(),
             jobs,
             episodes: Some(episodes),
@@ -49,7 +49,7 @@ fn main() {
         };
         let before = server.requests();
         let t = Instant::now();
-        let done = monologue::eval::run(&units, suite.spec.seeds, &opts).unwrap();
+        let done = monologue::internals::eval::run(&units, suite.spec.seeds, &opts).unwrap();
         let wall = t.elapsed();
         println!(
             "parallel_llm: {} episodes, {} requests at 200 ms, --jobs {jobs:>2}: {:.2} s wall ({:.1} episodes/s)",

@@ -3,12 +3,12 @@
 //! sim episode.
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use monologue::compile::Compiler;
-use monologue::env::physics::{MAX_SETTLE_STEPS, Table};
-use monologue::planner::PlannerConfig;
-use monologue::run::human::Scripted;
-use monologue::run::sink::Memory;
-use monologue::spec::types::{ObjectKind, PlannerType};
+use monologue::internals::compile::Compiler;
+use monologue::internals::env::physics::{MAX_SETTLE_STEPS, Table};
+use monologue::internals::planner::PlannerConfig;
+use monologue::internals::run::human::Scripted;
+use monologue::internals::run::sink::Memory;
+use monologue::internals::spec::types::{ObjectKind, PlannerType};
 use std::path::Path;
 
 /// The block and bowl kinds of the shipped sim env (4 cm, 10 g; 12 x 5 cm, fixed).
@@ -77,7 +77,7 @@ fn episode(c: &mut Criterion) {
         |b| {
             b.iter(|| {
                 let mut sink = Memory::default();
-                monologue::run::run_episode(
+                monologue::internals::run::run_episode(
                     &task,
                     2,
                     planner.as_mut(),

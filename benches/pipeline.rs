@@ -4,11 +4,11 @@
 //! eval throughput.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use monologue::compile::Compiler;
-use monologue::planner::PlannerConfig;
-use monologue::run::human::Scripted;
-use monologue::run::sink::Memory;
-use monologue::spec::types::{PlannerType, VariantSpec};
+use monologue::internals::compile::Compiler;
+use monologue::internals::planner::PlannerConfig;
+use monologue::internals::run::human::Scripted;
+use monologue::internals::run::sink::Memory;
+use monologue::internals::spec::types::{PlannerType, VariantSpec};
 use std::hint::black_box;
 use std::path::Path;
 
@@ -24,14 +24,14 @@ fn compile(c: &mut Criterion) {
         .compile_task(Path::new("specs/tasks/sim/pick_and_place+scene.yaml"))
         .unwrap();
     c.bench_function("render first prompt (sim pick_and_place+scene)", |b| {
-        b.iter(|| monologue::run::first_prompt(black_box(&task), 7).unwrap())
+        b.iter(|| monologue::internals::run::first_prompt(black_box(&task), 7).unwrap())
     });
     let fmt = Compiler::new()
         .compile_format(Path::new("specs/formats/kitchen.yaml"), None)
         .unwrap();
     let text = std::fs::read_to_string("prompts/kitchen.txt").unwrap();
     c.bench_function("parse listing 3 (kitchen, 5 episodes)", |b| {
-        b.iter(|| monologue::prompt::parse::parse_text(&fmt.format, black_box(&text)))
+        b.iter(|| monologue::internals::prompt::parse::parse_text(&fmt.format, black_box(&text)))
     });
 }
 
@@ -53,7 +53,7 @@ fn episode(c: &mut Criterion) {
     c.bench_function("kitchen episode, 3 steps, scripted planner", |b| {
         b.iter(|| {
             let mut sink = Memory::default();
-            let o = monologue::run::run_episode(
+            let o = monologue::internals::run::run_episode(
                 &task,
                 0,
                 planner.as_mut(),
@@ -82,7 +82,7 @@ fn episode(c: &mut Criterion) {
     c.bench_function("kitchen episode, oracle planner (search per step)", |b| {
         b.iter(|| {
             let mut sink = Memory::default();
-            monologue::run::run_episode(
+            monologue::internals::run::run_episode(
                 &soda,
                 3,
                 op.as_mut(),
@@ -100,7 +100,7 @@ fn eval_throughput(c: &mut Criterion) {
     let suite = comp
         .compile_suite(Path::new("specs/suites/kitchen_paper.yaml"))
         .unwrap();
-    let units = monologue::eval::units(&mut comp, &suite).unwrap();
+    let units = monologue::internals::eval::units(&mut comp, &suite).unwrap();
     let mut planner = PlannerConfig::oracle();
     planner.spec.planner = PlannerType::TextFeedback;
     let mut g = c.benchmark_group("eval");
@@ -112,14 +112,14 @@ fn eval_throughput(c: &mut Criterion) {
                 let dir = std::env::temp_dir()
                     .join(format!("monologue-bench-eval-{}", std::process::id()));
                 let _ = std::fs::remove_dir_all(&dir);
-                let opts = monologue::eval::EvalOptions {
+                let opts = monologue::internals::eval::EvalOptions {
                     out: dir.clone(),
                     jobs: 2,
                     episodes: Some(5),
                     planner: planner.clone(),
                     progress: false,
                 };
-                let done = monologue::eval::run(&units, suite.spec.seeds, &opts).unwrap();
+                let done = monologue::internals::eval::run(&units, suite.spec.seeds, &opts).unwrap();
                 assert_eq!(done.len(), 240);
                 let _ = std::fs::remove_dir_all(&dir);
             })

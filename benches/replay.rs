@@ -3,10 +3,10 @@
 //! the recording, and two such runs (text_feedback vs oracle) diffed.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use monologue::compile::Compiler;
-use monologue::planner::PlannerConfig;
-use monologue::replay::{EnvMode, replay_dir};
-use monologue::spec::types::PlannerType;
+use monologue::internals::compile::Compiler;
+use monologue::internals::planner::PlannerConfig;
+use monologue::internals::replay::{EnvMode, replay_dir};
+use monologue::internals::spec::types::PlannerType;
 use std::path::{Path, PathBuf};
 
 /// Runs kitchen_paper (11 seeds) and sim_paper (20 seeds) into `out`.
@@ -19,14 +19,14 @@ fn record_run(out: &Path, planner: PlannerType) {
     ] {
         let mut c = Compiler::new();
         let s = c.compile_suite(Path::new(suite)).unwrap();
-        let opts = monologue::eval::EvalOptions {
+        let opts = monologue::internals::eval::EvalOptions {
             out: out.join(sub),
             jobs: 2,
             episodes: Some(seeds),
             planner: config.clone(),
             progress: false,
         };
-        monologue::eval::eval_suite(&mut c, &s, &opts).unwrap();
+        monologue::internals::eval::eval_suite(&mut c, &s, &opts).unwrap();
     }
 }
 
@@ -65,7 +65,7 @@ fn replay_and_diff(c: &mut Criterion) {
         "diff two 1,008-episode runs (text_feedback vs oracle)",
         |bench| {
             bench.iter(|| {
-                let d = monologue::replay::diff::diff_runs(&a, &b).unwrap();
+                let d = monologue::internals::replay::diff::diff_runs(&a, &b).unwrap();
                 assert!(!d.same);
             })
         },

@@ -1,11 +1,11 @@
 //! Runs many scripted kitchen episodes, for profiling the episode loop:
 //! `valgrind --tool=callgrind target/release/examples/profile_episode`.
 
-use monologue::compile::Compiler;
-use monologue::planner::PlannerConfig;
-use monologue::run::human::Scripted;
-use monologue::run::sink::Memory;
-use monologue::spec::types::PlannerType;
+use monologue::internals::compile::Compiler;
+use monologue::internals::planner::PlannerConfig;
+use monologue::internals::run::human::Scripted;
+use monologue::internals::run::sink::Memory;
+use monologue::internals::spec::types::PlannerType;
 use std::path::Path;
 
 fn main() {
@@ -27,7 +27,7 @@ fn main() {
     let t = std::time::Instant::now();
     for _ in 0..n {
         let mut sink = Memory::default();
-        monologue::run::run_episode(
+        monologue::internals::run::run_episode(
             &task,
             0,
             planner.as_mut(),

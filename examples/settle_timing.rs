@@ -3,9 +3,9 @@
 //! BENCHMARKS.md and benches/pybullet_compare.py.
 //! `cargo run --release --example settle_timing [N]` prints medians in microseconds.
 
-use monologue::compile::Compiler;
-use monologue::env::physics::{MAX_SETTLE_STEPS, Table};
-use monologue::spec::types::ObjectKind;
+use monologue::internals::compile::Compiler;
+use monologue::internals::env::physics::{MAX_SETTLE_STEPS, Table};
+use monologue::internals::spec::types::ObjectKind;
 use std::path::Path;
 
 /// The block and bowl kinds of the shipped sim env (4 cm, 10 g; 12 x 5 cm, fixed).

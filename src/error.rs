@@ -27,7 +27,6 @@ pub struct Location {
     pub line: usize,
     /// 1-based column, in characters.
     pub col: usize,
-    /// The source line.
     pub source_line: String,
     /// Width of the caret, in characters (at least 1).
     pub width: usize,

@@ -1,20 +1,109 @@
 //! monologue: compile, run, record, replay and diff closed-loop LLM-planner
 //! episodes in the style of Inner Monologue.
+//!
+//! The public API is what the `monologue` CLI is made of: compile specs
+//! ([`Compiler`]), run an episode ([`run_episode`]) or a suite
+//! ([`eval_suite`]) with a [`Planner`], record it ([`Recorder`]), read it back
+//! ([`Transcript`]), replay and diff it ([`replay()`], [`diff()`]). The
+//! modules are private; [`internals`] is for this crate's own tests and
+//! benches and is not a stable interface.
 
-pub mod cancel;
-pub mod compile;
-pub mod env;
-pub mod error;
-pub mod eval;
-pub mod graph;
-pub mod lang;
-pub mod planner;
-pub mod prompt;
-pub mod record;
-pub mod replay;
-pub mod run;
-pub mod source;
-pub mod spec;
-pub mod transcript;
+mod cancel;
+mod compile;
+mod env;
+mod error;
+mod eval;
+mod graph;
+mod lang;
+mod planner;
+mod prompt;
+mod record;
+mod replay;
+mod run;
+mod source;
+mod spec;
+mod transcript;
 
-pub use error::{Error, Result};
+pub use cancel::{interrupt, interrupted};
+pub use compile::{CompiledSuite, CompiledTask, Compiler, check_paths};
+pub use env::{ActResult, Action, EnvError};
+pub use error::{Diagnostic, Error, ErrorKind, Result};
+pub use eval::{EvalOptions, Summary, eval_suite};
+pub use planner::{
+    Completion, PlanRequest, Planner, PlannerConfig, PlannerError, PlannerOptions,
+};
+pub use record::{EndReason, Event, Header, Outcome, Transcript};
+pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};
+pub use replay::{EnvMode, Report, RunReport, fork, picture_at, replay, replay_dir, task_of};
+pub use run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
+pub use run::sink::{Memory, Recorder, Sink};
+pub use run::{Setup, first_prompt, run_episode, run_episode_with};
+pub use spec::schema;
+pub use spec::types::{SpecKind, VariantSpec};
+pub use transcript::{ImportReport, export, import};
+
+/// Every module, for this crate's tests, benches and examples. Not a stable
+/// interface: use the items at the crate root.
+#[doc(hidden)]
+pub mod internals {
+    /// See the crate's `cancel` module.
+    pub mod cancel {
+        pub use crate::cancel::*;
+    }
+    /// See the crate's `compile` module.
+    pub mod compile {
+        pub use crate::compile::*;
+    }
+    /// See the crate's `env` module.
+    pub mod env {
+        pub use crate::env::*;
+    }
+    /// See the crate's `error` module.
+    pub mod error {
+        pub use crate::error::*;
+    }
+    /// See the crate's `eval` module.
+    pub mod eval {
+        pub use crate::eval::*;
+    }
+    /// See the crate's `graph` module.
+    pub mod graph {
+        pub use crate::graph::*;
+    }
+    /// See the crate's `lang` module.
+    pub mod lang {
+        pub use crate::lang::*;
+    }
+    /// See the crate's `planner` module.
+    pub mod planner {
+        pub use crate::planner::*;
+    }
+    /// See the crate's `prompt` module.
+    pub mod prompt {
+        pub use crate::prompt::*;
+    }
+    /// See the crate's `record` module.
+    pub mod record {
+        pub use crate::record::*;
+    }
+    /// See the crate's `replay` module.
+    pub mod replay {
+        pub use crate::replay::*;
+    }
+    /// See the crate's `run` module.
+    pub mod run {
+        pub use crate::run::*;
+    }
+    /// See the crate's `source` module.
+    pub mod source {
+        pub use crate::source::*;
+    }
+    /// See the crate's `spec` module.
+    pub mod spec {
+        pub use crate::spec::*;
+    }
+    /// See the crate's `transcript` module.
+    pub mod transcript {
+        pub use crate::transcript::*;
+    }
+}

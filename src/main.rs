@@ -2,18 +2,11 @@
 //! work is in the library.
 
 use clap::{Parser, Subcommand, ValueEnum};
-use monologue::cancel::interrupted;
-use monologue::compile::{Compiler, check_paths};
-use monologue::error::{Error, Result};
-use monologue::eval::{EvalOptions, eval_suite};
-use monologue::planner::{PlannerConfig, PlannerOptions};
-use monologue::record::{EndReason, Transcript};
-use monologue::replay::{self, EnvMode, picture_at};
-use monologue::run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
-use monologue::run::sink::Recorder;
-use monologue::run::{first_prompt, run_episode};
-use monologue::spec::types::{SpecKind, VariantSpec};
-use monologue::transcript;
+use monologue::{
+    Compiler, EndReason, EnvMode, Error, EvalOptions, Human, PlannerConfig, PlannerOptions,
+    Recorder, Result, ScriptedHuman, SpecKind, TerminalHuman, Transcript, VariantSpec,
+    check_paths, eval_suite, first_prompt, interrupted, picture_at, run_episode,
+};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -307,7 +300,7 @@ fn verdict(held: bool) -> ExitCode {
 }
 
 fn on_ctrl_c() {
-    let _ = ctrlc::set_handler(monologue::cancel::interrupt);
+    let _ = ctrlc::set_handler(monologue::interrupt);
 }
 
 fn format_path(arg: &str) -> PathBuf {
@@ -521,13 +514,13 @@ fn replay(episode: &Path, env: EnvArg, task: Option<&Path>, json: bool) -> Resul
         EnvArg::Live => EnvMode::Live,
     };
     if episode.is_dir() {
-        let r = replay::replay_dir(episode, mode, task)?;
+        let r = monologue::replay_dir(episode, mode, task)?;
         print_report(json, &r, r.text())?;
         return Ok(verdict(r.identical == r.episodes));
     }
     let recorded = Transcript::read(episode)?;
-    let t = replay::task_of(&mut Compiler::new(), &recorded, task)?;
-    let r = replay::replay(&t, &recorded, mode, &episode.display().to_string())?;
+    let t = monologue::task_of(&mut Compiler::new(), &recorded, task)?;
+    let r = monologue::replay(&t, &recorded, mode, &episode.display().to_string())?;
     print_report(json, &r, r.text())?;
     Ok(verdict(r.identical))
 }
@@ -542,12 +535,12 @@ fn fork(
 ) -> Result<ExitCode> {
     let recorded = Transcript::read(episode)?;
     let mut c = Compiler::new();
-    let t = replay::task_of(&mut c, &recorded, task)?;
+    let t = monologue::task_of(&mut c, &recorded, task)?;
     let config = planner_config(&mut c, planner, llm)?;
     let mut p = config.open()?;
     let mut rec = Recorder::create(out, true)?;
     on_ctrl_c();
-    let o = replay::fork(&t, &recorded, k, p.as_mut(), config.record(), &mut rec)?;
+    let o = monologue::fork(&t, &recorded, k, p.as_mut(), config.record(), &mut rec)?;
     eprintln!(
         "forked at step {k}: {} after {} steps ({}) -> {}",
         if o.success { "success" } else { "failure" },
@@ -568,12 +561,12 @@ fn diff(a: &Path, b: &Path, json: bool) -> Result<ExitCode> {
         )));
     }
     let same = if a.is_dir() {
-        let d = replay::diff::diff_runs(a, b)?;
+        let d = monologue::diff_runs(a, b)?;
         print_report(json, &d, d.text())?;
         d.same
     } else {
         let (ta, tb) = (Transcript::read(a)?, Transcript::read(b)?);
-        let d = replay::diff::diff(&ta, &tb);
+        let d = monologue::diff(&ta, &tb);
         print_report(json, &d, d.text())?;
         d.same
     };
@@ -591,7 +584,7 @@ fn graph(task: &Path, format: GraphFormat) -> Result<ExitCode> {
 
 fn import(format: &str, input: &Path, out: &Path, strict: bool) -> Result<ExitCode> {
     let f = Compiler::new().compile_format(&format_path(format), None)?;
-    let report = transcript::import(&f.format, input, out)?;
+    let report = monologue::import(&f.format, input, out)?;
     for line in &report.unparsed {
         eprintln!(
             "{}:{line}: warning: no pattern of format `{}` matches this line; kept as an `unparsed` event",
@@ -616,12 +609,12 @@ fn import(format: &str, input: &Path, out: &Path, strict: bool) -> Result<ExitCo
 
 fn export(format: &str, dir: &Path) -> Result<ExitCode> {
     let f = Compiler::new().compile_format(&format_path(format), None)?;
-    out!("{}", transcript::export(&f.format, dir)?);
+    out!("{}", monologue::export(&f.format, dir)?);
     Ok(ExitCode::SUCCESS)
 }
 
 fn schema(kind: Option<KindArg>) -> Result<ExitCode> {
-    let schema = monologue::spec::schema(kind.map(SpecKind::from));
+    let schema = monologue::schema(kind.map(SpecKind::from));
     print_report(true, &schema, String::new())?;
     Ok(ExitCode::SUCCESS)
 }

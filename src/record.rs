@@ -26,7 +26,6 @@ pub const RESERVED_KINDS: &[&str] = &[ACT, INVALID, UNPARSED];
 pub enum Record {
     /// The first line.
     Header(Header),
-    /// An event.
     Event(Event),
     /// The last line of a finished episode.
     Outcome(Outcome),
@@ -72,7 +71,6 @@ pub struct Header {
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FileRef {
-    /// The path.
     pub path: String,
     /// Hex SHA-256 of the file's bytes.
     pub sha256: String,
@@ -195,7 +193,6 @@ pub struct Outcome {
 /// A whole transcript in memory.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Transcript {
-    /// The header.
     pub header: Header,
     /// The events, in order.
     pub events: Vec<Event>,

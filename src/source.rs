@@ -29,7 +29,6 @@ pub enum ScalarStyle {
 /// A byte range in one source file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Span {
-    /// The file.
     pub file: FileId,
     /// Byte offset of the first byte.
     pub start: usize,

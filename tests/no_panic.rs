@@ -2,9 +2,9 @@
 //! parsers, the spec loader and compiler, and the transcript importer (which
 //! must also give back any text byte for byte).
 
-use monologue::compile::Compiler;
-use monologue::lang::{expr, flow, pattern};
-use monologue::prompt::parse::{parse_text, render_text};
+use monologue::internals::compile::Compiler;
+use monologue::internals::lang::{expr, flow, pattern};
+use monologue::internals::prompt::parse::{parse_text, render_text};
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -63,10 +63,10 @@ proptest! {
     #[test]
     fn patterns_never_panic_and_render_what_they_parse(s in noisy(30)) {
         if let Ok(p) = pattern::parse(&s) {
-            let mut b = monologue::prompt::pattern::RegexBuilder::new();
+            let mut b = monologue::internals::prompt::pattern::RegexBuilder::new();
             let frag = b.fragment(&p, Some(0));
             let _ = regex::Regex::new(&frag);
-            let _ = monologue::prompt::pattern::render(&p, &serde_json::Map::new());
+            let _ = monologue::internals::prompt::pattern::render(&p, &serde_json::Map::new());
         }
     }
 }
@@ -188,8 +188,8 @@ fn rand_suffix() -> u64 {
     N.fetch_add(1, Ordering::Relaxed)
 }
 
-fn format(i: usize) -> &'static monologue::prompt::format::Format {
-    static FORMATS: OnceLock<Vec<monologue::prompt::format::Format>> = OnceLock::new();
+fn format(i: usize) -> &'static monologue::internals::prompt::format::Format {
+    static FORMATS: OnceLock<Vec<monologue::internals::prompt::format::Format>> = OnceLock::new();
     &FORMATS.get_or_init(|| {
         let mut c = Compiler::new();
         ["tabletop_sim", "tabletop_real", "kitchen", "kitchen_human"]

@@ -7,13 +7,13 @@ mod common;
 use common::{run, tmp};
 
 use common::server::{Reply, Server};
-use monologue::compile::{CompiledTask, Compiler};
-use monologue::graph::EndReason;
-use monologue::planner::{PlannerConfig, PlannerOptions};
-use monologue::record::{Record, Transcript};
-use monologue::run::human::Scripted;
-use monologue::run::sink::{Memory, Recorder};
-use monologue::spec::types::{ApiMode, PlannerType};
+use monologue::internals::compile::{CompiledTask, Compiler};
+use monologue::internals::graph::EndReason;
+use monologue::internals::planner::{PlannerConfig, PlannerOptions};
+use monologue::internals::record::{Record, Transcript};
+use monologue::internals::run::human::Scripted;
+use monologue::internals::run::sink::{Memory, Recorder};
+use monologue::internals::spec::types::{ApiMode, PlannerType};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -41,7 +41,7 @@ fn config(base: &str, cache: Option<PathBuf>) -> PlannerConfig {
     c
 }
 
-fn plans(m: &Memory) -> Vec<monologue::record::Event> {
+fn plans(m: &Memory) -> Vec<monologue::internals::record::Event> {
     m.records
         .iter()
         .filter_map(|r| match r {
@@ -277,7 +277,7 @@ fn a_cached_rerun_makes_no_request() {
     cfg.spec.attempts = 2;
     run(&t, 0, &cfg);
     assert!(
-        monologue::planner::cache::Cache::open(&cache2)
+        monologue::internals::planner::cache::Cache::open(&cache2)
             .unwrap()
             .is_empty()
     );
@@ -364,7 +364,7 @@ fn transcripts_of_failed_episodes_are_valid_json_line_by_line() {
     let t = task();
     let mut rec = Recorder::create(&path, false).unwrap();
     let mut planner = cfg.open().unwrap();
-    let o = monologue::run::run_episode(
+    let o = monologue::internals::run::run_episode(
         &t,
         0,
         planner.as_mut(),

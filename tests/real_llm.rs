@@ -14,11 +14,11 @@ mod common;
 
 use common::{record, tmp};
 
-use monologue::compile::Compiler;
-use monologue::planner::{PlannerConfig, PlannerOptions};
-use monologue::record::EndReason;
-use monologue::replay::diff::diff;
-use monologue::replay::{EnvMode, replay};
+use monologue::internals::compile::Compiler;
+use monologue::internals::planner::{PlannerConfig, PlannerOptions};
+use monologue::internals::record::EndReason;
+use monologue::internals::replay::diff::diff;
+use monologue::internals::replay::{EnvMode, replay};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
@@ -133,9 +133,9 @@ fn saycan_scores_match_the_models_own_log_likelihoods() {
         let task = c.compile_task(Path::new(path)).unwrap();
         let t = record(&task, seed, &cfg, &dir.join("scored.jsonl"));
         // The first step's prompt, and the scores monologue gave its candidates.
-        let prompt = monologue::run::first_prompt(&task, seed).unwrap();
+        let prompt = monologue::internals::run::first_prompt(&task, seed).unwrap();
         let plan = t.events.iter().find_map(|e| e.plan.as_ref()).unwrap();
-        assert_eq!(plan.prompt_hash, monologue::record::prompt_hash(&prompt));
+        assert_eq!(plan.prompt_hash, monologue::internals::record::prompt_hash(&prompt));
         let table = plan.scores.as_ref().unwrap().as_array().unwrap();
         let mut rows: Vec<(String, f64)> = table
             .iter()

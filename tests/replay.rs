@@ -8,12 +8,12 @@ mod common;
 
 use common::{bin, planner, record, tmp};
 
-use monologue::compile::Compiler;
-use monologue::record::Transcript;
-use monologue::replay::diff::{diff, diff_runs};
-use monologue::replay::{EnvMode, What, fork, replay, replay_dir, task_of};
-use monologue::run::sink::Recorder;
-use monologue::spec::types::PlannerType;
+use monologue::internals::compile::Compiler;
+use monologue::internals::record::Transcript;
+use monologue::internals::replay::diff::{diff, diff_runs};
+use monologue::internals::replay::{EnvMode, What, fork, replay, replay_dir, task_of};
+use monologue::internals::run::sink::Recorder;
+use monologue::internals::spec::types::PlannerType;
 use std::path::{Path, PathBuf};
 
 /// Every task file shipped under specs/tasks, relative to the package root.
@@ -250,14 +250,14 @@ fn two_runs(dir: &Path, suite: &str) -> (PathBuf, PathBuf) {
     let mut c = Compiler::new();
     let suite = c.compile_suite(Path::new(suite)).unwrap();
     let out = |name: &str, kind| {
-        let opts = monologue::eval::EvalOptions {
+        let opts = monologue::internals::eval::EvalOptions {
             out: dir.join(name),
             jobs: 2,
             episodes: Some(4),
             planner: planner(kind),
             progress: false,
         };
-        monologue::eval::eval_suite(&mut Compiler::new(), &suite, &opts).unwrap();
+        monologue::internals::eval::eval_suite(&mut Compiler::new(), &suite, &opts).unwrap();
         dir.join(name)
     };
     (
@@ -291,7 +291,7 @@ fn whole_runs_replay_and_diff() {
     // A run whose task no longer replays is grouped by where it diverges.
     let broken = dir.join("broken");
     std::fs::create_dir_all(&broken).unwrap();
-    let one = monologue::record::transcript_files(&a).unwrap()[0].clone();
+    let one = monologue::internals::record::transcript_files(&a).unwrap()[0].clone();
     let mut t = Transcript::read(&one).unwrap();
     let first_plan = t.events.iter_mut().find(|e| e.plan.is_some()).unwrap();
     first_plan.plan.as_mut().unwrap().prompt_hash = "blake3:00".into();
@@ -307,7 +307,7 @@ fn whole_runs_replay_and_diff() {
 }
 
 fn r_count(dir: &Path) -> usize {
-    monologue::record::transcript_files(dir).unwrap().len()
+    monologue::internals::record::transcript_files(dir).unwrap().len()
 }
 
 #[test]
@@ -490,7 +490,7 @@ fn snapshots_of_replay_and_diff_output() {
 fn recorded_real_model_episodes_replay_without_a_server() {
     // SmolLM2-135M episodes recorded against the local llama-cpp-python
     // server (tests/fixtures/real_llm/README.md); no server runs here.
-    let files = monologue::record::transcript_files(Path::new("tests/fixtures/real_llm")).unwrap();
+    let files = monologue::internals::record::transcript_files(Path::new("tests/fixtures/real_llm")).unwrap();
     assert!(files.len() >= 2, "{files:?}");
     let mut c = Compiler::new();
     for f in files {

@@ -1,10 +1,10 @@
 //! Import then export reproduces transcripts byte for byte, from the typed
 //! events alone; imported events are typed.
 
-use monologue::compile::Compiler;
-use monologue::prompt::format::Format;
-use monologue::prompt::parse::{parse_text, render_text};
-use monologue::record::Transcript;
+use monologue::internals::compile::Compiler;
+use monologue::internals::prompt::format::Format;
+use monologue::internals::prompt::parse::{parse_text, render_text};
+use monologue::internals::record::Transcript;
 use serde_json::{Value, json};
 use std::path::Path;
 
@@ -56,7 +56,7 @@ fn tmpdir(name: &str) -> std::path::PathBuf {
 
 /// Deletes every `text` field of every event in the JSONL files of a directory.
 fn strip_text(dir: &Path) {
-    for f in monologue::record::transcript_files(dir).unwrap() {
+    for f in monologue::internals::record::transcript_files(dir).unwrap() {
         let body = std::fs::read_to_string(&f).unwrap();
         let mut out = String::new();
         for line in body.lines() {
@@ -76,11 +76,11 @@ fn import_export_is_byte_for_byte_even_without_text_fields() {
     for (i, (file, fmt)) in CASES.iter().enumerate() {
         let f = format(fmt);
         let dir = tmpdir(&format!("{i}"));
-        let report = monologue::transcript::import(&f, Path::new(file), &dir).unwrap();
+        let report = monologue::internals::transcript::import(&f, Path::new(file), &dir).unwrap();
         assert!(!report.files.is_empty(), "{file}: no episodes");
         let original = std::fs::read_to_string(file).unwrap();
         assert_eq!(
-            monologue::transcript::export(&f, &dir).unwrap(),
+            monologue::internals::transcript::export(&f, &dir).unwrap(),
             original,
             "{file}: export differs"
         );
@@ -96,7 +96,7 @@ fn import_export_is_byte_for_byte_even_without_text_fields() {
         }
         strip_text(&dir);
         assert_eq!(
-            monologue::transcript::export(&f, &dir).unwrap(),
+            monologue::internals::transcript::export(&f, &dir).unwrap(),
             original,
             "{file}: export without `text` differs"
         );

@@ -6,12 +6,12 @@ mod common;
 
 use common::{monologue, run, tmp};
 
-use monologue::compile::Compiler;
-use monologue::graph::EndReason;
-use monologue::planner::PlannerConfig;
-use monologue::record::{Record, Transcript};
-use monologue::run::sink::Memory;
-use monologue::spec::types::{PlannerType, VariantSpec};
+use monologue::internals::compile::Compiler;
+use monologue::internals::graph::EndReason;
+use monologue::internals::planner::PlannerConfig;
+use monologue::internals::record::{Record, Transcript};
+use monologue::internals::run::sink::Memory;
+use monologue::internals::spec::types::{PlannerType, VariantSpec};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -59,14 +59,14 @@ fn closed_loop_feedback_beats_feedback_off_under_disturbances() {
     let mut planner = PlannerConfig::oracle();
     planner.spec.planner = PlannerType::TextFeedback;
     planner.spec.name = "text_feedback".into();
-    let opts = monologue::eval::EvalOptions {
+    let opts = monologue::internals::eval::EvalOptions {
         out: dir.clone(),
         jobs: 2,
         episodes: Some(8),
         planner,
         progress: false,
     };
-    let s = monologue::eval::eval_suite(&mut c, &suite, &opts).unwrap();
+    let s = monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap();
     let total = |v: &str| {
         s.families
             .iter()
@@ -135,14 +135,14 @@ fn eval_resumes_skipping_episodes_recorded_whole() {
         let suite = c
             .compile_suite(Path::new("tests/fixtures/suite_small.yaml"))
             .unwrap();
-        let opts = monologue::eval::EvalOptions {
+        let opts = monologue::internals::eval::EvalOptions {
             out: dir.clone(),
             jobs: 2,
             episodes: None,
             planner: PlannerConfig::oracle(),
             progress: false,
         };
-        monologue::eval::eval_suite(&mut c, &suite, &opts).unwrap()
+        monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap()
     };
     let first = run_eval();
     assert_eq!(first.ran, 6);
@@ -235,7 +235,7 @@ fn run_prints_the_listing_text_and_exits_by_outcome() {
         .compile_format(Path::new("specs/formats/kitchen.yaml"), None)
         .unwrap();
     assert_eq!(
-        monologue::transcript::export(&fmt.format, &out).unwrap(),
+        monologue::internals::transcript::export(&fmt.format, &out).unwrap(),
         text
     );
     let failed = monologue(&[

@@ -3,7 +3,7 @@
 //! every bad spec under tests/bad/. A new task or bad spec file is covered
 //! without code; any change to a snapshot fails until it is reviewed.
 
-use monologue::compile::{Compiler, check_paths};
+use monologue::internals::compile::{Compiler, check_paths};
 use std::path::{Path, PathBuf};
 
 fn settings() -> insta::Settings {
@@ -30,7 +30,7 @@ fn first_prompts() {
                 .unwrap_or_else(|e| panic!("{}", e));
             for seed in 0..3 {
                 let prompt =
-                    monologue::run::first_prompt(&task, seed).unwrap_or_else(|e| panic!("{}", e));
+                    monologue::internals::run::first_prompt(&task, seed).unwrap_or_else(|e| panic!("{}", e));
                 insta::assert_snapshot!(format!("prompt_seed{seed}"), prompt);
             }
         });

@@ -7,12 +7,12 @@ mod common;
 
 use common::run;
 
-use monologue::compile::{CompiledTask, Compiler};
-use monologue::env::{Action, Environment};
-use monologue::planner::PlannerConfig;
-use monologue::record::Record;
-use monologue::run::sink::Memory;
-use monologue::spec::types::{PlannerType, VariantSpec};
+use monologue::internals::compile::{CompiledTask, Compiler};
+use monologue::internals::env::{Action, Environment};
+use monologue::internals::planner::PlannerConfig;
+use monologue::internals::record::Record;
+use monologue::internals::run::sink::Memory;
+use monologue::internals::spec::types::{PlannerType, VariantSpec};
 use std::path::{Path, PathBuf};
 
 fn sim_tasks() -> Vec<PathBuf> {
@@ -96,9 +96,9 @@ fn the_same_seed_gives_the_same_episode_bit_for_bit() {
         assert_eq!(events(&a), events(&b), "seed {seed}");
     }
     // And the physics itself: the poses after the same actions are identical floats.
-    let scene = monologue::env::scene::sample(&task.sampler, &task.env.vocab, 3).unwrap();
+    let scene = monologue::internals::env::scene::sample(&task.sampler, &task.env.vocab, 3).unwrap();
     let poses = || {
-        let mut env = monologue::env::tabletop::PhysicsTabletop::new(
+        let mut env = monologue::internals::env::tabletop::PhysicsTabletop::new(
             &task.env.spec,
             task.env.vocab.clone(),
             &scene,
@@ -132,8 +132,8 @@ fn settles_end_within_their_bound_and_nothing_sinks() {
         let task = c.compile_task(path).unwrap();
         for seed in 0..5 {
             let scene =
-                monologue::env::scene::sample(&task.sampler, &task.env.vocab, seed).unwrap();
-            let mut env = monologue::env::tabletop::PhysicsTabletop::new(
+                monologue::internals::env::scene::sample(&task.sampler, &task.env.vocab, seed).unwrap();
+            let mut env = monologue::internals::env::tabletop::PhysicsTabletop::new(
                 &task.env.spec,
                 task.env.vocab.clone(),
                 &scene,
@@ -183,14 +183,14 @@ fn feedback_raises_success_as_in_table_1() {
     let mut planner = PlannerConfig::oracle();
     planner.spec.planner = PlannerType::TextFeedback;
     planner.spec.name = "text_feedback".into();
-    let opts = monologue::eval::EvalOptions {
+    let opts = monologue::internals::eval::EvalOptions {
         out: dir.clone(),
         jobs: 2,
         episodes: Some(12),
         planner,
         progress: false,
     };
-    let s = monologue::eval::eval_suite(&mut c, &suite, &opts).unwrap();
+    let s = monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap();
     let total = |v: &str| {
         s.families
             .iter()

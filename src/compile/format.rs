@@ -29,7 +29,6 @@ pub struct PatternSource {
 /// A compiled format with what later checks need to point at its source.
 #[derive(Clone, Debug)]
 pub struct CompiledFormat {
-    /// The format.
     pub format: Format,
     /// Its file.
     pub path: PathBuf,

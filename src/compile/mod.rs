@@ -35,7 +35,6 @@ pub struct CompiledEnv {
 /// A loaded suite with its tasks resolved to paths.
 #[derive(Clone, Debug)]
 pub struct CompiledSuite {
-    /// The spec.
     pub spec: SuiteSpec,
     /// Where it came from.
     pub path: PathBuf,

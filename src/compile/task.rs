@@ -43,9 +43,7 @@ pub struct CompiledTask {
     pub path: PathBuf,
     /// SHA-256 of the task file's bytes.
     pub sha256: String,
-    /// The env.
     pub env: CompiledEnv,
-    /// The format.
     pub format: Arc<CompiledFormat>,
     /// Feedback channels that are on.
     pub feedback: Vec<String>,
@@ -63,8 +61,8 @@ pub struct CompiledTask {
     pub max_steps: u32,
     /// The episode graph.
     pub graph: Graph,
-    /// Per node: the completion matcher of Plan nodes.
-    pub plans: Vec<Option<PlanNode>>,
+    /// Per node of `graph`: the completion matcher of Plan nodes.
+    pub(crate) plans: Vec<Option<PlanNode>>,
     /// The scripted human.
     pub human: HumanSpec,
     /// Per interjection: the goal it switches to.

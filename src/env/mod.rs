@@ -28,15 +28,12 @@ pub struct ObjInfo {
 /// Everything an env file lets specs name.
 #[derive(Clone, Debug)]
 pub struct Vocab {
-    /// The backend.
     pub backend: Backend,
     /// Every nameable object, in vocabulary order.
     pub objects: IndexMap<String, ObjInfo>,
     /// Object kinds.
     pub kinds: IndexMap<String, ObjectKind>,
-    /// Colors.
     pub colors: IndexMap<String, [u8; 3]>,
-    /// Locations.
     pub locations: IndexMap<String, LocationSpec>,
     /// Every category any object has.
     pub categories: Vec<String>,
@@ -136,17 +133,13 @@ pub enum Param {
     Any,
     /// An object kind.
     Kind,
-    /// A category.
     Category,
     /// A location (or, where `Place`, an object).
     Location,
     /// An object or a location.
     Place,
-    /// An object.
     Object,
-    /// A drawer.
     Drawer,
-    /// A color.
     Color,
     /// A location tag.
     Tag,
@@ -329,7 +322,6 @@ pub const HUMAN_CHANNEL: &str = "human";
 /// A typed action: a skill and its arguments, as the planner wrote them.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Action {
-    /// The skill.
     pub skill: String,
     /// Argument name -> value (object, location or drawer name).
     pub args: IndexMap<String, String>,

@@ -178,7 +178,6 @@ const CLUTTER_SPACING: f64 = 0.052;
 pub struct Camera {
     /// World-from-camera pose.
     pub pose: Isometry3<f64>,
-    /// Projection.
     pub projection: Perspective3<f64>,
 }
 

@@ -23,7 +23,6 @@ pub struct Job {
     pub family: String,
     /// Index into the compiled (task, variant) list.
     pub unit: usize,
-    /// The seed.
     pub seed: u64,
     /// Its transcript.
     pub path: PathBuf,
@@ -31,7 +30,6 @@ pub struct Job {
 
 /// A compiled task under one variant.
 pub struct Unit {
-    /// Family.
     pub family: String,
     /// Variant name.
     pub variant: String,
@@ -66,7 +64,6 @@ pub struct EvalOptions {
     pub jobs: usize,
     /// Seeds per task and variant (default: the suite's).
     pub episodes: Option<u32>,
-    /// The planner.
     pub planner: PlannerConfig,
     /// Show a progress bar.
     pub progress: bool,
@@ -253,13 +250,10 @@ pub fn wilson(k: u32, n: u32) -> (f64, f64) {
 /// One row of a summary: a group of episodes.
 #[derive(Clone, Debug, Serialize)]
 pub struct Row {
-    /// Family.
     pub family: String,
     /// Task (`*` for a family total).
     pub task: String,
-    /// Variant.
     pub variant: String,
-    /// Episodes.
     pub episodes: u32,
     /// Successful episodes.
     pub successes: u32,
@@ -269,11 +263,9 @@ pub struct Row {
     pub ci_low: f64,
     /// Wilson 95% interval, high.
     pub ci_high: f64,
-    /// Mean steps.
     pub mean_steps: f64,
     /// End reasons and their counts.
     pub reasons: BTreeMap<String, u32>,
-    /// Planner calls.
     pub planner_calls: u32,
     /// Planner calls served from the cache.
     pub cache_hits: u32,

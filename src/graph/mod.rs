@@ -26,7 +26,6 @@ pub enum Op {
     Act,
     /// Perception writes a feedback event.
     Feedback {
-        /// The channel.
         channel: String,
         /// Format kind index.
         kind: usize,
@@ -78,11 +77,16 @@ pub struct Node {
 /// The compiled episode graph; node 0 is the entry.
 #[derive(Clone, Debug, Default)]
 pub struct Graph {
-    /// Nodes; edges are indices into this list.
-    pub nodes: Vec<Node>,
+    /// Nodes; edges are indices into this list, so only the compiler adds them.
+    pub(crate) nodes: Vec<Node>,
 }
 
 impl Graph {
+    /// The nodes, in flow order; node 0 is the entry.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
     /// Indices of nodes reachable from the entry.
     pub fn reachable(&self) -> Vec<bool> {
         let mut seen = vec![false; self.nodes.len()];

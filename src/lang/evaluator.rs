@@ -24,7 +24,6 @@ pub enum Value {
     Obj(String),
     /// A location, by name.
     Loc(String),
-    /// A list.
     List(Vec<Value>),
     /// A record (an event's fields).
     Record(IndexMap<String, Value>),

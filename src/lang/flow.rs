@@ -17,7 +17,6 @@ use parser::{FlowParser, Rule};
 /// A name with its byte range.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Name {
-    /// The name.
     pub name: String,
     /// Byte range in the flow text.
     pub span: (usize, usize),
@@ -74,16 +73,13 @@ pub enum StmtKind {
     Repeat {
         /// The bound (an unbounded loop is rejected by the compiler).
         bound: Option<Bound>,
-        /// The body.
         body: Vec<Stmt>,
     },
     /// `while COND [at most N] { ... }`
     While {
         /// Loop condition.
         cond: Expr,
-        /// The bound.
         bound: Option<Bound>,
-        /// The body.
         body: Vec<Stmt>,
     },
     /// `if COND { ... } else { ... }`

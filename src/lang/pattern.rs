@@ -26,7 +26,6 @@ pub struct Pattern {
 pub enum Part {
     /// Literal text.
     Lit(String),
-    /// A slot.
     Slot(Slot),
 }
 

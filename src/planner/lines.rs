@@ -8,7 +8,6 @@ use crate::env::world::{Support, World};
 use crate::env::{Action, Environment};
 use crate::lang::expr::Expr;
 use crate::lang::pattern::SlotType;
-use crate::prompt::format::ACTION_KIND;
 use crate::prompt::pattern::{Data, render};
 
 /// Sub-goal sentences for the supports that changed between two worlds.
@@ -90,7 +89,7 @@ pub fn next_text(
     goal: &Expr,
     start: &World,
 ) -> String {
-    if task.format.format.kinds[kind].name != ACTION_KIND {
+    if task.format.format.roles.action != Some(kind) {
         return other_text(task, kind, belief, goal, start, model);
     }
     let next = plan(model, belief, goal).and_then(|(p, _)| p.into_iter().next());

@@ -25,7 +25,6 @@ pub struct PlanRequest<'a> {
     pub prompt: &'a str,
     /// Stop sequences.
     pub stop: &'a [String],
-    /// The task.
     pub task: &'a CompiledTask,
     /// The kind to write.
     pub kind: usize,
@@ -141,7 +140,6 @@ pub struct PlannerConfig {
     pub spec: PlannerSpec,
     /// The file it came from, if any.
     pub path: Option<PathBuf>,
-    /// Options.
     pub options: PlannerOptions,
 }
 

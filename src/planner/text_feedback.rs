@@ -13,7 +13,6 @@
 use super::lines::next_text;
 use super::{Completion, PlanRequest, Planner, PlannerError};
 use crate::env::world::{Support, World};
-use crate::prompt::format::ACTION_KIND;
 use crate::record::ACT;
 use crate::record::Event;
 
@@ -57,7 +56,7 @@ impl TextFeedback {
             .events
             .iter()
             .rev()
-            .find(|e| e.kind == "goal")
+            .find(|e| fmt.is(fmt.roles.subgoals, &e.kind))
             .map(|e| names(e.data.get("goals")))
             .unwrap_or_default()
             .into_iter()
@@ -70,12 +69,12 @@ impl TextFeedback {
         while i < new.len() {
             let ev = new[i];
             i += 1;
-            if ev.kind != ACTION_KIND {
+            if !fmt.is(fmt.roles.action, &ev.kind) {
                 continue;
             }
             let feedback: Vec<&Event> = new[i..]
                 .iter()
-                .take_while(|e| e.kind != ACTION_KIND)
+                .take_while(|e| !fmt.is(fmt.roles.action, &e.kind))
                 .copied()
                 .collect();
             let Some(action) = req.task.action_of(ev) else {

@@ -61,7 +61,6 @@ impl Roles {
 pub struct Form {
     /// The form's name (for actions, usually the skill).
     pub name: String,
-    /// The pattern.
     pub pattern: Pattern,
     /// Guard used when the system picks a form to render.
     pub when: Option<Expr>,
@@ -543,13 +542,18 @@ fn alternatives(
 #[derive(Clone, Debug)]
 pub struct TextBuilder<'f> {
     fmt: &'f Format,
-    /// The text so far (no trailing newline).
-    pub text: String,
+    /// The text so far (no trailing newline): the rendering of what was pushed.
+    pub(crate) text: String,
     owner: Option<Layout>,
     cont: bool,
 }
 
 impl<'f> TextBuilder<'f> {
+    /// The text so far (no trailing newline).
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
     /// An empty episode.
     pub fn new(fmt: &'f Format) -> TextBuilder<'f> {
         TextBuilder {

@@ -39,7 +39,6 @@ impl What {
 /// The first place a replay differs from its recording.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Divergence {
-    /// The step.
     pub step: u32,
     /// The graph node (recorded).
     pub node: Option<String>,

@@ -4,7 +4,8 @@
 //! of shifting everything after it.
 
 use crate::error::Result;
-use crate::record::transcript_files;
+use crate::prompt::format::ACTION_KIND;
+use crate::record::{ACT, INVALID, transcript_files};
 use crate::record::{Event, Header, Outcome, Transcript};
 use serde::Serialize;
 use similar::{Algorithm, DiffOp, capture_diff_slices};
@@ -77,11 +78,9 @@ pub struct EpisodeDiff {
 /// The parts of an outcome a diff shows.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct OutcomeSummary {
-    /// Success.
     pub success: bool,
     /// End reason.
     pub reason: String,
-    /// Steps.
     pub steps: u32,
 }
 
@@ -115,12 +114,15 @@ fn key(e: &Event) -> String {
     )
 }
 
+/// What a changed event is, for the report: what the planner wrote (or, in
+/// an imported transcript, a line of the conventional action kind), an act,
+/// success feedback, other feedback.
 fn what(e: &Event) -> &'static str {
     match e.kind.as_str() {
-        "success" => "success",
-        "act" => "act",
-        "action" | "invalid" => "action",
         _ if e.plan.is_some() => "action",
+        INVALID | ACTION_KIND => "action",
+        ACT => "act",
+        "success" => "success",
         _ => "feedback",
     }
 }
@@ -480,9 +482,7 @@ impl EpisodeDiff {
 /// Per task and variant, the success of two runs.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RunRow {
-    /// Task.
     pub task: String,
-    /// Variant.
     pub variant: String,
     /// Episodes in both runs.
     pub episodes: usize,

@@ -125,7 +125,6 @@ const SPANNED_FIELDS: &[&str] = &["$span", "$value"];
 pub struct Spanned<T> {
     /// Where the value was written.
     pub span: Span,
-    /// The value.
     pub value: T,
 }
 

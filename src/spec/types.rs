@@ -17,7 +17,6 @@ pub enum SpecKind {
     Env,
     /// A feedback/prompt format.
     Format,
-    /// A task.
     Task,
     /// A planner configuration.
     Planner,
@@ -169,7 +168,6 @@ pub enum Shape {
     Bowl,
     /// A flat plate with a low rim.
     Plate,
-    /// A sphere.
     Sphere,
     /// An upright cylinder.
     Cylinder,
@@ -457,7 +455,6 @@ pub struct KindSpec {
 /// One form of an event kind: a pattern, optionally guarded.
 #[derive(Clone, Debug)]
 pub struct FormSpec {
-    /// The pattern.
     pub pattern: String,
     /// Where the pattern is, when written as `pattern:` inside a map.
     pub pattern_span: Option<crate::source::Span>,

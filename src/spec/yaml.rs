@@ -12,7 +12,6 @@ use std::collections::HashMap;
 /// A YAML value with its position.
 #[derive(Clone, Debug)]
 pub struct Node {
-    /// The value.
     pub value: NodeValue,
     /// Where it was written.
     pub span: Span,

@@ -5,12 +5,12 @@
 
 pub mod server;
 
-use monologue::compile::CompiledTask;
-use monologue::planner::PlannerConfig;
-use monologue::record::{Outcome, Transcript};
-use monologue::run::human::Scripted;
-use monologue::run::sink::{Memory, Recorder};
-use monologue::spec::types::PlannerType;
+use monologue::internals::compile::CompiledTask;
+use monologue::internals::planner::PlannerConfig;
+use monologue::internals::record::{Outcome, Transcript};
+use monologue::internals::run::human::Scripted;
+use monologue::internals::run::sink::{Memory, Recorder};
+use monologue::internals::spec::types::PlannerType;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -47,10 +47,10 @@ fn run_into(
     task: &CompiledTask,
     seed: u64,
     cfg: &PlannerConfig,
-    sink: &mut dyn monologue::run::sink::Sink,
+    sink: &mut dyn monologue::internals::run::sink::Sink,
 ) -> Outcome {
     let mut p = cfg.open().unwrap();
-    monologue::run::run_episode(
+    monologue::internals::run::run_episode(
         task,
         seed,
         p.as_mut(),
