@@ -119,7 +119,8 @@ fn eval_throughput(c: &mut Criterion) {
                     planner: planner.clone(),
                     progress: false,
                 };
-                let done = monologue::internals::eval::run(&units, suite.spec.seeds, &opts).unwrap();
+                let done =
+                    monologue::internals::eval::run(&units, suite.spec.seeds, &opts).unwrap();
                 assert_eq!(done.len(), 240);
                 let _ = std::fs::remove_dir_all(&dir);
             })

@@ -4,8 +4,8 @@
 use clap::{Parser, Subcommand, ValueEnum};
 use monologue::{
     Compiler, EndReason, EnvMode, Error, EvalOptions, Human, PlannerConfig, PlannerOptions,
-    Recorder, Result, ScriptedHuman, SpecKind, TerminalHuman, Transcript, VariantSpec,
-    check_paths, eval_suite, first_prompt, interrupted, picture_at, run_episode,
+    Recorder, Result, ScriptedHuman, SpecKind, TerminalHuman, Transcript, VariantSpec, check_paths,
+    eval_suite, first_prompt, interrupted, picture_at, run_episode,
 };
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;

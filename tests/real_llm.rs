@@ -135,7 +135,10 @@ fn saycan_scores_match_the_models_own_log_likelihoods() {
         // The first step's prompt, and the scores monologue gave its candidates.
         let prompt = monologue::internals::run::first_prompt(&task, seed).unwrap();
         let plan = t.events.iter().find_map(|e| e.plan.as_ref()).unwrap();
-        assert_eq!(plan.prompt_hash, monologue::internals::record::prompt_hash(&prompt));
+        assert_eq!(
+            plan.prompt_hash,
+            monologue::internals::record::prompt_hash(&prompt)
+        );
         let table = plan.scores.as_ref().unwrap().as_array().unwrap();
         let mut rows: Vec<(String, f64)> = table
             .iter()

@@ -307,7 +307,9 @@ fn whole_runs_replay_and_diff() {
 }
 
 fn r_count(dir: &Path) -> usize {
-    monologue::internals::record::transcript_files(dir).unwrap().len()
+    monologue::internals::record::transcript_files(dir)
+        .unwrap()
+        .len()
 }
 
 #[test]
@@ -490,7 +492,9 @@ fn snapshots_of_replay_and_diff_output() {
 fn recorded_real_model_episodes_replay_without_a_server() {
     // SmolLM2-135M episodes recorded against the local llama-cpp-python
     // server (tests/fixtures/real_llm/README.md); no server runs here.
-    let files = monologue::internals::record::transcript_files(Path::new("tests/fixtures/real_llm")).unwrap();
+    let files =
+        monologue::internals::record::transcript_files(Path::new("tests/fixtures/real_llm"))
+            .unwrap();
     assert!(files.len() >= 2, "{files:?}");
     let mut c = Compiler::new();
     for f in files {

@@ -29,8 +29,8 @@ fn first_prompts() {
                 .compile_task(&relative(path))
                 .unwrap_or_else(|e| panic!("{}", e));
             for seed in 0..3 {
-                let prompt =
-                    monologue::internals::run::first_prompt(&task, seed).unwrap_or_else(|e| panic!("{}", e));
+                let prompt = monologue::internals::run::first_prompt(&task, seed)
+                    .unwrap_or_else(|e| panic!("{}", e));
                 insta::assert_snapshot!(format!("prompt_seed{seed}"), prompt);
             }
         });

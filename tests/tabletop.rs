@@ -96,7 +96,8 @@ fn the_same_seed_gives_the_same_episode_bit_for_bit() {
         assert_eq!(events(&a), events(&b), "seed {seed}");
     }
     // And the physics itself: the poses after the same actions are identical floats.
-    let scene = monologue::internals::env::scene::sample(&task.sampler, &task.env.vocab, 3).unwrap();
+    let scene =
+        monologue::internals::env::scene::sample(&task.sampler, &task.env.vocab, 3).unwrap();
     let poses = || {
         let mut env = monologue::internals::env::tabletop::PhysicsTabletop::new(
             &task.env.spec,
@@ -132,7 +133,8 @@ fn settles_end_within_their_bound_and_nothing_sinks() {
         let task = c.compile_task(path).unwrap();
         for seed in 0..5 {
             let scene =
-                monologue::internals::env::scene::sample(&task.sampler, &task.env.vocab, seed).unwrap();
+                monologue::internals::env::scene::sample(&task.sampler, &task.env.vocab, seed)
+                    .unwrap();
             let mut env = monologue::internals::env::tabletop::PhysicsTabletop::new(
                 &task.env.spec,
                 task.env.vocab.clone(),

@@ -11,6 +11,7 @@
 
 use super::cache::{self, Cache};
 use super::{Completion, PlanRequest, Planner, PlannerError, PlannerOptions};
+use crate::cancel::interrupted;
 use crate::error::{Error, Result};
 use crate::spec::types::{ApiMode, PlannerSpec};
 use rand::Rng;
@@ -24,7 +25,7 @@ const MAX_STOPS: usize = 4;
 
 /// The OpenAI-compatible planner.
 pub struct OpenAi {
-    client: reqwest::blocking::Client,
+    agent: ureq::Agent,
     base: String,
     spec: PlannerSpec,
     key: Option<String>,
@@ -57,11 +58,7 @@ impl OpenAi {
             .clone()
             .unwrap_or_else(|| "OPENAI_API_KEY".into());
         let key = std::env::var(&key_var).ok().filter(|k| !k.is_empty());
-        let client = reqwest::blocking::Client::builder()
-            .timeout(Duration::from_secs_f64(spec.timeout_s.max(0.001)))
-            .connect_timeout(Duration::from_secs_f64(spec.timeout_s.clamp(0.001, 10.0)))
-            .build()
-            .map_err(|e| Error::run(format!("cannot build the HTTP client: {e}")))?;
+        let agent = http_agent(spec.timeout_s);
         let cache = if options.no_cache {
             None
         } else {
@@ -73,7 +70,7 @@ impl OpenAi {
             )?)
         };
         Ok(OpenAi {
-            client,
+            agent,
             base: base.trim_end_matches('/').to_string(),
             spec: spec.clone(),
             key,
@@ -110,7 +107,7 @@ impl OpenAi {
         let mut last = String::new();
         let mut rng = rand::rng();
         for attempt in 1..=self.spec.attempts.max(1) {
-            if crate::cancel::interrupted() {
+            if interrupted() {
                 return Err(PlannerError::Interrupted);
             }
             let wait = match self.attempt(&url, body, check) {
@@ -145,7 +142,7 @@ impl OpenAi {
             let sleep = wait.unwrap_or(jittered).min(MAX_BACKOFF);
             let until = Instant::now() + sleep;
             while Instant::now() < until {
-                if crate::cancel::interrupted() {
+                if interrupted() {
                     return Err(PlannerError::Interrupted);
                 }
                 std::thread::sleep((until - Instant::now()).min(Duration::from_millis(50)));
@@ -161,35 +158,43 @@ impl OpenAi {
     }
 
     /// One HTTP exchange on its own thread, so Ctrl-C does not wait for a slow server.
-    fn exchange(
-        &self,
-        url: &str,
-        body: &Json,
-    ) -> std::result::Result<(reqwest::StatusCode, Option<Duration>, String), Failure> {
-        let mut req = self.client.post(url).json(body);
+    fn exchange(&self, url: &str, body: &Json) -> std::result::Result<Exchanged, Failure> {
+        let mut req = self.agent.post(url);
         if let Some(k) = &self.key {
-            req = req.bearer_auth(k);
+            req = req.header("Authorization", format!("Bearer {k}"));
         }
+        let body = body.clone();
         let (tx, rx) = std::sync::mpsc::channel();
         std::thread::spawn(move || {
-            let result = req.send().map_err(|e| describe(&e)).and_then(|resp| {
-                let status = resp.status();
-                let retry_after = resp
-                    .headers()
-                    .get(reqwest::header::RETRY_AFTER)
-                    .and_then(|v| v.to_str().ok())
-                    .and_then(|s| s.trim().parse::<f64>().ok())
-                    .map(|s| Duration::from_secs_f64(s.clamp(0.0, 3600.0)));
-                resp.text()
-                    .map(|t| (status, retry_after, t))
-                    .map_err(|e| format!("reading the body: {}", describe(&e)))
-            });
+            let result = req
+                .send_json(&body)
+                .map_err(|e| describe(&e))
+                .and_then(|mut resp| {
+                    let status = resp.status().as_u16();
+                    let retry_after = resp
+                        .headers()
+                        .get("retry-after")
+                        .and_then(|v| v.to_str().ok())
+                        .and_then(|s| s.trim().parse::<f64>().ok())
+                        .filter(|s| s.is_finite())
+                        .map(|s| Duration::from_secs_f64(s.clamp(0.0, 3600.0)));
+                    resp.body_mut()
+                        .with_config()
+                        .limit(MAX_BODY)
+                        .read_to_string()
+                        .map(|text| Exchanged {
+                            status,
+                            retry_after,
+                            text,
+                        })
+                        .map_err(|e| format!("reading the body: {}", describe(&e)))
+                });
             let _ = tx.send(result);
         });
         loop {
             match rx.recv_timeout(Duration::from_millis(50)) {
                 Ok(r) => return r.map_err(|e| Failure::Retry(e, None)),
-                Err(std::sync::mpsc::RecvTimeoutError::Timeout) if crate::cancel::interrupted() => {
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) if interrupted() => {
                     return Err(Failure::Fatal("interrupted".into()));
                 }
                 Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {}
@@ -209,25 +214,25 @@ impl OpenAi {
         body: &Json,
         check: &dyn Fn(&Json) -> std::result::Result<(), String>,
     ) -> std::result::Result<(Json, String), Failure> {
-        let (status, retry_after, text) = self.exchange(url, body)?;
-        if status.as_u16() == 429 {
+        let Exchanged {
+            status,
+            retry_after,
+            text,
+        } = self.exchange(url, body)?;
+        if status == 429 {
             return Err(Failure::Retry(
                 "HTTP 429 (rate limited)".into(),
                 retry_after,
             ));
         }
-        if status.is_server_error() {
+        if status >= 500 {
             return Err(Failure::Retry(
-                format!("HTTP {}: {}", status.as_u16(), snippet(&text)),
+                format!("HTTP {status}: {}", snippet(&text)),
                 retry_after,
             ));
         }
-        if !status.is_success() {
-            return Err(Failure::Fatal(format!(
-                "HTTP {}: {}",
-                status.as_u16(),
-                snippet(&text)
-            )));
+        if !(200..300).contains(&status) {
+            return Err(Failure::Fatal(format!("HTTP {status}: {}", snippet(&text))));
         }
         let v: Json = serde_json::from_str(&text)
             .map_err(|e| Failure::Retry(format!("malformed JSON body ({e})"), None))?;
@@ -370,19 +375,62 @@ fn continuation(prompt: &str, reply: &str) -> String {
     }
 }
 
-fn describe(e: &reqwest::Error) -> String {
-    if e.is_timeout() {
-        "timed out".into()
-    } else if e.is_connect() {
-        "could not connect".into()
-    } else {
-        let mut s = e.to_string();
-        let mut src = std::error::Error::source(e);
-        while let Some(inner) = src {
-            s.push_str(&format!(": {inner}"));
-            src = inner.source();
+/// What one HTTP exchange returned.
+struct Exchanged {
+    status: u16,
+    retry_after: Option<Duration>,
+    text: String,
+}
+
+/// Largest response body read, bytes (a scoring echo of a long prompt is
+/// well under a megabyte).
+const MAX_BODY: u64 = 64 << 20;
+
+/// The HTTP agent: the whole exchange bounded by the planner's timeout, the
+/// connection by at most 10 s; statuses are answers, not errors; TLS by
+/// rustls with the ring provider (no C toolchain beyond ring's own).
+fn http_agent(timeout_s: f64) -> ureq::Agent {
+    // rustls deprecates its ring provider for lacking post-quantum key
+    // exchange; aws-lc-rs has it but builds aws-lc-sys from C (cmake, about
+    // two minutes of a fresh build on 2 cores). Classical TLS 1.2/1.3 to an
+    // LLM endpoint is what every client of these servers uses today.
+    #[allow(deprecated)]
+    let tls = ureq::tls::TlsConfig::builder()
+        .unversioned_rustls_crypto_provider(std::sync::Arc::new(
+            rustls::crypto::ring::default_provider(),
+        ))
+        .build();
+    ureq::Agent::config_builder()
+        .timeout_global(Some(seconds(timeout_s)))
+        .timeout_connect(Some(seconds(timeout_s.min(10.0))))
+        .http_status_as_error(false)
+        .tls_config(tls)
+        .build()
+        .into()
+}
+
+/// A duration of `s` seconds, within 1 ms and a day (check refuses others;
+/// this keeps a hand-built spec from panicking).
+fn seconds(s: f64) -> Duration {
+    Duration::try_from_secs_f64(s.clamp(0.001, 86_400.0)).unwrap_or(Duration::from_secs(86_400))
+}
+
+fn describe(e: &ureq::Error) -> String {
+    match e {
+        ureq::Error::Timeout(_) => "timed out".into(),
+        ureq::Error::ConnectionFailed | ureq::Error::HostNotFound => "could not connect".into(),
+        ureq::Error::Io(io) if io.kind() == std::io::ErrorKind::ConnectionRefused => {
+            "could not connect".into()
         }
-        s
+        other => {
+            let mut s = other.to_string();
+            let mut src = std::error::Error::source(other);
+            while let Some(inner) = src {
+                s.push_str(&format!(": {inner}"));
+                src = inner.source();
+            }
+            s
+        }
     }
 }
 
