@@ -155,6 +155,23 @@ impl Error {
         }
     }
 
+    /// A file that could not be read, with a did-you-mean when it is missing
+    /// and its directory holds a file of a similar name.
+    pub fn read(path: &std::path::Path, err: &crate::source::ReadError) -> Error {
+        let mut message = format!("{}: {err}", path.display());
+        if err.io_kind() == Some(std::io::ErrorKind::NotFound)
+            && let Some(hint) = missing_file_hint(path)
+        {
+            message.push_str("; ");
+            message.push_str(&hint);
+        }
+        Error {
+            kind: ErrorKind::Io,
+            message,
+            diagnostics: vec![],
+        }
+    }
+
     /// A run-time failure.
     pub fn run(message: impl Into<String>) -> Error {
         Error {
@@ -213,6 +230,21 @@ pub fn did_you_mean<'a>(name: &str, valid: impl IntoIterator<Item = &'a str>) ->
         }
     }
     best.map(|(_, v)| format!("did you mean `{v}`?"))
+}
+
+/// "did you mean `x.yaml`?" for a path that does not exist, from the names
+/// in its directory (or the nearest directory that exists).
+pub fn missing_file_hint(path: &std::path::Path) -> Option<String> {
+    let name = path.file_name()?.to_str()?;
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => std::path::Path::new("."),
+    };
+    let entries: Vec<String> = std::fs::read_dir(dir)
+        .ok()?
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .collect();
+    did_you_mean(name, entries.iter().map(String::as_str))
 }
 
 /// A hint listing what is valid, with a did-you-mean first when one is close.

@@ -38,7 +38,7 @@ pub use run::sink::{Memory, Recorder, Sink};
 pub use run::{Setup, first_prompt, run_episode, run_episode_with};
 pub use spec::schema;
 pub use spec::types::{SpecKind, VariantSpec};
-pub use transcript::{ImportReport, export, import};
+pub use transcript::{Exported, ImportReport, export, import};
 
 /// Every module, for this crate's tests, benches and examples. Not a stable
 /// interface: use the items at the crate root.

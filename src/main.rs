@@ -516,11 +516,12 @@ fn replay(episode: &Path, env: EnvArg, task: Option<&Path>, json: bool) -> Resul
     if episode.is_dir() {
         let r = monologue::replay_dir(episode, mode, task)?;
         print_report(json, &r, r.text())?;
-        return Ok(verdict(r.identical == r.episodes));
+        return Ok(verdict(r.all_identical()));
     }
     let recorded = Transcript::read(episode)?;
-    let t = monologue::task_of(&mut Compiler::new(), &recorded, task)?;
-    let r = monologue::replay(&t, &recorded, mode, &episode.display().to_string())?;
+    let t = monologue::task_of(&mut Compiler::new(), &recorded, Some(episode), task)?;
+    let shown = episode.display().to_string();
+    let r = monologue::replay(&t, &recorded, mode, &shown, task.is_none())?;
     print_report(json, &r, r.text())?;
     Ok(verdict(r.identical))
 }
@@ -535,7 +536,7 @@ fn fork(
 ) -> Result<ExitCode> {
     let recorded = Transcript::read(episode)?;
     let mut c = Compiler::new();
-    let t = monologue::task_of(&mut c, &recorded, task)?;
+    let t = monologue::task_of(&mut c, &recorded, Some(episode), task)?;
     let config = planner_config(&mut c, planner, llm)?;
     let mut p = config.open()?;
     let mut rec = Recorder::create(out, true)?;
@@ -609,8 +610,12 @@ fn import(format: &str, input: &Path, out: &Path, strict: bool) -> Result<ExitCo
 
 fn export(format: &str, dir: &Path) -> Result<ExitCode> {
     let f = Compiler::new().compile_format(&format_path(format), None)?;
-    out!("{}", monologue::export(&f.format, dir)?);
-    Ok(ExitCode::SUCCESS)
+    let exported = monologue::export(&f.format, dir)?;
+    out!("{}", exported.text);
+    for k in &exported.skipped {
+        eprintln!("skipped {}: {}", k.path, k.reason);
+    }
+    Ok(verdict(exported.skipped.is_empty()))
 }
 
 fn schema(kind: Option<KindArg>) -> Result<ExitCode> {

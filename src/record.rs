@@ -201,10 +201,16 @@ pub struct Transcript {
 }
 
 impl Transcript {
-    /// Reads a JSON Lines transcript.
+    /// Reads a JSON Lines transcript (a regular file of bounded size).
     pub fn read(path: &Path) -> Result<Transcript> {
-        let f = std::fs::File::open(path).map_err(|e| Error::io(path.display(), e))?;
-        Transcript::read_from(std::io::BufReader::new(f), &path.display().to_string())
+        let text = crate::source::read_text(path, crate::source::MAX_TRANSCRIPT_BYTES)
+            .map_err(|e| Error::read(path, &e))?;
+        Transcript::read_from(text.as_bytes(), &path.display().to_string())
+    }
+
+    /// True if the episode finished (its outcome was written).
+    pub fn is_complete(&self) -> bool {
+        self.outcome.is_some()
     }
 
     /// Reads a transcript from any reader; `name` is used in messages.
@@ -236,6 +242,12 @@ impl Transcript {
                 _ if !have_header => {
                     return Err(Error::input(format!(
                         "{name}:{}: the first line must be the header",
+                        i + 1
+                    )));
+                }
+                _ if t.outcome.is_some() => {
+                    return Err(Error::input(format!(
+                        "{name}:{}: a record after the outcome (the outcome is the last line)",
                         i + 1
                     )));
                 }
@@ -288,6 +300,65 @@ pub fn transcript_files(dir: &Path) -> Result<Vec<PathBuf>> {
         }
     }
     Ok(files)
+}
+
+/// `target` as a path relative to `dir` (both taken from the working
+/// directory when relative): what a header records so that the file is found
+/// from the transcript's own directory. Falls back to the absolute path.
+pub fn relative_path(target: &Path, dir: &Path) -> String {
+    let (Ok(t), Ok(d)) = (std::path::absolute(target), std::path::absolute(dir)) else {
+        return target.display().to_string();
+    };
+    let (t, d) = (crate::spec::normalize(&t), crate::spec::normalize(&d));
+    let common = t
+        .components()
+        .zip(d.components())
+        .take_while(|(a, b)| a == b)
+        .count();
+    if common == 0 {
+        return t.display().to_string();
+    }
+    let mut rel = PathBuf::new();
+    for _ in d.components().skip(common) {
+        rel.push("..");
+    }
+    for c in t.components().skip(common) {
+        rel.push(c);
+    }
+    rel.display().to_string()
+}
+
+/// Where a header's task file is: relative to the transcript's directory
+/// (what this version records), else relative to the working directory (what
+/// older versions recorded), else as written. The second value lists where
+/// it was looked for, for the error when it is in none of them.
+pub fn resolve_recorded(path: &str, transcript: Option<&Path>) -> (PathBuf, Vec<PathBuf>) {
+    let written = Path::new(path);
+    let mut tried = vec![];
+    if written.is_relative()
+        && let Some(dir) = transcript.and_then(Path::parent)
+    {
+        let p = crate::spec::normalize(&dir.join(written));
+        if p.is_file() {
+            return (p, tried);
+        }
+        tried.push(p);
+    }
+    let p = crate::spec::normalize(written);
+    if p.is_file() || tried.is_empty() {
+        return (p, tried);
+    }
+    tried.push(p.clone());
+    (p, tried)
+}
+
+/// A transcript a directory command left out, and why.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Skipped {
+    /// The file.
+    pub path: String,
+    /// Why.
+    pub reason: String,
 }
 
 /// Writes one record as a JSON line.

@@ -253,3 +253,67 @@ fn skip_indent(src: &[(usize, char)], mut s: usize, style: ScalarStyle, indent: 
     }
     s
 }
+
+/// Largest spec, prefix or template file read, bytes.
+pub const MAX_SPEC_BYTES: u64 = 8 << 20;
+/// Largest transcript (JSONL or plain text) read, bytes.
+pub const MAX_TRANSCRIPT_BYTES: u64 = 512 << 20;
+
+/// Why a file could not be read as text.
+#[derive(Debug)]
+pub enum ReadError {
+    /// The operating system said no (missing, permissions, ...).
+    Io(std::io::Error),
+    /// A device, pipe or directory: it may never end.
+    NotAFile,
+    /// Larger than the limit, which is given.
+    TooLarge(u64),
+    /// Not UTF-8.
+    NotText,
+}
+
+impl std::fmt::Display for ReadError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ReadError::Io(e) => write!(f, "{e}"),
+            ReadError::NotAFile => {
+                f.write_str("not a regular file (a device, a pipe or a directory)")
+            }
+            ReadError::TooLarge(limit) => write!(f, "larger than {} MiB", limit >> 20),
+            ReadError::NotText => f.write_str("not UTF-8 text"),
+        }
+    }
+}
+
+impl ReadError {
+    /// The underlying I/O error kind, if it is one.
+    pub fn io_kind(&self) -> Option<std::io::ErrorKind> {
+        match self {
+            ReadError::Io(e) => Some(e.kind()),
+            _ => None,
+        }
+    }
+}
+
+/// Reads a regular file of at most `limit` bytes as UTF-8 text. Devices
+/// (`/dev/zero`, `/dev/urandom`), pipes and directories are refused before
+/// a byte is read, and a file that grows past the limit is cut off.
+pub fn read_text(path: &Path, limit: u64) -> Result<String, ReadError> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).map_err(ReadError::Io)?;
+    if !meta.is_file() {
+        return Err(ReadError::NotAFile);
+    }
+    if meta.len() > limit {
+        return Err(ReadError::TooLarge(limit));
+    }
+    let f = std::fs::File::open(path).map_err(ReadError::Io)?;
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    f.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(ReadError::Io)?;
+    if bytes.len() as u64 > limit {
+        return Err(ReadError::TooLarge(limit));
+    }
+    String::from_utf8(bytes).map_err(|_| ReadError::NotText)
+}

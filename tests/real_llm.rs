@@ -88,7 +88,7 @@ fn a_real_model_runs_replays_and_is_cached() {
                 }
             }
             for mode in [EnvMode::Recorded, EnvMode::Live] {
-                let r = replay(&task, &first, mode, "first.jsonl").unwrap();
+                let r = replay(&task, &first, mode, "first.jsonl", true).unwrap();
                 assert!(r.identical, "{what} {mode:?}:\n{}", r.text());
             }
             // The second run asks the cache, not the server.

@@ -50,9 +50,9 @@ fn every_shipped_task_replays_identically_at_seeds_0_to_2() {
                 let out = dir.join(format!("{}-{kind:?}-{seed}.jsonl", task.name));
                 let t = record(&task, seed, &cfg, &out);
                 // The task is found again from the header, as the CLI does.
-                let again = task_of(&mut c, &t, None).unwrap();
+                let again = task_of(&mut c, &t, Some(&out), None).unwrap();
                 for mode in [EnvMode::Recorded, EnvMode::Live] {
-                    let r = replay(&again, &t, mode, "x").unwrap();
+                    let r = replay(&again, &t, mode, "x", true).unwrap();
                     assert!(
                         r.identical,
                         "{} {kind:?} seed {seed} {mode:?}:\n{}",
@@ -98,7 +98,7 @@ fn a_changed_line_pattern_is_reported_at_the_first_step_it_affects() {
             .iter()
             .any(|e| e.kind == "scene" && !e.silent && e.text.contains(", "));
         for mode in [EnvMode::Recorded, EnvMode::Live] {
-            let r = replay(&new, &t, mode, "x").unwrap();
+            let r = replay(&new, &t, mode, "x", false).unwrap();
             if !shown {
                 assert!(
                     r.identical,
@@ -142,11 +142,11 @@ fn a_changed_noise_parameter_makes_live_replay_report_the_first_feedback_that_di
         let t = record(&task, seed, &cfg, &dir.join(format!("seed-{seed}.jsonl")));
         // The prompts and parsers did not change: recorded feedback replays.
         assert!(
-            replay(&noisy, &t, EnvMode::Recorded, "x")
+            replay(&noisy, &t, EnvMode::Recorded, "x", false)
                 .unwrap()
                 .identical
         );
-        let r = replay(&noisy, &t, EnvMode::Live, "x").unwrap();
+        let r = replay(&noisy, &t, EnvMode::Live, "x", false).unwrap();
         // The same planner on the noisy task, from scratch: its first
         // difference from the recording is where the live replay diverges.
         let fresh = record(&noisy, seed, &cfg, &dir.join(format!("noisy-{seed}.jsonl")));
@@ -459,8 +459,8 @@ fn snapshots_of_replay_and_diff_output() {
     let noisy = c
         .compile_task(Path::new("tests/fixtures/replay/pick_up_soda_noisy.yaml"))
         .unwrap();
-    let by_pattern = replay(&pattern, &t, EnvMode::Recorded, "episode.jsonl").unwrap();
-    let by_noise = replay(&noisy, &t, EnvMode::Live, "episode.jsonl").unwrap();
+    let by_pattern = replay(&pattern, &t, EnvMode::Recorded, "episode.jsonl", false).unwrap();
+    let by_noise = replay(&noisy, &t, EnvMode::Live, "episode.jsonl", false).unwrap();
     assert!(!by_pattern.identical, "{}", by_pattern.text());
     assert!(!by_noise.identical, "{}", by_noise.text());
     // The same planner on the noisy task from scratch.
@@ -500,9 +500,9 @@ fn recorded_real_model_episodes_replay_without_a_server() {
     for f in files {
         let t = Transcript::read(&f).unwrap();
         assert_eq!(t.header.planner.as_ref().unwrap()["type"], "openai");
-        let task = task_of(&mut c, &t, None).unwrap();
+        let task = task_of(&mut c, &t, Some(&f), None).unwrap();
         for mode in [EnvMode::Recorded, EnvMode::Live] {
-            let r = replay(&task, &t, mode, "x").unwrap();
+            let r = replay(&task, &t, mode, "x", true).unwrap();
             assert!(r.identical, "{} {mode:?}:\n{}", f.display(), r.text());
         }
     }

@@ -80,7 +80,9 @@ fn import_export_is_byte_for_byte_even_without_text_fields() {
         assert!(!report.files.is_empty(), "{file}: no episodes");
         let original = std::fs::read_to_string(file).unwrap();
         assert_eq!(
-            monologue::internals::transcript::export(&f, &dir).unwrap(),
+            monologue::internals::transcript::export(&f, &dir)
+                .unwrap()
+                .text,
             original,
             "{file}: export differs"
         );
@@ -96,7 +98,9 @@ fn import_export_is_byte_for_byte_even_without_text_fields() {
         }
         strip_text(&dir);
         assert_eq!(
-            monologue::internals::transcript::export(&f, &dir).unwrap(),
+            monologue::internals::transcript::export(&f, &dir)
+                .unwrap()
+                .text,
             original,
             "{file}: export without `text` differs"
         );

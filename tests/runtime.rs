@@ -224,9 +224,13 @@ fn run_prints_the_listing_text_and_exits_by_outcome() {
     );
     let t = Transcript::read(&out).unwrap();
     assert_eq!(t.header.seed, Some(4));
+    // The task's path is recorded relative to the transcript's directory.
+    let recorded = &t.header.task.as_ref().unwrap().path;
+    let (found, _) = monologue::internals::record::resolve_recorded(recorded, Some(&out));
     assert_eq!(
-        t.header.task.as_ref().unwrap().path,
-        "specs/tasks/kitchen/pick_up_soda.yaml"
+        std::fs::canonicalize(found).unwrap(),
+        std::fs::canonicalize("specs/tasks/kitchen/pick_up_soda.yaml").unwrap(),
+        "{recorded}"
     );
     assert_eq!(t.header.task.as_ref().unwrap().sha256.len(), 64);
     assert_eq!(t.header.planner.as_ref().unwrap()["type"], "oracle");
@@ -235,7 +239,9 @@ fn run_prints_the_listing_text_and_exits_by_outcome() {
         .compile_format(Path::new("specs/formats/kitchen.yaml"), None)
         .unwrap();
     assert_eq!(
-        monologue::internals::transcript::export(&fmt.format, &out).unwrap(),
+        monologue::internals::transcript::export(&fmt.format, &out)
+            .unwrap()
+            .text,
         text
     );
     let failed = monologue(&[

@@ -2,6 +2,7 @@
 
 use super::{Completion, PlanRequest, Planner, PlannerError, relative_to};
 use crate::error::{Error, Result};
+use crate::source::{MAX_TRANSCRIPT_BYTES, read_text};
 use crate::spec::types::PlannerSpec;
 use std::path::Path;
 
@@ -17,7 +18,7 @@ impl Scripted {
         let mut lines = spec.completions.clone();
         if let Some(f) = &spec.file {
             let p = relative_to(path, f);
-            let text = std::fs::read_to_string(&p).map_err(|e| Error::io(p.display(), e))?;
+            let text = read_text(&p, MAX_TRANSCRIPT_BYTES).map_err(|e| Error::read(&p, &e))?;
             lines.extend(text.lines().map(str::to_string));
         }
         Ok(Scripted { lines, next: 0 })

@@ -21,6 +21,8 @@ pub enum What {
     Flow,
     /// It ended differently.
     Outcome,
+    /// The events are the same, but the task file or the prefix is not the recorded one.
+    Spec,
 }
 
 impl What {
@@ -32,6 +34,7 @@ impl What {
             What::Feedback => "feedback",
             What::Flow => "flow",
             What::Outcome => "outcome",
+            What::Spec => "spec",
         }
     }
 }

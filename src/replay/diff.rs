@@ -350,13 +350,19 @@ fn header_changes(a: &Header, b: &Header) -> Vec<String> {
             }
             _ => vec![(name.to_string(), show(x.as_ref()), show(y.as_ref()))],
         };
+    // A task is its content: the same file recorded from two places is no
+    // change. Shown by file name, since recorded paths are relative to each
+    // transcript's own directory.
     let task = |h: &Header| {
         h.task
             .as_ref()
             .map(|t| {
+                let name = std::path::Path::new(&t.path)
+                    .file_name()
+                    .map(|n| n.to_string_lossy().to_string())
+                    .unwrap_or_else(|| t.path.clone());
                 format!(
-                    "{} (sha256 {})",
-                    t.path,
+                    "{name} (sha256 {})",
                     t.sha256.get(..12).unwrap_or(&t.sha256)
                 )
             })
@@ -372,12 +378,43 @@ fn header_changes(a: &Header, b: &Header) -> Vec<String> {
         ("task".to_string(), task(a), task(b)),
         ("seed".to_string(), seed(a), seed(b)),
     ];
-    all.extend(fields("planner", &a.planner, &b.planner));
+    if is_fork(&a.planner) || is_fork(&b.planner) {
+        let (pa, pb) = (planner_summary(&a.planner), planner_summary(&b.planner));
+        all.push(("planner".to_string(), pa, pb));
+    } else {
+        all.extend(fields("planner", &a.planner, &b.planner));
+    }
     all.extend(fields("variant", &a.variant, &b.variant));
     all.into_iter()
         .filter(|(_, x, y)| x != y)
         .map(|(f, x, y)| format!("{f}: {x} -> {y}"))
         .collect()
+}
+
+/// A fork's header records `{"fork": {"at_step", "planner"}}`.
+fn is_fork(p: &Option<serde_json::Value>) -> bool {
+    p.as_ref().is_some_and(|p| p.get("fork").is_some())
+}
+
+/// A planner in one phrase: its name, or the fork and the planner it handed over to.
+fn planner_summary(p: &Option<serde_json::Value>) -> String {
+    let name = |v: &serde_json::Value| {
+        v.get("name")
+            .and_then(|n| n.as_str())
+            .unwrap_or("?")
+            .to_string()
+    };
+    match p {
+        None => "none".into(),
+        Some(v) => match v.get("fork") {
+            Some(f) => format!(
+                "the recording up to step {}, then {}",
+                f.get("at_step").map(|s| s.to_string()).unwrap_or_default(),
+                f.get("planner").map(name).unwrap_or_else(|| "?".into())
+            ),
+            None => name(v),
+        },
+    }
 }
 
 fn outcome_text(o: &Option<OutcomeSummary>) -> String {
@@ -518,6 +555,8 @@ pub struct RunDiff {
     pub different: usize,
     /// Episodes only one run has.
     pub unmatched: Vec<String>,
+    /// Files that could not be compared (incomplete or unreadable), and why.
+    pub skipped: Vec<crate::replay::Skipped>,
 }
 
 impl RunDiff {
@@ -551,7 +590,19 @@ impl RunDiff {
         for u in &self.unmatched {
             s.push_str(&format!("  only in one run: {u}\n"));
         }
+        for k in &self.skipped {
+            s.push_str(&format!("  skipped {}: {}\n", k.path, k.reason));
+        }
         s
+    }
+}
+
+/// A run's transcript, read whole, or why it cannot be compared.
+fn read_whole(path: &Path) -> std::result::Result<Transcript, String> {
+    match Transcript::read(path) {
+        Ok(t) if t.is_complete() => Ok(t),
+        Ok(_) => Err("no outcome: the episode did not finish".into()),
+        Err(e) => Err(e.to_string().trim_start_matches("error: ").to_string()),
     }
 }
 
@@ -576,14 +627,29 @@ pub fn diff_runs(a: &Path, b: &Path) -> Result<RunDiff> {
         .cloned()
         .collect();
     unmatched.sort();
+    let mut skipped = vec![];
     for (name, pa) in &fa {
         let Some(pb) = fb.get(name) else { continue };
-        let (ta, tb) = (Transcript::read(pa)?, Transcript::read(pb)?);
+        let (ta, tb) = match (read_whole(pa), read_whole(pb)) {
+            (Ok(ta), Ok(tb)) => (ta, tb),
+            (ra, rb) => {
+                for (p, r) in [(pa, ra), (pb, rb)] {
+                    if let Err(reason) = r {
+                        skipped.push(crate::replay::Skipped {
+                            path: p.display().to_string(),
+                            reason,
+                        });
+                    }
+                }
+                continue;
+            }
+        };
         let task = ta
             .header
             .task
             .as_ref()
-            .map(|t| t.path.clone())
+            .and_then(|t| Path::new(&t.path).file_stem())
+            .map(|s| s.to_string_lossy().to_string())
             .unwrap_or_else(|| ta.header.format.clone());
         let variant = ta
             .header
@@ -625,10 +691,11 @@ pub fn diff_runs(a: &Path, b: &Path) -> Result<RunDiff> {
         })
         .collect();
     Ok(RunDiff {
-        same: different == 0 && unmatched.is_empty(),
+        same: different == 0 && unmatched.is_empty() && skipped.is_empty(),
         rows,
         flipped,
         different,
         unmatched,
+        skipped,
     })
 }

@@ -14,7 +14,8 @@ use crate::compile::{CompiledTask, Compiler};
 use crate::env::Environment;
 use crate::error::{Error, Result};
 use crate::planner::{Completion, PlanRequest, Planner, PlannerError};
-use crate::record::{Event, Outcome, Transcript};
+pub use crate::record::Skipped;
+use crate::record::{Event, Outcome, Transcript, resolve_recorded, sha256_hex};
 use crate::run::sink::{Memory, Sink};
 use crate::spec::Spanned;
 use crate::spec::types::VariantSpec;
@@ -80,11 +81,19 @@ impl Report {
     }
 }
 
-/// The task of a recording, compiled now (with `task` instead, if given, and its recorded variant).
-pub fn task_of(c: &mut Compiler, t: &Transcript, task: Option<&Path>) -> Result<CompiledTask> {
+/// The task of a recording, compiled now with its recorded variant: the
+/// header's task file (found relative to the transcript at `at`, as this
+/// version records it, or to the working directory, as older ones did), or
+/// `task` instead when given.
+pub fn task_of(
+    c: &mut Compiler,
+    t: &Transcript,
+    at: Option<&Path>,
+    task: Option<&Path>,
+) -> Result<CompiledTask> {
     let path = match task {
         Some(p) => p.to_path_buf(),
-        None => PathBuf::from(&t.header.task.as_ref().ok_or_else(|| Error::input("the transcript names no task (imported transcripts cannot be replayed); pass --task"))?.path),
+        None => recorded_task_path(t, at)?,
     };
     let v = t.header.variant.as_ref();
     let span = crate::source::Span::new(crate::source::FileId(0), 0, 0);
@@ -105,17 +114,73 @@ pub fn task_of(c: &mut Compiler, t: &Transcript, task: Option<&Path>) -> Result<
     c.compile_task_with(&path, None, &variant)
 }
 
-/// Replays one recorded episode.
+/// Where the recorded task file is now, or an error saying where it was looked for.
+fn recorded_task_path(t: &Transcript, at: Option<&Path>) -> Result<PathBuf> {
+    let Some(task) = &t.header.task else {
+        return Err(Error::input(
+            "the transcript names no task (imported transcripts cannot be replayed); pass --task",
+        ));
+    };
+    let (path, tried) = resolve_recorded(&task.path, at);
+    if path.is_file() {
+        return Ok(path);
+    }
+    let places: Vec<String> = tried.iter().map(|p| p.display().to_string()).collect();
+    Err(Error::input(format!(
+        "the recorded task `{}` is not at {} (the header's path is relative to the transcript's directory); pass --task FILE",
+        task.path,
+        if places.is_empty() {
+            path.display().to_string()
+        } else {
+            places.join(" nor at ")
+        }
+    )))
+}
+
+/// Replays one recorded episode. With `same_specs`, the task is the recorded
+/// one (not a `--task` stand-in), so a changed task file or few-shot prefix
+/// is itself a difference even when every event comes out the same.
 pub fn replay(
     task: &CompiledTask,
     recorded: &Transcript,
     mode: EnvMode,
     path: &str,
+    same_specs: bool,
 ) -> Result<Report> {
     let seed = recorded
         .header
         .seed
         .ok_or_else(|| Error::input(format!("{path}: the transcript has no seed")))?;
+    if !recorded.is_complete() {
+        return Err(Error::input(format!(
+            "{path}: the transcript has no outcome (the episode did not finish); there is nothing whole to replay"
+        )));
+    }
+    let (events, outcome) = run_again(task, recorded, mode, seed)?;
+    let fmt = &task.format.format;
+    let divergence = compare(fmt, recorded, &events, Some(&outcome), mode, &fmt.prefix)
+        .or_else(|| same_specs.then(|| spec_change(task, recorded)).flatten());
+    Ok(Report {
+        path: path.to_string(),
+        env: if mode == EnvMode::Live {
+            "live"
+        } else {
+            "recorded"
+        },
+        identical: divergence.is_none(),
+        events: recorded.events.len(),
+        divergence,
+    })
+}
+
+/// The recording's completions (and, in recorded mode, its feedback) through
+/// the interpreter again: the events and outcome it makes now.
+fn run_again(
+    task: &CompiledTask,
+    recorded: &Transcript,
+    mode: EnvMode,
+    seed: u64,
+) -> Result<(Vec<Event>, Outcome)> {
     let mut planner = RecordedPlanner::new(recorded);
     let mut human = RecordedHuman::new(recorded, task);
     let mut sink = Memory::default();
@@ -135,7 +200,7 @@ pub fn replay(
     };
     let outcome =
         crate::run::run_episode_with(task, seed, &mut planner, &mut human, &mut sink, setup)?;
-    let events: Vec<Event> = sink
+    let events = sink
         .records
         .into_iter()
         .filter_map(|r| match r {
@@ -143,24 +208,47 @@ pub fn replay(
             _ => None,
         })
         .collect();
-    let divergence = compare(
-        &task.format.format,
-        recorded,
-        &events,
-        Some(&outcome),
-        mode,
-        &task.format.format.prefix,
-    );
-    Ok(Report {
-        path: path.to_string(),
-        env: if mode == EnvMode::Live {
-            "live"
-        } else {
-            "recorded"
-        },
-        identical: divergence.is_none(),
-        events: recorded.events.len(),
-        divergence,
+    Ok((events, outcome))
+}
+
+/// The task file or the few-shot prefix is not the one recorded.
+fn spec_change(task: &CompiledTask, recorded: &Transcript) -> Option<Divergence> {
+    let short = |h: &str| h.chars().take(12).collect::<String>();
+    let h = &recorded.header;
+    let mut changes = vec![];
+    if let Some(f) = &h.task
+        && f.sha256 != task.sha256
+    {
+        changes.push(format!(
+            "the task file {} changed since the recording (sha256 {} -> {})",
+            task.path.display(),
+            short(&f.sha256),
+            short(&task.sha256)
+        ));
+    }
+    let prefix_now = sha256_hex(task.format.format.prefix.as_bytes());
+    if let Some(p) = &h.prefix_sha256
+        && *p != prefix_now
+    {
+        changes.push(format!(
+            "the few-shot prefix changed since the recording (sha256 {} -> {})",
+            short(p),
+            short(&prefix_now)
+        ));
+    }
+    if changes.is_empty() {
+        return None;
+    }
+    Some(Divergence {
+        step: 0,
+        node: None,
+        kind: None,
+        what: What::Spec,
+        message: format!(
+            "every event replays the same, but {}",
+            changes.join(", and ")
+        ),
+        diff: String::new(),
     })
 }
 
@@ -244,45 +332,87 @@ pub struct RunReport {
     pub groups: Vec<Group>,
     /// Every divergent episode.
     pub diverged: Vec<Report>,
+    /// Files that could not be replayed (incomplete, unreadable, no task), and why.
+    pub skipped: Vec<Skipped>,
 }
 
 impl RunReport {
     /// The report as text.
     pub fn text(&self) -> String {
         let mut s = format!(
-            "{} episodes: {} identical, {} diverged\n",
+            "{} episodes: {} identical, {} diverged",
             self.episodes,
             self.identical,
             self.episodes - self.identical
         );
+        if !self.skipped.is_empty() {
+            s.push_str(&format!(", {} skipped", self.skipped.len()));
+        }
+        s.push('\n');
         for g in &self.groups {
             s.push_str(&format!(
                 "  {:>5}  {} at `{}`  (e.g. {})\n",
                 g.count, g.what, g.kind, g.example
             ));
         }
+        for k in &self.skipped {
+            s.push_str(&format!("  skipped {}: {}\n", k.path, k.reason));
+        }
         s
+    }
+
+    /// Every episode replayed identical and none was left out.
+    pub fn all_identical(&self) -> bool {
+        self.identical == self.episodes && self.skipped.is_empty()
     }
 }
 
-/// Replays every transcript under a directory (tasks compiled once each).
+/// Replays every transcript under a directory (tasks compiled once per task
+/// file and variant). Files that cannot be replayed are skipped and listed;
+/// `.partial` files (episodes still running, or killed) are not transcripts.
 pub fn replay_dir(dir: &Path, mode: EnvMode, task: Option<&Path>) -> Result<RunReport> {
     let files = crate::record::transcript_files(dir)?;
     let mut c = Compiler::new();
-    let mut tasks: HashMap<String, CompiledTask> = HashMap::new();
+    let mut tasks: HashMap<String, std::result::Result<CompiledTask, String>> = HashMap::new();
     let mut reports = vec![];
+    let mut skipped = vec![];
     for f in &files {
-        let t = Transcript::read(f)?;
+        let shown = f.display().to_string();
+        let skip = |reason: String| Skipped {
+            path: shown.clone(),
+            reason,
+        };
+        let t = match Transcript::read(f) {
+            Ok(t) if t.is_complete() => t,
+            Ok(_) => {
+                skipped.push(skip("no outcome: the episode did not finish".into()));
+                continue;
+            }
+            Err(e) => {
+                skipped.push(skip(
+                    e.to_string().trim_start_matches("error: ").to_string(),
+                ));
+                continue;
+            }
+        };
         let key = format!(
-            "{:?}|{:?}",
+            "{:?}|{:?}|{:?}",
             t.header.task.as_ref().map(|x| &x.path),
+            f.parent(),
             t.header.variant
         );
-        if !tasks.contains_key(&key) {
-            tasks.insert(key.clone(), task_of(&mut c, &t, task)?);
+        let ct = tasks.entry(key).or_insert_with(|| {
+            task_of(&mut c, &t, Some(f), task).map_err(|e| {
+                e.to_string()
+                    .trim_start_matches("error: ")
+                    .trim()
+                    .to_string()
+            })
+        });
+        match ct {
+            Ok(ct) => reports.push(replay(ct, &t, mode, &shown, task.is_none())?),
+            Err(why) => skipped.push(skip(why.clone())),
         }
-        let ct = &tasks[&key];
-        reports.push(replay(ct, &t, mode, &f.display().to_string())?);
     }
     let mut groups: Vec<Group> = vec![];
     for r in reports.iter().filter(|r| !r.identical) {
@@ -305,5 +435,6 @@ pub fn replay_dir(dir: &Path, mode: EnvMode, task: Option<&Path>) -> Result<RunR
         identical: reports.iter().filter(|r| r.identical).count(),
         groups,
         diverged: reports.into_iter().filter(|r| !r.identical).collect(),
+        skipped,
     })
 }

@@ -33,12 +33,12 @@ pub fn picture_at(
     let mut env = PhysicsTabletop::new(&task.env.spec, task.env.vocab.clone(), &scene, seed);
     let upto = step.unwrap_or(0);
     if let Some(t) = recorded {
-        if let Some(path) = t.header.task.as_ref().map(|f| f.path.clone())
-            && crate::spec::normalize(std::path::Path::new(&path)) != task.path
-        {
+        check_same_task(task, t)?;
+        let steps = t.events.iter().map(|e| e.step).max().unwrap_or(0);
+        if upto > steps {
             return Err(Error::input(format!(
-                "the transcript is of {path}, not {}",
-                task.path.display()
+                "the episode has {steps} step{}; --step {upto} is past its end",
+                if steps == 1 { "" } else { "s" }
             )));
         }
         for ev in t.events.iter().filter(|e| e.kind == ACT && e.step <= upto) {
@@ -60,4 +60,21 @@ pub fn picture_at(
         None => format!("{}  seed {seed}", task.name),
     };
     env.picture(&title)
+}
+
+/// The transcript is of this task: the same file content, or a file of the
+/// same name (an edited version of it).
+fn check_same_task(task: &CompiledTask, t: &Transcript) -> Result<()> {
+    let Some(f) = &t.header.task else {
+        return Ok(());
+    };
+    let recorded_name = std::path::Path::new(&f.path).file_name();
+    if f.sha256 == task.sha256 || recorded_name == task.path.file_name() {
+        return Ok(());
+    }
+    Err(Error::input(format!(
+        "the transcript is of {}, not {}",
+        f.path,
+        task.path.display()
+    )))
 }

@@ -1,5 +1,6 @@
 //! Where a running episode's records go: a JSONL file written and flushed
-//! record by record (a crash loses at most the record in flight), and
+//! record by record (a crash loses at most the record in flight) under a
+//! `.partial` name, renamed to its own name once the outcome is written, and
 //! optionally the episode's text printed live as it grows.
 
 use crate::error::{Error, Result};
@@ -17,25 +18,38 @@ pub trait Sink {
     fn outcome(&mut self, o: &Outcome) -> Result<()>;
 }
 
-/// Writes a transcript file, flushing every record.
+/// Writes a transcript file, flushing every record. Until the outcome is
+/// written the file is `NAME.partial`, so a file under its own name is
+/// always a whole episode.
 pub struct Recorder {
     file: std::io::BufWriter<std::fs::File>,
     path: PathBuf,
+    partial: PathBuf,
     live: bool,
 }
 
+/// The name a transcript has while its episode runs.
+pub fn partial_path(path: &Path) -> PathBuf {
+    let mut name = path.file_name().unwrap_or_default().to_os_string();
+    name.push(".partial");
+    path.with_file_name(name)
+}
+
 impl Recorder {
-    /// Creates (truncating) a transcript file; `live` also prints the text to stdout.
+    /// Starts a transcript file (`path` once the episode ends); `live` also
+    /// prints the text to stdout.
     pub fn create(path: &Path, live: bool) -> Result<Recorder> {
         if let Some(dir) = path.parent()
             && !dir.as_os_str().is_empty()
         {
             std::fs::create_dir_all(dir).map_err(|e| Error::io(dir.display(), e))?;
         }
-        let f = std::fs::File::create(path).map_err(|e| Error::io(path.display(), e))?;
+        let partial = partial_path(path);
+        let f = std::fs::File::create(&partial).map_err(|e| Error::io(partial.display(), e))?;
         Ok(Recorder {
             file: std::io::BufWriter::new(f),
             path: path.to_path_buf(),
+            partial,
             live,
         })
     }
@@ -43,13 +57,21 @@ impl Recorder {
     fn write(&mut self, r: &Record) -> Result<()> {
         write_record(&mut self.file, r)
             .and_then(|_| self.file.flush())
-            .map_err(|e| Error::io(self.path.display(), e))
+            .map_err(|e| Error::io(self.partial.display(), e))
     }
 }
 
 impl Sink for Recorder {
+    /// The header, with the task's path made relative to the transcript's
+    /// directory, so a replay finds the task from any working directory.
     fn header(&mut self, h: &Header) -> Result<()> {
-        self.write(&Record::Header(h.clone()))
+        let mut h = h.clone();
+        if let Some(task) = h.task.as_mut()
+            && let Some(dir) = self.path.parent()
+        {
+            task.path = crate::record::relative_path(Path::new(&task.path), dir);
+        }
+        self.write(&Record::Header(h))
     }
 
     fn event(&mut self, ev: &Event, text: &str) -> Result<()> {
@@ -68,7 +90,10 @@ impl Sink for Recorder {
             let _ = out.write_all(b"\n");
             let _ = out.flush();
         }
-        self.write(&Record::Outcome(o.clone()))
+        self.write(&Record::Outcome(o.clone()))?;
+        // Flushed, not synced: a killed process loses nothing (the page cache
+        // holds it); only a power cut could leave the renamed file short.
+        std::fs::rename(&self.partial, &self.path).map_err(|e| Error::io(self.path.display(), e))
     }
 }
 

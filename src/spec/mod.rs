@@ -10,7 +10,7 @@ use types::*;
 use yaml::{Node, NodeValue};
 
 use crate::error::{Diagnostic, Error, Result, names_hint};
-use crate::source::{FileId, Sources, Span};
+use crate::source::{FileId, MAX_SPEC_BYTES, ReadError, Sources, Span, read_text};
 use std::collections::HashMap;
 use std::path::{Component, Path, PathBuf};
 
@@ -73,19 +73,27 @@ impl Loader {
         if let Some(&id) = self.texts.get(&path) {
             return Ok(id);
         }
-        let text = std::fs::read_to_string(&path).map_err(|e| self.missing(&path, from, e))?;
+        let text = read_text(&path, MAX_SPEC_BYTES).map_err(|e| self.missing(&path, from, e))?;
         let id = self.sources.add(path.clone(), text);
         self.texts.insert(path, id);
         Ok(id)
     }
 
-    fn missing(&self, path: &Path, from: Option<Span>, e: std::io::Error) -> Error {
+    fn missing(&self, path: &Path, from: Option<Span>, e: ReadError) -> Error {
         match from {
-            Some(span) => Error::spec(vec![
-                self.diag(span, format!("cannot read `{}`: {e}", path.display()))
-                    .with_hint("paths are relative to the file that names them"),
-            ]),
-            None => Error::io(path.display(), e),
+            Some(span) => {
+                let hint = match crate::error::missing_file_hint(path) {
+                    Some(dym) if e.io_kind() == Some(std::io::ErrorKind::NotFound) => {
+                        format!("{dym} (paths are relative to the file that names them)")
+                    }
+                    _ => "paths are relative to the file that names them".to_string(),
+                };
+                Error::spec(vec![
+                    self.diag(span, format!("cannot read `{}`: {e}", path.display()))
+                        .with_hint(hint),
+                ])
+            }
+            None => Error::read(path, &e),
         }
     }
 
@@ -95,7 +103,7 @@ impl Loader {
         if let Some(hit) = self.nodes.get(&path) {
             return Ok(hit.clone());
         }
-        let text = std::fs::read_to_string(&path).map_err(|e| self.missing(&path, from, e))?;
+        let text = read_text(&path, MAX_SPEC_BYTES).map_err(|e| self.missing(&path, from, e))?;
         let id = self.sources.add(path.clone(), text);
         let node = yaml::parse(&self.sources, id).map_err(|d| Error::spec(vec![d]))?;
         if !matches!(node.value, NodeValue::Map(_)) && !node.is_null() {

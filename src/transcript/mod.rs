@@ -5,7 +5,8 @@
 use crate::error::{Error, Result};
 use crate::prompt::format::Format;
 use crate::prompt::parse::{parse_text, render_text};
-use crate::record::{self, Header, Source, Transcript, transcript_files};
+use crate::record::{self, Header, Skipped, Source, Transcript, transcript_files};
+use crate::source::{MAX_TRANSCRIPT_BYTES, read_text};
 use std::path::{Path, PathBuf};
 
 /// What an import wrote.
@@ -19,7 +20,7 @@ pub struct ImportReport {
 
 /// Parses a text file in `fmt` and writes one transcript per episode into `out`.
 pub fn import(fmt: &Format, input: &Path, out: &Path) -> Result<ImportReport> {
-    let text = std::fs::read_to_string(input).map_err(|e| Error::io(input.display(), e))?;
+    let text = read_text(input, MAX_TRANSCRIPT_BYTES).map_err(|e| Error::read(input, &e))?;
     let parsed = parse_text(fmt, &text);
     std::fs::create_dir_all(out).map_err(|e| Error::io(out.display(), e))?;
     let stem = input
@@ -51,10 +52,22 @@ pub fn import(fmt: &Format, input: &Path, out: &Path) -> Result<ImportReport> {
     Ok(report)
 }
 
+/// What an export rendered, and what it left out.
+#[derive(Clone, Debug, Default)]
+pub struct Exported {
+    /// The text.
+    pub text: String,
+    /// Files that could not be rendered (unreadable, another format, an
+    /// episode that did not finish), and why.
+    pub skipped: Vec<Skipped>,
+}
+
 /// Renders the transcripts in `dir` back to text. Episodes imported from the
 /// same file are rendered together, in their original order, with that
-/// file's framing; other episodes get the format's default framing.
-pub fn export(fmt: &Format, dir: &Path) -> Result<String> {
+/// file's framing; other episodes get the format's default framing. Files
+/// that cannot be rendered are skipped and listed; with one transcript
+/// given, it is an error.
+pub fn export(fmt: &Format, dir: &Path) -> Result<Exported> {
     let files = transcript_files(dir)?;
     if files.is_empty() {
         return Err(Error::input(format!(
@@ -65,16 +78,19 @@ pub fn export(fmt: &Format, dir: &Path) -> Result<String> {
     // Episodes grouped by the text file they were imported from (None: run transcripts, one group each).
     type Group = (Option<String>, Vec<(Transcript, Source)>);
     let mut groups: Vec<Group> = vec![];
+    let mut skipped = vec![];
     for f in &files {
-        let t = Transcript::read(f)?;
-        if t.header.format != fmt.name {
-            return Err(Error::input(format!(
-                "{}: transcript is in format `{}`, not `{}`",
-                f.display(),
-                t.header.format,
-                fmt.name
-            )));
-        }
+        let t = match readable(fmt, f) {
+            Ok(t) => t,
+            Err(e) if dir.is_file() => return Err(e),
+            Err(e) => {
+                skipped.push(Skipped {
+                    path: f.display().to_string(),
+                    reason: e.to_string().trim_start_matches("error: ").to_string(),
+                });
+                continue;
+            }
+        };
         let source = t.header.source.clone().unwrap_or(Source {
             separator: fmt.separator.is_some(),
             ..Source::default()
@@ -85,6 +101,17 @@ pub fn export(fmt: &Format, dir: &Path) -> Result<String> {
             None => groups.push((key, vec![(t, source)])),
         }
     }
+    if groups.is_empty()
+        && let Some(first) = skipped.first()
+    {
+        return Err(Error::input(format!(
+            "no transcript under {} can be exported: {} ({} file{} skipped)",
+            dir.display(),
+            first.reason,
+            skipped.len(),
+            if skipped.len() == 1 { "" } else { "s" }
+        )));
+    }
     let mut out = String::new();
     for (_, mut items) in groups {
         items.sort_by_key(|(_, s)| s.index);
@@ -94,5 +121,26 @@ pub fn export(fmt: &Format, dir: &Path) -> Result<String> {
             .collect();
         out.push_str(&render_text(fmt, &eps).map_err(Error::input)?);
     }
-    Ok(out)
+    Ok(Exported { text: out, skipped })
+}
+
+/// A transcript export can render: readable, in this format, and (for a run
+/// transcript) finished.
+fn readable(fmt: &Format, f: &Path) -> Result<Transcript> {
+    let t = Transcript::read(f)?;
+    if t.header.format != fmt.name {
+        return Err(Error::input(format!(
+            "{}: transcript is in format `{}`, not `{}`",
+            f.display(),
+            t.header.format,
+            fmt.name
+        )));
+    }
+    if t.header.task.is_some() && !t.is_complete() {
+        return Err(Error::input(format!(
+            "{}: no outcome: the episode did not finish",
+            f.display()
+        )));
+    }
+    Ok(t)
 }
