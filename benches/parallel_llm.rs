@@ -53,10 +53,10 @@ fn main() {
         let wall = t.elapsed();
         println!(
             "parallel_llm: {} episodes, {} requests at 200 ms, --jobs {jobs:>2}: {:.2} s wall ({:.1} episodes/s)",
-            done.len(),
+            done.finished(),
             server.requests() - before,
             wall.as_secs_f64(),
-            done.len() as f64 / wall.as_secs_f64()
+            done.finished() as f64 / wall.as_secs_f64()
         );
         let _ = std::fs::remove_dir_all(&dir);
     }

@@ -121,7 +121,7 @@ fn eval_throughput(c: &mut Criterion) {
                 };
                 let done =
                     monologue::internals::eval::run(&units, suite.spec.seeds, &opts).unwrap();
-                assert_eq!(done.len(), 240);
+                assert_eq!(done.finished(), 240);
                 let _ = std::fs::remove_dir_all(&dir);
             })
         },

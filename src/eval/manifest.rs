@@ -1,0 +1,254 @@
+//! The identity of an eval directory: `manifest.json`, written before the
+//! first episode (the suite and its hash, every task file's hash, the
+//! planner and its hash, the variants, the seeds, the version), and `.lock`,
+//! held for as long as an eval writes there. Resuming into a directory made
+//! with anything different is refused, and so is a second eval at once.
+
+use crate::error::{Error, Result};
+use crate::record::{FileRef, relative_path, sha256_hex};
+use serde::{Deserialize, Serialize};
+use serde_json::Value as Json;
+use std::io::{Read, Seek, Write};
+use std::path::{Path, PathBuf};
+
+/// The file that names what a run directory holds.
+pub const MANIFEST: &str = "manifest.json";
+/// The file an eval holds an exclusive lock on while it writes.
+pub const LOCK: &str = ".lock";
+/// Version of the manifest's layout.
+pub const MANIFEST_SCHEMA: u32 = 1;
+
+/// What an eval directory was made with.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Manifest {
+    pub schema: u32,
+    /// Version of monologue that made it.
+    pub monologue: String,
+    /// The suite's name.
+    pub suite_name: String,
+    /// The suite file (path relative to the directory) and its hash.
+    pub suite: FileRef,
+    /// Every task file of the suite, in order (paths relative to the directory).
+    pub tasks: Vec<TaskRef>,
+    /// The planner as transcript headers record it.
+    pub planner: Json,
+    /// SHA-256 of the planner record without its file path.
+    pub planner_sha256: String,
+    /// The variants as transcript headers record them, in suite order.
+    pub variants: Vec<Json>,
+    /// Seeds 0..N per task and variant.
+    pub seeds: u32,
+}
+
+/// A task of a suite in a manifest.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TaskRef {
+    pub family: String,
+    /// The task file, relative to the run directory.
+    pub path: String,
+    /// Hex SHA-256 of its bytes.
+    pub sha256: String,
+}
+
+impl Manifest {
+    /// The first field (in the order above) in which `self` and `other`
+    /// differ, as `(field, this value, that value)`. Paths are not identity:
+    /// the same files seen from another directory are the same run.
+    pub fn difference(&self, other: &Manifest) -> Option<(String, String, String)> {
+        let d = |f: &str, a: String, b: String| Some((f.to_string(), a, b));
+        if self.monologue != other.monologue {
+            return d(
+                "monologue version",
+                self.monologue.clone(),
+                other.monologue.clone(),
+            );
+        }
+        if self.suite.sha256 != other.suite.sha256 || self.suite_name != other.suite_name {
+            return d(
+                "suite",
+                format!("{} (sha256 {})", self.suite_name, short(&self.suite.sha256)),
+                format!(
+                    "{} (sha256 {})",
+                    other.suite_name,
+                    short(&other.suite.sha256)
+                ),
+            );
+        }
+        if self.tasks.len() != other.tasks.len() {
+            return d(
+                "tasks",
+                format!("{} tasks", self.tasks.len()),
+                format!("{} tasks", other.tasks.len()),
+            );
+        }
+        for (a, b) in self.tasks.iter().zip(&other.tasks) {
+            if a.sha256 != b.sha256 || a.family != b.family {
+                return d(
+                    &format!("task {}", file_name(&a.path)),
+                    format!("sha256 {}", short(&a.sha256)),
+                    format!("sha256 {}", short(&b.sha256)),
+                );
+            }
+        }
+        if self.planner_sha256 != other.planner_sha256 {
+            return d(
+                "planner",
+                planner_name(&self.planner),
+                planner_name(&other.planner),
+            );
+        }
+        if self.variants != other.variants {
+            let names = |v: &[Json]| {
+                v.iter()
+                    .map(|x| x["name"].as_str().unwrap_or("?").to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            return d("variants", names(&self.variants), names(&other.variants));
+        }
+        if self.seeds != other.seeds {
+            return d("seeds", self.seeds.to_string(), other.seeds.to_string());
+        }
+        None
+    }
+}
+
+fn short(h: &str) -> &str {
+    h.get(..12).unwrap_or(h)
+}
+
+fn file_name(p: &str) -> String {
+    Path::new(p)
+        .file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_else(|| p.to_string())
+}
+
+fn planner_name(p: &Json) -> String {
+    let name = p["name"].as_str().unwrap_or("?");
+    let model = p["model"]
+        .as_str()
+        .map(|m| format!(", model {m}"))
+        .unwrap_or_default();
+    format!("{name} ({}{model})", p["type"].as_str().unwrap_or("?"))
+}
+
+/// The hash of a planner record, without where its file was.
+pub fn planner_hash(record: &Json) -> String {
+    let mut r = record.clone();
+    if let Some(o) = r.as_object_mut() {
+        o.remove("path");
+    }
+    sha256_hex(r.to_string().as_bytes())
+}
+
+/// A file's reference as a manifest records it: the path relative to the
+/// run directory, and its content hash.
+pub fn file_ref(path: &Path, out: &Path) -> Result<FileRef> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path.display(), e))?;
+    Ok(FileRef {
+        path: relative_path(path, out),
+        sha256: sha256_hex(&bytes),
+    })
+}
+
+/// Reads a directory's manifest, if it has one.
+pub fn read(out: &Path) -> Result<Option<Manifest>> {
+    let path = out.join(MANIFEST);
+    if !path.exists() {
+        return Ok(None);
+    }
+    let text = crate::source::read_text(&path, crate::source::MAX_SPEC_BYTES)
+        .map_err(|e| Error::read(&path, &e))?;
+    serde_json::from_str(&text)
+        .map(Some)
+        .map_err(|e| Error::input(format!("{}: not a run manifest: {e}", path.display())))
+}
+
+/// Makes `out` a run directory of `manifest`: writes the manifest into an
+/// empty or new directory, or checks that the one there is the same run.
+pub fn claim(out: &Path, manifest: &Manifest) -> Result<()> {
+    match read(out)? {
+        Some(existing) => match existing.difference(manifest) {
+            None => Ok(()),
+            Some((field, was, now)) => Err(Error::input(format!(
+                "{} holds another run: its {field} is {was}, this eval's is {now}; \
+                 resume only with the same suite, tasks, planner, variants and seeds, \
+                 or write this one to a new --out",
+                out.display()
+            ))),
+        },
+        None if has_transcripts(out) => Err(Error::input(format!(
+            "{} holds transcripts but no {MANIFEST} (not an eval of this version, or not an eval); \
+             write this eval to a new --out",
+            out.display()
+        ))),
+        None => write(out, manifest),
+    }
+}
+
+fn has_transcripts(out: &Path) -> bool {
+    crate::record::transcript_files(out).is_ok_and(|f| !f.is_empty())
+}
+
+fn write(out: &Path, manifest: &Manifest) -> Result<()> {
+    let path = out.join(MANIFEST);
+    let body = serde_json::to_string_pretty(manifest).map_err(|e| Error::run(e.to_string()))?;
+    let tmp = out.join(format!("{MANIFEST}.partial"));
+    std::fs::write(&tmp, body + "\n").map_err(|e| Error::io(tmp.display(), e))?;
+    std::fs::rename(&tmp, &path).map_err(|e| Error::io(path.display(), e))
+}
+
+/// An exclusive hold on a run directory, released when dropped.
+#[derive(Debug)]
+pub struct DirLock {
+    _file: std::fs::File,
+    path: PathBuf,
+}
+
+impl DirLock {
+    /// Takes the directory's lock, or says which process holds it.
+    pub fn take(out: &Path) -> Result<DirLock> {
+        std::fs::create_dir_all(out).map_err(|e| Error::io(out.display(), e))?;
+        let path = out.join(LOCK);
+        let mut file = std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(false)
+            .open(&path)
+            .map_err(|e| Error::io(path.display(), e))?;
+        match file.try_lock() {
+            Ok(()) => {}
+            Err(std::fs::TryLockError::WouldBlock) => {
+                let mut holder = String::new();
+                let _ = file.read_to_string(&mut holder);
+                let holder = holder.trim();
+                let who = if holder.is_empty() {
+                    "another process".to_string()
+                } else {
+                    format!("another eval (pid {holder})")
+                };
+                return Err(Error::input(format!(
+                    "{who} is writing to {}; wait for it to finish, or use another --out",
+                    out.display()
+                )));
+            }
+            Err(std::fs::TryLockError::Error(e)) => return Err(Error::io(path.display(), e)),
+        }
+        let pid = std::process::id().to_string();
+        file.set_len(0)
+            .and_then(|_| file.rewind())
+            .and_then(|_| file.write_all(pid.as_bytes()))
+            .and_then(|_| file.flush())
+            .map_err(|e| Error::io(path.display(), e))?;
+        Ok(DirLock { _file: file, path })
+    }
+
+    /// The lock file.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}

@@ -1,0 +1,369 @@
+//! Summaries of a run: per task and variant, and per family and variant,
+//! the success rate with its Wilson 95% interval, end reasons, steps, planner
+//! calls; as markdown, JSON and CSV.
+
+use super::{EvalOptions, Unit};
+use crate::error::{Error, Result};
+use crate::record::{EndReason, Outcome};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// The Wilson score interval for k successes in n trials (95%).
+pub fn wilson(k: u32, n: u32) -> (f64, f64) {
+    if n == 0 {
+        return (0.0, 0.0);
+    }
+    let z = 1.959_963_984_540_054_f64;
+    let n = n as f64;
+    let p = k as f64 / n;
+    let denom = 1.0 + z * z / n;
+    let centre = (p + z * z / (2.0 * n)) / denom;
+    let half = z * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt() / denom;
+    ((centre - half).max(0.0), (centre + half).min(1.0))
+}
+
+/// One row of a summary: a group of episodes.
+#[derive(Clone, Debug, Serialize)]
+pub struct Row {
+    pub family: String,
+    /// Task (`*` for a family total).
+    pub task: String,
+    pub variant: String,
+    pub episodes: u32,
+    /// Successful episodes.
+    pub successes: u32,
+    /// Success rate.
+    pub rate: f64,
+    /// Wilson 95% interval, low.
+    pub ci_low: f64,
+    /// Wilson 95% interval, high.
+    pub ci_high: f64,
+    pub mean_steps: f64,
+    /// End reasons and their counts.
+    pub reasons: BTreeMap<String, u32>,
+    /// Episodes of the group that did not finish (interrupted, or never started).
+    pub not_run: u32,
+    pub planner_calls: u32,
+    /// Planner calls served from the cache.
+    pub cache_hits: u32,
+    /// Summed episode wall time, seconds.
+    pub wall_s: f64,
+}
+
+/// What the finished episodes of a group came to.
+#[derive(Clone, Debug, Default)]
+pub struct Tally {
+    /// Episodes that finished (any end but `interrupted`).
+    pub episodes: u32,
+    pub successes: u32,
+    /// Steps, summed.
+    pub steps: u64,
+    /// End reasons and their counts.
+    pub reasons: BTreeMap<String, u32>,
+    pub planner_calls: u32,
+    pub cache_hits: u32,
+    /// Episode wall time, summed, milliseconds.
+    pub wall_ms: f64,
+    /// Episodes that ended `interrupted`: not run, not failed.
+    pub interrupted: u32,
+    /// Episodes run now (the rest were found recorded whole).
+    pub ran: u32,
+}
+
+impl Tally {
+    /// Counts one episode's outcome.
+    pub fn add(&mut self, o: &Outcome, ran: bool) {
+        self.ran += u32::from(ran);
+        if o.reason == EndReason::Interrupted {
+            self.interrupted += 1;
+            return;
+        }
+        self.episodes += 1;
+        self.successes += u32::from(o.success);
+        self.steps += u64::from(o.steps);
+        *self.reasons.entry(o.reason.name().to_string()).or_insert(0) += 1;
+        self.planner_calls += o.planner_calls;
+        self.cache_hits += o.cache_hits;
+        self.wall_ms += o.wall_ms;
+    }
+
+    /// Adds another group's counts.
+    pub fn merge(&mut self, t: &Tally) {
+        self.episodes += t.episodes;
+        self.successes += t.successes;
+        self.steps += t.steps;
+        for (k, v) in &t.reasons {
+            *self.reasons.entry(k.clone()).or_insert(0) += v;
+        }
+        self.planner_calls += t.planner_calls;
+        self.cache_hits += t.cache_hits;
+        self.wall_ms += t.wall_ms;
+        self.interrupted += t.interrupted;
+        self.ran += t.ran;
+    }
+}
+
+/// A summary row of a group of episodes, of which `expected` were to run.
+fn row(family: &str, task: &str, variant: &str, t: &Tally, expected: u64) -> Row {
+    let (n, k) = (t.episodes, t.successes);
+    let (lo, hi) = wilson(k, n);
+    Row {
+        family: family.into(),
+        task: task.into(),
+        variant: variant.into(),
+        episodes: n,
+        successes: k,
+        rate: if n == 0 { 0.0 } else { k as f64 / n as f64 },
+        ci_low: lo,
+        ci_high: hi,
+        mean_steps: if n == 0 {
+            0.0
+        } else {
+            t.steps as f64 / n as f64
+        },
+        reasons: t.reasons.clone(),
+        not_run: expected
+            .saturating_sub(u64::from(n))
+            .min(u64::from(u32::MAX)) as u32,
+        planner_calls: t.planner_calls,
+        cache_hits: t.cache_hits,
+        wall_s: t.wall_ms / 1000.0,
+    }
+}
+
+/// A suite's summary.
+#[derive(Clone, Debug, Serialize)]
+pub struct Summary {
+    /// Suite name.
+    pub suite: String,
+    /// Planner configuration.
+    pub planner: serde_json::Value,
+    /// Worker threads.
+    pub jobs: usize,
+    /// Wall time of the whole evaluation, seconds.
+    pub wall_s: f64,
+    /// Episodes run now (the rest were recorded already).
+    pub ran: usize,
+    /// Episodes that did not finish (interrupted, or not started): not counted in any rate.
+    pub not_run: usize,
+    /// Variants, in suite order.
+    pub variants: Vec<String>,
+    /// Per task and variant.
+    pub tasks: Vec<Row>,
+    /// Per family and variant (and `total`).
+    pub families: Vec<Row>,
+}
+
+/// Builds the summary of a run from the tally of each unit (`tallies[i]`
+/// for `units[i]`), `seeds` episodes each expected.
+pub fn summarize(
+    suite: &str,
+    units: &[Unit],
+    tallies: &[Tally],
+    seeds: u32,
+    opts: &EvalOptions,
+    wall_s: f64,
+) -> Summary {
+    let mut variants: Vec<String> = vec![];
+    let mut families: Vec<String> = vec![];
+    for u in units {
+        if !variants.contains(&u.variant) {
+            variants.push(u.variant.clone());
+        }
+        if !families.contains(&u.family) {
+            families.push(u.family.clone());
+        }
+    }
+    let empty = Tally::default();
+    let tally = |i: usize| tallies.get(i).unwrap_or(&empty);
+    let tasks: Vec<Row> = units
+        .iter()
+        .enumerate()
+        .map(|(i, u)| {
+            row(
+                &u.family,
+                &u.task.name,
+                &u.variant,
+                tally(i),
+                u64::from(seeds),
+            )
+        })
+        .collect();
+    let mut fam_rows = vec![];
+    for f in families.iter().map(Some).chain(std::iter::once(None)) {
+        for v in &variants {
+            let mut t = Tally::default();
+            let mut n = 0u64;
+            for (i, u) in units.iter().enumerate() {
+                if u.variant == *v && f.is_none_or(|f| u.family == *f) {
+                    t.merge(tally(i));
+                    n += u64::from(seeds);
+                }
+            }
+            fam_rows.push(row(f.map(String::as_str).unwrap_or("total"), "*", v, &t, n));
+        }
+    }
+    let ran = tallies.iter().map(|t| t.ran as usize).sum();
+    let not_run = tasks.iter().map(|r| r.not_run as usize).sum();
+    Summary {
+        suite: suite.into(),
+        planner: opts.planner.record(),
+        jobs: opts.planner.workers(opts.jobs),
+        wall_s,
+        ran,
+        not_run,
+        variants,
+        tasks,
+        families: fam_rows,
+    }
+}
+
+fn pct(r: &Row) -> String {
+    if r.episodes == 0 {
+        return "-".into();
+    }
+    format!(
+        "{:.1}% [{:.0}-{:.0}]",
+        r.rate * 100.0,
+        r.ci_low * 100.0,
+        r.ci_high * 100.0
+    )
+}
+
+impl Summary {
+    /// The summary as markdown.
+    pub fn markdown(&self) -> String {
+        let mut s = format!("# {}\n\n", self.suite);
+        let planner = self
+            .planner
+            .get("name")
+            .and_then(|n| n.as_str())
+            .unwrap_or("?");
+        let n: u32 = self.tasks.iter().map(|r| r.episodes).sum();
+        s.push_str(&format!(
+            "planner `{planner}`, {n} episodes ({} run now), {} jobs, {:.1} s wall time\n\n",
+            self.ran, self.jobs, self.wall_s
+        ));
+        if self.not_run > 0 {
+            s.push_str(&format!(
+                "**{} episodes did not run** (interrupted): the rates below are of the {n} that finished; run the same eval again to resume.\n\n",
+                self.not_run
+            ));
+        }
+        s.push_str("## Success rate by family (Wilson 95% interval)\n\n| family |");
+        for v in &self.variants {
+            s.push_str(&format!(" {v} |"));
+        }
+        s.push_str("\n|---|");
+        s.push_str(&"---|".repeat(self.variants.len()));
+        s.push('\n');
+        let mut fams: Vec<&str> = vec![];
+        for r in &self.families {
+            if !fams.contains(&r.family.as_str()) {
+                fams.push(&r.family);
+            }
+        }
+        for f in fams {
+            s.push_str(&format!("| {f} |"));
+            for v in &self.variants {
+                let cell = self
+                    .families
+                    .iter()
+                    .find(|r| r.family == f && &r.variant == v)
+                    .map(pct)
+                    .unwrap_or_default();
+                s.push_str(&format!(" {cell} |"));
+            }
+            s.push('\n');
+        }
+        s.push_str("\n## By task\n\n| family | task | variant | episodes | success | 95% CI | mean steps | end reasons | planner calls | cache hits | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+        for r in &self.tasks {
+            let reasons: Vec<String> = r.reasons.iter().map(|(k, v)| format!("{k} {v}")).collect();
+            s.push_str(&format!(
+                "| {} | {} | {} | {} | {:.1}% | {:.0}-{:.0}% | {:.1} | {} | {} | {} | {:.2} |\n",
+                r.family,
+                r.task,
+                r.variant,
+                r.episodes,
+                r.rate * 100.0,
+                r.ci_low * 100.0,
+                r.ci_high * 100.0,
+                r.mean_steps,
+                reasons.join(", "),
+                r.planner_calls,
+                r.cache_hits,
+                r.wall_s
+            ));
+        }
+        s
+    }
+
+    /// The per-task rows as CSV.
+    pub fn csv(&self) -> String {
+        let mut s = String::from(
+            "family,task,variant,episodes,successes,rate,ci_low,ci_high,mean_steps,reasons,planner_calls,cache_hits,wall_s,not_run\n",
+        );
+        for r in self.tasks.iter().chain(&self.families) {
+            let reasons: Vec<String> = r.reasons.iter().map(|(k, v)| format!("{k}={v}")).collect();
+            s.push_str(&format!(
+                "{},{},{},{},{},{:.4},{:.4},{:.4},{:.3},{},{},{},{:.3},{}\n",
+                csv_field(&r.family),
+                csv_field(&r.task),
+                csv_field(&r.variant),
+                r.episodes,
+                r.successes,
+                r.rate,
+                r.ci_low,
+                r.ci_high,
+                r.mean_steps,
+                csv_field(&reasons.join(";")),
+                r.planner_calls,
+                r.cache_hits,
+                r.wall_s,
+                r.not_run
+            ));
+        }
+        s
+    }
+
+    /// Writes summary.md, summary.json and summary.csv into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<()> {
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir.display(), e))?;
+        let w = |name: &str, body: String| {
+            let p = dir.join(name);
+            std::fs::write(&p, body).map_err(|e| Error::io(p.display(), e))
+        };
+        w("summary.md", self.markdown())?;
+        w(
+            "summary.json",
+            serde_json::to_string_pretty(self).map_err(|e| Error::run(e.to_string()))? + "\n",
+        )?;
+        w("summary.csv", self.csv())
+    }
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wilson;
+
+    #[test]
+    fn wilson_matches_known_values() {
+        let (lo, hi) = wilson(8, 10);
+        assert!(
+            (lo - 0.4902).abs() < 1e-3 && (hi - 0.9433).abs() < 1e-3,
+            "{lo} {hi}"
+        );
+        assert_eq!(wilson(0, 0), (0.0, 0.0));
+        let (lo, hi) = wilson(10, 10);
+        assert!(lo > 0.69 && hi > 0.9999, "{lo} {hi}");
+    }
+}
