@@ -179,13 +179,48 @@ impl Sources {
     /// a scalar's decoded value. Walks source and value side by side,
     /// skipping quotes, escapes, indentation and folded line breaks.
     pub fn locate_in_scalar(&self, scalar: Span, value: &str, offset: usize) -> usize {
+        let mut found = None;
+        self.walk_scalar(scalar, value, |i, at| {
+            if i == offset {
+                found = Some(at);
+                false
+            } else {
+                true
+            }
+        });
+        found.unwrap_or(self.file(scalar.file).text.len())
+    }
+
+    /// Where every byte of a scalar's decoded value is in the file, computed
+    /// once (pointing at many places of one long scalar stays linear).
+    pub fn scalar_map(&self, scalar: Span, value: &str) -> ScalarMap {
+        let mut by_char = Vec::with_capacity(value.len() + 1);
+        self.walk_scalar(scalar, value, |_, at| {
+            by_char.push(at);
+            true
+        });
+        let end = by_char.last().copied().unwrap_or(scalar.end);
+        let mut by_byte = vec![end; value.len() + 1];
+        for (ci, (start, ch)) in value.char_indices().enumerate() {
+            let at = by_char.get(ci).copied().unwrap_or(end);
+            by_byte[start..start + ch.len_utf8()].fill(at);
+        }
+        ScalarMap {
+            file: scalar.file,
+            by_byte,
+            text_len: self.file(scalar.file).text.len(),
+        }
+    }
+
+    /// Calls `visit(char index, file byte offset)` for each character of a
+    /// scalar's decoded value and once more for its end, until it says stop.
+    fn walk_scalar(&self, scalar: Span, value: &str, mut visit: impl FnMut(usize, usize) -> bool) {
         let text = &self.file(scalar.file).text;
         let src: Vec<(usize, char)> = text[scalar.start.min(text.len())..]
             .char_indices()
             .map(|(b, c)| (b + scalar.start, c))
             .collect();
-        let (line, col) = self.file(scalar.file).line_col(scalar.start);
-        let _ = line;
+        let (_, col) = self.file(scalar.file).line_col(scalar.start);
         let indent = col - 1;
         let mut s = 0usize;
         let quoted = matches!(
@@ -196,9 +231,10 @@ impl Sources {
             s += 1;
         }
         let at = |s: usize| src.get(s).map(|p| p.1);
+        let byte = |s: usize| src.get(s).map(|p| p.0).unwrap_or(text.len());
         for (i, c) in value.chars().enumerate() {
-            if i == offset {
-                break;
+            if !visit(i, byte(s)) {
+                return;
             }
             match (scalar.style, at(s)) {
                 (ScalarStyle::DoubleQuoted, Some('\\')) => {
@@ -232,7 +268,35 @@ impl Sources {
                 s = if at(t) == Some(c) { t + 1 } else { s + 1 };
             }
         }
-        src.get(s).map(|p| p.0).unwrap_or(text.len())
+        visit(value.chars().count(), byte(s));
+    }
+}
+
+/// Where each byte of one scalar's decoded value is in its file.
+#[derive(Clone, Debug)]
+pub struct ScalarMap {
+    file: FileId,
+    by_byte: Vec<usize>,
+    text_len: usize,
+}
+
+impl ScalarMap {
+    /// The file span of the value's byte range `range`.
+    pub fn span(&self, range: (usize, usize)) -> Span {
+        let at = |b: usize| {
+            self.by_byte
+                .get(b.min(self.by_byte.len().saturating_sub(1)))
+                .copied()
+                .unwrap_or(self.text_len)
+        };
+        let start = at(range.0);
+        let end = if range.1 > range.0 {
+            // One past the last character's first byte.
+            at(range.1 - 1) + 1
+        } else {
+            start
+        };
+        Span::new(self.file, start, end.max(start).min(self.text_len))
     }
 }
 

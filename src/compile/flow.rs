@@ -14,7 +14,7 @@ use crate::lang::expr::Expr;
 use crate::lang::flow::{Bound, Name, Stmt, StmtKind, SuffixGroup};
 use crate::lang::pattern::SlotType;
 use crate::prompt::format::ACTION_KIND;
-use crate::source::Span;
+use crate::source::{ScalarMap, Span};
 use crate::spec::Spanned;
 
 type Hole = (usize, usize);
@@ -26,6 +26,8 @@ pub(super) struct Lowerer<'a> {
     pub feedback: &'a [String],
     pub max_steps: u32,
     pub src: &'a Spanned<String>,
+    /// Where each byte of the flow's text is in its file.
+    pub map: ScalarMap,
     pub scope: &'a NameScope<'a>,
     pub graph: Graph,
     pub diags: Vec<Diagnostic>,
@@ -51,12 +53,7 @@ impl Scope for Channels<'_> {
 
 impl Lowerer<'_> {
     fn span(&self, range: (usize, usize)) -> Span {
-        let v = &self.src.value;
-        let r = (
-            crate::lang::char_offset(v, range.0),
-            crate::lang::char_offset(v, range.1),
-        );
-        self.c.loader.sources.span_in_scalar(self.src.span, v, r)
+        self.map.span(range)
     }
 
     fn err(&mut self, range: (usize, usize), msg: impl Into<String>, hint: impl Into<String>) {

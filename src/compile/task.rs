@@ -393,6 +393,7 @@ impl Compiler {
             feedback,
             max_steps: spec.max_steps.max(1),
             src,
+            map: self.loader.sources.scalar_map(src.span, &src.value),
             scope,
             graph: Graph::default(),
             diags: vec![],

@@ -132,6 +132,7 @@ impl Expr {
 
 /// Parses an expression.
 pub fn parse(src: &str) -> Result<Expr, LangError> {
+    super::check_nesting(src, "the expression")?;
     let mut pairs =
         ExprParser::parse(Rule::expr_main, src).map_err(|e| from_pest(e, src, "expression"))?;
     let main = pairs

@@ -107,6 +107,7 @@ pub const STATEMENT_WORDS: &[&str] = &[
 
 /// Parses a flow.
 pub fn parse(src: &str) -> Result<Vec<Stmt>, LangError> {
+    super::check_nesting(src, "the flow")?;
     let mut pairs = FlowParser::parse(Rule::flow, src)
         .map_err(|e| unknown_statement(from_pest(e, src, "flow"), src))?;
     let flow = pairs

@@ -161,3 +161,149 @@ pub fn char_offset(s: &str, byte: usize) -> usize {
     }
     s[..b].chars().count()
 }
+
+/// How deeply an expression or a flow may nest: brackets, blocks, prefix
+/// operators (`not`), quantifiers, `else if` chains and operator chains
+/// (`a + b + ...`, `x.f.g...`) each count a level. The parsers, the
+/// evaluator and the checks recurse once per level.
+pub const MAX_NESTING: usize = 64;
+
+/// Words that start a flow statement (a new statement ends the nesting of
+/// the one before it at the same level).
+const STATEMENT_STARTS: &[&str] = &[
+    "say", "plan", "act", "feedback", "ask", "listen", "repeat", "while", "stop", "end",
+];
+
+/// Nesting opened at one bracket level.
+#[derive(Default)]
+struct Level {
+    /// `not`s since the last binary operator.
+    prefix: usize,
+    /// `+`/`-` since the last comparison or logical operator.
+    arith: usize,
+    /// `.field` and `[i]` in the current postfix chain.
+    postfix: usize,
+    /// Quantifiers since the level opened (their bodies run to its end).
+    quant: usize,
+    /// `else if`s in the current statement.
+    elif: usize,
+}
+
+impl Level {
+    fn depth(&self) -> usize {
+        1 + self.prefix + self.arith + self.postfix + self.quant + self.elif
+    }
+    fn binary(&mut self) {
+        self.prefix = 0;
+        self.arith = 0;
+    }
+    fn statement(&mut self) {
+        *self = Level::default();
+    }
+}
+
+/// Refuses text that nests deeper than [`MAX_NESTING`], at the token that
+/// goes one level too deep, before a recursive parser sees it.
+pub(crate) fn check_nesting(src: &str, language: &str) -> Result<(), LangError> {
+    let mut levels: Vec<Level> = vec![Level::default()];
+    let too_deep = |at: usize, width: usize| {
+        LangError::new(
+            format!("{language} nests deeper than {MAX_NESTING} levels"),
+            (at, (at + width).min(src.len())),
+        )
+        .hint("split it into smaller parts (named draws, sub-goals, shorter flows)")
+    };
+    let b = src.as_bytes();
+    let mut i = 0;
+    let mut after_else = false;
+    while i < b.len() {
+        let c = b[i];
+        let start = i;
+        let mut postfix = false;
+        match c {
+            b'"' | b'\'' => {
+                i += 1;
+                while i < b.len() && b[i] != c && b[i] != b'\n' {
+                    i += if b[i] == b'\\' { 2 } else { 1 };
+                }
+                i += 1;
+                continue;
+            }
+            b'#' => {
+                while i < b.len() && b[i] != b'\n' {
+                    i += 1;
+                }
+                continue;
+            }
+            b'(' | b'[' | b'{' => {
+                // `x[i]` is a postfix step of `x`, and its index a level.
+                if c == b'['
+                    && i > 0
+                    && (b[i - 1].is_ascii_alphanumeric() || matches!(b[i - 1], b'_' | b')' | b']'))
+                    && let Some(l) = levels.last_mut()
+                {
+                    l.postfix += 1;
+                }
+                levels.push(Level::default());
+                postfix = c == b'[';
+            }
+            b')' | b']' | b'}' => {
+                if levels.len() > 1 {
+                    levels.pop();
+                }
+                postfix = true;
+            }
+            b',' => levels.last_mut().into_iter().for_each(Level::statement),
+            b'=' | b'<' | b'>' | b'!' => levels.last_mut().into_iter().for_each(Level::binary),
+            b'+' | b'-' => levels.last_mut().into_iter().for_each(|l| l.arith += 1),
+            b'.' => {
+                if let Some(l) = levels.last_mut() {
+                    l.postfix += 1;
+                }
+                postfix = true;
+            }
+            c if c.is_ascii_alphabetic() || c == b'_' => {
+                while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
+                    i += 1;
+                }
+                let word = &src[start..i];
+                if let Some(l) = levels.last_mut() {
+                    match word {
+                        "not" => l.prefix += 1,
+                        "and" | "or" | "in" => l.binary(),
+                        "all" | "any" => l.quant += 1,
+                        "if" if after_else => l.elif += 1,
+                        w if w == "if" || STATEMENT_STARTS.contains(&w) => l.statement(),
+                        _ => {}
+                    }
+                }
+                after_else = word == "else";
+                if levels.iter().map(Level::depth).sum::<usize>() > MAX_NESTING {
+                    return Err(too_deep(start, i - start));
+                }
+                // A name may be followed by its postfix chain.
+                continue;
+            }
+            _ => {}
+        }
+        if !postfix
+            && !c.is_ascii_whitespace()
+            && let Some(l) = levels.last_mut()
+        {
+            l.postfix = 0;
+        }
+        if c.is_ascii_whitespace()
+            && let Some(l) = levels.last_mut()
+        {
+            l.postfix = 0;
+        }
+        if !c.is_ascii_whitespace() {
+            after_else = false;
+        }
+        if levels.iter().map(Level::depth).sum::<usize>() > MAX_NESTING {
+            return Err(too_deep(start, 1));
+        }
+        i += 1;
+    }
+    Ok(())
+}

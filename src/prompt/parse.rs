@@ -99,7 +99,8 @@ pub fn parse_text(fmt: &Format, text: &str) -> ParsedText {
     let had_prologue = prologue;
     let mut blank = 0u32;
     let mut dangling_separator = false;
-    let line_no = |pos: usize| text[..pos].matches('\n').count() + 1;
+    let newlines: Vec<usize> = text.match_indices('\n').map(|(i, _)| i).collect();
+    let line_no = |pos: usize| newlines.partition_point(|&n| n < pos) + 1;
     while pos < text.len() {
         let rest = &text[pos..];
         let line_end = rest.find('\n').unwrap_or(rest.len());

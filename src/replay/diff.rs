@@ -102,14 +102,21 @@ fn content(e: &Event) -> serde_json::Map<String, serde_json::Value> {
     d
 }
 
-/// The alignment key: where the event comes from and what it says.
+/// The alignment key: where the event comes from, its kind and form, and
+/// for what the planner wrote, the completion. Feedback content is left out:
+/// it is compared once events are aligned, and keeping it out of the key
+/// keeps the alignment near-linear when much of the feedback changed.
 fn key(e: &Event) -> String {
     let at = e.node.as_deref().unwrap_or(&e.kind);
+    let said = match &e.plan {
+        Some(p) => p.completion.as_str(),
+        None if e.kind == INVALID || e.kind == ACTION_KIND => "(planned)",
+        None => "",
+    };
     format!(
-        "{at}|{}|{}|{}|{}",
+        "{at}|{}|{}|{said}|{}",
         e.kind,
         e.form.as_deref().unwrap_or(""),
-        serde_json::Value::Object(content(e)),
         e.silent
     )
 }
@@ -181,6 +188,19 @@ fn compare(
     pos: usize,
 ) {
     let at = a.node.clone().unwrap_or_else(|| a.kind.clone());
+    if a.kind != b.kind || a.node != b.node {
+        let place = |e: &Event| format!("{} at {}", e.kind, e.node.as_deref().unwrap_or("-"));
+        out.push(Change {
+            step: a.step,
+            step_b: b.step,
+            at: at.clone(),
+            what: "event".into(),
+            a: place(a),
+            b: place(b),
+            pos,
+        });
+        return;
+    }
     if let (Some(pa), Some(pb)) = (&a.plan, &b.plan)
         && pa.prompt_hash != pb.prompt_hash
     {

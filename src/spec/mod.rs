@@ -295,16 +295,23 @@ fn remove_key(node: Node, key: &str) -> Node {
 pub fn merge(base: Node, child: Node) -> Node {
     match (base.value, child.value) {
         (NodeValue::Map(mut b), NodeValue::Map(c)) => {
+            let mut at: HashMap<String, usize> = b
+                .iter()
+                .enumerate()
+                .filter_map(|(i, (k, _))| k.as_str().map(|s| (s.to_string(), i)))
+                .collect();
             for (k, v) in c {
-                match b
-                    .iter()
-                    .position(|(bk, _)| bk.as_str().is_some() && bk.as_str() == k.as_str())
-                {
+                match k.as_str().and_then(|s| at.get(s)).copied() {
                     Some(i) => {
-                        let (_, old) = b.remove(i);
-                        b.insert(i, (k, merge(old, v)));
+                        let old = std::mem::replace(&mut b[i].1, placeholder(v.span));
+                        b[i] = (k, merge(old, v));
                     }
-                    None => b.push((k, v)),
+                    None => {
+                        if let Some(s) = k.as_str() {
+                            at.insert(s.to_string(), b.len());
+                        }
+                        b.push((k, v));
+                    }
                 }
             }
             Node {
@@ -316,6 +323,13 @@ pub fn merge(base: Node, child: Node) -> Node {
             value,
             span: child.span,
         },
+    }
+}
+
+fn placeholder(span: Span) -> Node {
+    Node {
+        value: NodeValue::Scalar(String::new()),
+        span,
     }
 }
 

@@ -1,13 +1,19 @@
 //! YAML text -> a tree of [`Node`]s, each with the span it came from.
 //!
 //! Built on saphyr's event parser (it has markers; serde_yaml has none).
-//! Anchors and aliases are expanded; duplicate keys and multiple documents
-//! are errors.
+//! Anchors and aliases are expanded, up to [`MAX_VALUES`] values in all (so an
+//! alias bomb stops at its first alias past the limit); nesting deeper than
+//! [`MAX_DEPTH`], duplicate keys and multiple documents are errors.
 
 use crate::error::Diagnostic;
 use crate::source::{FileId, ScalarStyle, Sources, Span};
 use saphyr_parser::{Event, Parser, ScalarStyle as YamlStyle};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
+
+/// Deepest nesting of lists and maps in a spec file.
+pub const MAX_DEPTH: usize = 64;
+/// Most values (scalars, lists, maps) a spec file may expand to, aliases included.
+pub const MAX_VALUES: usize = 200_000;
 
 /// A YAML value with its position.
 #[derive(Clone, Debug)]
@@ -75,6 +81,7 @@ pub fn parse(sources: &Sources, file: FileId) -> Result<Node, Diagnostic> {
         anchors: HashMap::new(),
         root: None,
         docs: 0,
+        values: 0,
     };
     let mut parser = Parser::new_from_str(text);
     while let Some(ev) = parser.next_event() {
@@ -106,7 +113,13 @@ pub fn parse(sources: &Sources, file: FileId) -> Result<Node, Diagnostic> {
 
 enum Frame {
     Seq(Vec<Node>, Span, usize),
-    Map(Vec<(Node, Node)>, Option<Node>, Span, usize),
+    Map(
+        Vec<(Node, Node)>,
+        Option<Node>,
+        Span,
+        usize,
+        HashSet<String>,
+    ),
 }
 
 struct Builder<'a> {
@@ -116,6 +129,22 @@ struct Builder<'a> {
     anchors: HashMap<usize, Node>,
     root: Option<Node>,
     docs: usize,
+    /// Values made so far, aliases counted at their full size.
+    values: usize,
+}
+
+/// How many values a node holds, itself included.
+fn size(n: &Node) -> usize {
+    match &n.value {
+        NodeValue::Scalar(_) => 1,
+        NodeValue::Seq(items) => 1 + items.iter().map(size).sum::<usize>(),
+        NodeValue::Map(entries) => {
+            1 + entries
+                .iter()
+                .map(|(k, v)| size(k) + size(v))
+                .sum::<usize>()
+        }
+    }
 }
 
 impl Builder<'_> {
@@ -141,15 +170,21 @@ impl Builder<'_> {
                     YamlStyle::Literal => ScalarStyle::Literal,
                     YamlStyle::Folded => ScalarStyle::Folded,
                 };
+                self.count(1, span)?;
                 let node = Node {
                     value: NodeValue::Scalar(value.into_owned()),
                     span,
                 };
                 self.push(node, anchor)?;
             }
-            Event::SequenceStart(anchor, _) => self.stack.push(Frame::Seq(vec![], span, anchor)),
+            Event::SequenceStart(anchor, _) => {
+                self.enter(span)?;
+                self.stack.push(Frame::Seq(vec![], span, anchor))
+            }
             Event::MappingStart(anchor, _) => {
-                self.stack.push(Frame::Map(vec![], None, span, anchor))
+                self.enter(span)?;
+                self.stack
+                    .push(Frame::Map(vec![], None, span, anchor, HashSet::new()))
             }
             Event::SequenceEnd => {
                 if let Some(Frame::Seq(items, span, anchor)) = self.stack.pop() {
@@ -167,7 +202,7 @@ impl Builder<'_> {
                 }
             }
             Event::MappingEnd => {
-                if let Some(Frame::Map(entries, _, span, anchor)) = self.stack.pop() {
+                if let Some(Frame::Map(entries, _, span, anchor, _)) = self.stack.pop() {
                     // Block mappings get an empty span from the parser: point at the first key.
                     let span = match entries.first() {
                         Some((k, _)) if span.start == span.end || k.span.start < span.start => {
@@ -188,10 +223,38 @@ impl Builder<'_> {
                 let node = self.anchors.get(&id).cloned().ok_or_else(|| {
                     Diagnostic::at(self.sources, span, "alias to an unknown anchor")
                 })?;
+                self.count(size(&node), span)?;
                 let node = Node { span, ..node };
                 self.push(node, 0)?;
             }
             _ => {}
+        }
+        Ok(())
+    }
+
+    /// One more level of nesting, within [`MAX_DEPTH`].
+    fn enter(&mut self, span: Span) -> Result<(), Diagnostic> {
+        if self.stack.len() >= MAX_DEPTH {
+            return Err(Diagnostic::at(
+                self.sources,
+                span,
+                format!("lists and maps nest deeper than {MAX_DEPTH} levels here"),
+            )
+            .with_hint("spec files are shallow; flatten this value"));
+        }
+        self.count(1, span)
+    }
+
+    /// `n` more values, within [`MAX_VALUES`].
+    fn count(&mut self, n: usize, span: Span) -> Result<(), Diagnostic> {
+        self.values = self.values.saturating_add(n);
+        if self.values > MAX_VALUES {
+            return Err(Diagnostic::at(
+                self.sources,
+                span,
+                format!("this file expands to more than {MAX_VALUES} values"),
+            )
+            .with_hint("aliases (`*name`) copy what their anchor holds; an alias of aliases grows exponentially"));
         }
         Ok(())
     }
@@ -203,9 +266,10 @@ impl Builder<'_> {
         match self.stack.last_mut() {
             None => self.root = Some(node),
             Some(Frame::Seq(items, _, _)) => items.push(node),
-            Some(Frame::Map(entries, pending, _, _)) => match pending.take() {
+            Some(Frame::Map(entries, pending, _, _, keys)) => match pending.take() {
                 None => {
                     if let Some(key) = node.as_str()
+                        && !keys.insert(key.to_string())
                         && let Some((first, _)) =
                             entries.iter().find(|(k, _)| k.as_str() == Some(key))
                     {
