@@ -7,11 +7,22 @@
 use crate::source::{Sources, Span};
 use std::fmt;
 
+/// How bad a diagnostic is.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Severity {
+    /// The spec cannot run.
+    #[default]
+    Error,
+    /// The spec runs, but likely not as meant.
+    Warning,
+}
+
 /// A located, human-readable problem in user input.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Diagnostic {
+    pub severity: Severity,
     /// Where it is, if it has a place in a file.
-    pub location: Option<Location>,
+    pub location: Option<Box<Location>>,
     /// What is wrong.
     pub message: String,
     /// What would be valid, or how to fix it.
@@ -46,13 +57,14 @@ impl Diagnostic {
             line_len.saturating_sub(col - 1).max(1)
         };
         Diagnostic {
-            location: Some(Location {
+            severity: Severity::Error,
+            location: Some(Box::new(Location {
                 path: file.path.display().to_string(),
                 line,
                 col,
                 source_line,
                 width: width.max(1),
-            }),
+            })),
             message: message.into(),
             hint: None,
         }
@@ -61,10 +73,17 @@ impl Diagnostic {
     /// A diagnostic with no position (a missing file, a bad argument).
     pub fn plain(message: impl Into<String>) -> Diagnostic {
         Diagnostic {
+            severity: Severity::Error,
             location: None,
             message: message.into(),
             hint: None,
         }
+    }
+
+    /// The same diagnostic as a warning.
+    pub fn warning(mut self) -> Diagnostic {
+        self.severity = Severity::Warning;
+        self
     }
 
     /// Adds a hint.
@@ -79,11 +98,15 @@ impl Diagnostic {
 
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let level = match self.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+        };
         match &self.location {
             Some(loc) => {
                 writeln!(
                     f,
-                    "{}:{}:{}: error: {}",
+                    "{}:{}:{}: {level}: {}",
                     loc.path, loc.line, loc.col, self.message
                 )?;
                 let num = loc.line.to_string();
@@ -96,7 +119,7 @@ impl fmt::Display for Diagnostic {
                     "^".repeat(loc.width)
                 )?;
             }
-            None => write!(f, "error: {}", self.message)?,
+            None => write!(f, "{level}: {}", self.message)?,
         }
         if let Some(hint) = &self.hint {
             write!(f, "\n  = hint: {hint}")?;

@@ -25,9 +25,9 @@ mod spec;
 mod transcript;
 
 pub use cancel::{interrupt, interrupted};
-pub use compile::{CompiledSuite, CompiledTask, Compiler, check_paths};
+pub use compile::{CheckReport, CompiledSuite, CompiledTask, Compiler, check_paths};
 pub use env::{ActResult, Action, EnvError};
-pub use error::{Diagnostic, Error, ErrorKind, Result};
+pub use error::{Diagnostic, Error, ErrorKind, Result, Severity};
 pub use eval::{EvalOptions, Summary, eval_suite};
 pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError, PlannerOptions};
 pub use record::{EndReason, Event, Header, Outcome, Transcript};

@@ -382,20 +382,25 @@ fn check(paths: Vec<PathBuf>) -> Result<ExitCode> {
     } else {
         paths
     };
-    let (ok, diags) = check_paths(&paths)?;
-    if diags.is_empty() {
-        outln!("{ok} specs ok");
-        return Ok(ExitCode::SUCCESS);
-    }
-    for d in &diags {
+    let report = check_paths(&paths)?;
+    for d in report.warnings.iter().chain(&report.errors) {
         eprintln!("{d}\n");
     }
-    eprintln!(
-        "{ok} specs ok, {} error{}",
-        diags.len(),
-        if diags.len() == 1 { "" } else { "s" }
-    );
-    Ok(ExitCode::from(2))
+    let plural = |n: usize, what: &str| format!("{n} {what}{}", if n == 1 { "" } else { "s" });
+    let mut summary = format!("{} specs ok", report.ok);
+    if !report.errors.is_empty() {
+        summary.push_str(&format!(", {}", plural(report.errors.len(), "error")));
+    }
+    if !report.warnings.is_empty() {
+        summary.push_str(&format!(", {}", plural(report.warnings.len(), "warning")));
+    }
+    if report.errors.is_empty() {
+        outln!("{summary}");
+        Ok(ExitCode::SUCCESS)
+    } else {
+        eprintln!("{summary}");
+        Ok(ExitCode::from(2))
+    }
 }
 
 fn render(task: &Path, seed: u64) -> Result<ExitCode> {

@@ -54,7 +54,8 @@ fn graphs() {
 fn bad_spec_diagnostics() {
     settings().bind(|| {
         insta::glob!("../tests/bad", "*.yaml", |path| {
-            let (ok, diags) = check_paths(&[relative(path)]).unwrap();
+            let report = check_paths(&[relative(path)]).unwrap();
+            let (ok, diags) = (report.ok, report.errors);
             assert_eq!(
                 ok,
                 0,

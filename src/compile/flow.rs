@@ -29,9 +29,15 @@ pub(super) struct Lowerer<'a> {
     /// Where each byte of the flow's text is in its file.
     pub map: ScalarMap,
     pub scope: &'a NameScope<'a>,
+    pub types: &'a super::types::Types<'a>,
     pub graph: Graph,
     pub diags: Vec<Diagnostic>,
+    /// Bounds of the loops around the statement being lowered.
+    pub loops: Vec<u32>,
 }
+
+/// The most times nested loops may run their innermost body.
+pub const MAX_LOOP_RUNS: u64 = 1_000_000;
 
 struct Channels<'a>(&'a [String], &'a [&'static str]);
 
@@ -140,8 +146,13 @@ impl Lowerer<'_> {
         }
     }
 
+    /// A flow condition: names known, and true or false.
     fn check_expr(&mut self, e: &Expr) {
-        for err in names::check(e, self.scope) {
+        let mut errs = names::check(e, self.scope);
+        if errs.is_empty() {
+            self.types.condition(e, "a condition", &mut errs);
+        }
+        for err in errs {
             let d = self.c.lang_diag_s(self.src, err);
             self.diags.push(d);
         }
@@ -280,7 +291,7 @@ impl Lowerer<'_> {
                 let l = self.node(Op::Loop { bound: n }, 2, s.span, format!("at most {n}"));
                 let b = self.branch(cond, cond.span, format!("while {}", self.text(cond.span)));
                 self.graph.nodes[l].next[0] = b;
-                self.loop_body(l, b, 0, body, s.span)?;
+                self.nested_loop(n, s.span, |this| this.loop_body(l, b, 0, body, s.span))?;
                 Some((l, vec![(l, 1), (b, 1)]))
             }
             StmtKind::End { reason, cond } => self.end(reason, cond.as_ref(), s.span),
@@ -308,6 +319,42 @@ impl Lowerer<'_> {
             text: self.text(cond.span),
         };
         self.node(op, 2, at, label)
+    }
+
+    /// Lowers a loop's body inside the loops around it; the product of
+    /// their bounds, what the body may run in all, stays within
+    /// [`MAX_LOOP_RUNS`].
+    fn nested_loop(
+        &mut self,
+        bound: u32,
+        at: (usize, usize),
+        body: impl FnOnce(&mut Self) -> Option<()>,
+    ) -> Option<()> {
+        let runs = self
+            .loops
+            .iter()
+            .fold(u64::from(bound), |p, &b| p.saturating_mul(u64::from(b)));
+        if runs > MAX_LOOP_RUNS {
+            let bounds: Vec<String> = self
+                .loops
+                .iter()
+                .chain([&bound])
+                .map(|b| b.to_string())
+                .collect();
+            self.err(
+                at,
+                format!(
+                    "these nested loops may run their body {runs} times ({})",
+                    bounds.join(" x ")
+                ),
+                format!("nested bounds multiply; keep their product at most {MAX_LOOP_RUNS}"),
+            );
+            return None;
+        }
+        self.loops.push(bound);
+        let r = body(self);
+        self.loops.pop();
+        r
     }
 
     /// A loop's body, entered from `from.next[edge]` and running back to the head `head`.

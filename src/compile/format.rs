@@ -391,6 +391,7 @@ impl Compiler {
         let Some(t) = &spec.prompt else {
             return DEFAULT_PROMPT.to_string();
         };
+        self.check_template(t, diags);
         match crate::prompt::template_variables(&t.value) {
             Ok(vars) => {
                 for v in vars.iter().filter(|v| !PROMPT_VARS.contains(&v.as_str())) {
@@ -491,6 +492,19 @@ impl Compiler {
             Ok(())
         } else {
             Err(Error::spec(diags))
+        }
+    }
+}
+
+impl Compiler {
+    /// Unknown filters and tests, and recursive macros, of a template.
+    pub(super) fn check_template(&self, t: &Spanned<String>, diags: &mut Vec<Diagnostic>) {
+        for p in crate::prompt::template::problems(&t.value) {
+            let mut e = LangError::new(p.message, (p.range.start, p.range.end));
+            if let Some(h) = p.hint {
+                e = e.hint(h);
+            }
+            diags.push(self.lang_diag_s(t, e));
         }
     }
 }

@@ -5,16 +5,18 @@ mod action;
 mod flow;
 mod format;
 pub mod names;
+mod ranges;
 mod task;
+pub mod types;
 
 pub use format::CompiledFormat;
 pub use task::{CompiledTask, PlanNode};
 
 use crate::env::Vocab;
-use crate::error::{Diagnostic, Error, Result};
+use crate::error::{Diagnostic, Error, Result, names_hint};
 use crate::lang::{LangError, char_offset};
 use crate::source::Span;
-use crate::spec::types::{EnvSpec, PlannerSpec, SpecKind, SuiteSpec};
+use crate::spec::types::{ArgType, EnvSpec, PlannerSpec, SpecKind, SuiteSpec, VariantSpec};
 use crate::spec::yaml::Node;
 use crate::spec::{Loaded, Loader, Spanned, normalize};
 use std::collections::HashMap;
@@ -50,12 +52,26 @@ pub struct Compiler {
     /// The loader and its sources.
     pub loader: Loader,
     formats: HashMap<PathBuf, Arc<CompiledFormat>>,
+    /// Warnings of everything compiled so far (each once).
+    warnings: Vec<Diagnostic>,
 }
 
 impl Compiler {
     /// A fresh compiler.
     pub fn new() -> Compiler {
         Compiler::default()
+    }
+
+    /// Warnings of what compiled so far.
+    pub fn warnings(&self) -> &[Diagnostic] {
+        &self.warnings
+    }
+
+    pub(crate) fn warn(&mut self, d: Diagnostic) {
+        let d = d.warning();
+        if !self.warnings.contains(&d) {
+            self.warnings.push(d);
+        }
     }
 
     /// A diagnostic at a span.
@@ -88,6 +104,7 @@ impl Compiler {
     ) -> Result<CompiledEnv> {
         let loaded: Loaded<EnvSpec> = self.loader.load_env_with(path, from, overrides)?;
         let mut diags = vec![];
+        self.check_ranges(&loaded.node, ranges::ENV, &mut diags);
         let spec = loaded.spec;
         let vocab = Vocab::new(&spec);
         for (kname, kind) in &spec.vocabulary.kinds {
@@ -125,6 +142,7 @@ impl Compiler {
                 diags.push(self.loader.unknown_name(span, "color", c, &valid));
             }
         }
+        self.check_skills_implemented(&spec, &loaded.node, &mut diags);
         let skill_names: Vec<&str> = spec.skills.keys().map(String::as_str).collect();
         for (field, rates) in [("failure_rate", &spec.policy.failure_rate)] {
             for (skill, rate) in rates {
@@ -186,12 +204,73 @@ impl Compiler {
         })
     }
 
+    /// Every skill the env declares is one its backend implements, with the
+    /// arguments the backend reads.
+    fn check_skills_implemented(&self, spec: &EnvSpec, node: &Node, diags: &mut Vec<Diagnostic>) {
+        let implemented = crate::env::implemented_skills(spec.backend);
+        let names: Vec<&str> = implemented.iter().map(|(n, _)| *n).collect();
+        for (skill, args) in &spec.skills {
+            let span = key_at(node, &["skills", skill])
+                .map(|n| n.span)
+                .unwrap_or(node.span);
+            let Some((_, wants)) = implemented.iter().find(|(n, _)| n == skill) else {
+                diags.push(
+                    self.diag(
+                        span,
+                        format!("the {} backend has no skill `{skill}`", spec.backend.name()),
+                    )
+                    .with_hint(names_hint(skill, "skills", &names)),
+                );
+                continue;
+            };
+            let given: Vec<(&str, ArgType)> = args.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+            if given != *wants {
+                let show = |a: &[(&str, ArgType)]| {
+                    let parts: Vec<String> = a
+                        .iter()
+                        .map(|(k, t)| format!("{k}: {}", t.name()))
+                        .collect();
+                    format!("{{{}}}", parts.join(", "))
+                };
+                diags.push(
+                    self.diag(
+                        span,
+                        format!(
+                            "skill `{skill}` of the {} backend takes {}, not {}",
+                            spec.backend.name(),
+                            show(wants),
+                            show(&given)
+                        ),
+                    )
+                    .with_hint(format!("declare it as `{skill}: {}`", show(wants))),
+                );
+            }
+        }
+    }
+
     /// Loads a planner spec.
     pub fn load_planner(&mut self, path: &Path, from: Option<Span>) -> Result<PlannerSpec> {
-        Ok(self
+        let loaded = self
             .loader
-            .load::<PlannerSpec>(path, from, SpecKind::Planner)?
-            .spec)
+            .load::<PlannerSpec>(path, from, SpecKind::Planner)?;
+        let mut diags = vec![];
+        self.check_ranges(&loaded.node, ranges::PLANNER, &mut diags);
+        if let (Some(file), Some(at)) = (&loaded.spec.file, node_at(&loaded.node, &["file"])) {
+            let script = self.loader.resolve(at.span, file);
+            if let Err(e) = crate::source::read_text(&script, crate::source::MAX_TRANSCRIPT_BYTES) {
+                diags.push(
+                    self.diag(
+                        at.span,
+                        format!("cannot read the script `{}`: {e}", script.display()),
+                    )
+                    .with_hint("`file:` is relative to the planner file"),
+                );
+            }
+        }
+        if !diags.is_empty() {
+            return Err(Error::spec(diags));
+        }
+        Ok(loaded.spec)
     }
 
     /// Loads a suite and checks that its files exist and are tasks and a planner.
@@ -200,12 +279,31 @@ impl Compiler {
         let spec = loaded.spec;
         let mut diags = vec![];
         let mut tasks = vec![];
+        // Every task under every variant: a variant may switch on a channel
+        // whose flow or kinds do not compile.
+        let mut variants: Vec<VariantSpec> = spec.variants.values().cloned().collect();
+        if variants.is_empty() {
+            variants.push(VariantSpec::default());
+        }
         for (family, files) in &spec.families {
             for f in files {
                 let p = self.loader.resolve_spanned(f);
-                match self.compile_task_from(&p, Some(f.span)) {
-                    Ok(_) => tasks.push((family.clone(), p)),
-                    Err(e) => diags.extend(e.diagnostics().iter().cloned()),
+                let mut ok = true;
+                for v in &variants {
+                    if let Err(e) = self.compile_task_with(&p, Some(f.span), v) {
+                        ok = false;
+                        for d in e.diagnostics() {
+                            if !diags.contains(d) {
+                                diags.push(d.clone());
+                            }
+                        }
+                        if e.diagnostics().is_empty() {
+                            diags.push(self.diag(f.span, e.to_string()));
+                        }
+                    }
+                }
+                if ok {
+                    tasks.push((family.clone(), p));
                 }
             }
         }
@@ -213,12 +311,12 @@ impl Compiler {
         for v in spec.variants.values() {
             for ch in v.feedback.iter().flatten() {
                 if !channels.contains(&ch.value.as_str()) {
-                    diags.push(self.loader.unknown_name(
-                        ch.span,
-                        "feedback channel",
-                        &ch.value,
-                        &channels,
-                    ));
+                    let d =
+                        self.loader
+                            .unknown_name(ch.span, "feedback channel", &ch.value, &channels);
+                    if !diags.contains(&d) {
+                        diags.push(d);
+                    }
                 }
             }
         }
@@ -232,12 +330,7 @@ impl Compiler {
             }
             None => None,
         };
-        if spec.seeds == 0 {
-            let span = node_at(&loaded.node, &["seeds"])
-                .map(|n| n.span)
-                .unwrap_or(loaded.node.span);
-            diags.push(self.diag(span, "a suite needs at least one seed"));
-        }
+        self.check_ranges(&loaded.node, ranges::SUITE, &mut diags);
         if !diags.is_empty() {
             return Err(Error::spec(diags));
         }
@@ -307,28 +400,37 @@ pub fn spec_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
     Ok(out)
 }
 
-/// Checks every spec under `paths`: (number of files that compiled, diagnostics).
-pub fn check_paths(paths: &[PathBuf]) -> Result<(usize, Vec<Diagnostic>)> {
+/// What `check` found.
+#[derive(Clone, Debug, Default)]
+pub struct CheckReport {
+    /// Files that compiled.
+    pub ok: usize,
+    pub errors: Vec<Diagnostic>,
+    pub warnings: Vec<Diagnostic>,
+}
+
+/// Checks every spec under `paths`.
+pub fn check_paths(paths: &[PathBuf]) -> Result<CheckReport> {
     let files = spec_files(paths)?;
     let mut c = Compiler::new();
-    let mut ok = 0;
-    let mut diags: Vec<Diagnostic> = vec![];
+    let mut report = CheckReport::default();
     for f in &files {
         match c.check_file(f) {
-            Ok(_) => ok += 1,
-            Err(e) if e.diagnostics().is_empty() => diags.push(Diagnostic::plain(
+            Ok(_) => report.ok += 1,
+            Err(e) if e.diagnostics().is_empty() => report.errors.push(Diagnostic::plain(
                 e.to_string().trim_start_matches("error: ").to_string(),
             )),
             Err(e) => {
                 for d in e.diagnostics() {
-                    if !diags.contains(d) {
-                        diags.push(d.clone());
+                    if !report.errors.contains(d) {
+                        report.errors.push(d.clone());
                     }
                 }
             }
         }
     }
-    Ok((ok, diags))
+    report.warnings = c.warnings;
+    Ok(report)
 }
 
 /// The node at a path of map keys.

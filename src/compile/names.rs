@@ -264,6 +264,39 @@ pub fn check_drawn_literals(e: &Expr, vocab: &Vocab) -> Vec<LangError> {
     errs
 }
 
+/// `sample(list, n)` and `sample(list, min, max)` with literal counts:
+/// `0 <= min <= max`.
+pub fn check_sample_counts(e: &Expr) -> Vec<LangError> {
+    let mut errs = vec![];
+    e.walk(&mut |x| {
+        if let ExprKind::Call(name, args) = &x.kind
+            && name == "sample"
+        {
+            let lit = |i: usize| match args.get(i).map(|a| &a.kind) {
+                Some(ExprKind::Lit(Lit::Int(n))) => Some(*n),
+                _ => None,
+            };
+            let (lo, hi) = match args.len() {
+                2 => (lit(1), lit(1)),
+                _ => (lit(1), lit(2)),
+            };
+            let bad = match (lo, hi) {
+                (Some(l), _) if l < 0 => Some(format!("sample() of {l} items")),
+                (Some(l), Some(h)) if h < l => Some(format!("sample() of {l} to {h} items")),
+                _ => None,
+            };
+            if let Some(msg) = bad {
+                errs.push(
+                    LangError::new(msg, x.span).hint(
+                        "write sample(list, n) or sample(list, min, max) with 0 <= min <= max",
+                    ),
+                );
+            }
+        }
+    });
+    errs
+}
+
 /// True if the expression only reads `channels.*` and literals (so it folds at compile time).
 pub fn is_constant(e: &Expr) -> bool {
     let mut ok = true;

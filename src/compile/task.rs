@@ -5,11 +5,13 @@
 use super::flow::Lowerer;
 use super::format::find_word;
 use super::names::{self, NameScope};
-use super::{CompiledEnv, CompiledFormat, Compiler, node_at};
+use super::types::{Names, Ty, Types, slot_ty};
+use super::{CompiledEnv, CompiledFormat, Compiler};
 use crate::env::Vocab;
 use crate::env::scene::{Sampler, fact_shape_ok};
 use crate::env::{
-    HUMAN_CHANNEL, SAMPLER_FUNCTIONS, WORLD_FUNCTIONS, channels, kind_functions, world_vars,
+    FACT_FUNCTIONS, HUMAN_CHANNEL, SAMPLER_FUNCTIONS, WORLD_FUNCTIONS, channels, kind_functions,
+    world_vars,
 };
 use crate::error::{Diagnostic, Error, Result, names_hint};
 use crate::graph::{Graph, Op};
@@ -106,42 +108,48 @@ impl Compiler {
         let mut diags: Vec<Diagnostic> = vec![];
 
         let feedback = self.feedback_channels(&spec, &env, &mut diags);
-        if spec.max_steps == 0 {
-            let span = node_at(&node, &["max_steps"])
-                .map(|n| n.span)
-                .unwrap_or(node.span);
-            diags.push(self.diag(span, "`max_steps` must be at least 1"));
-        }
+        self.check_ranges(&node, super::ranges::TASK, &mut diags);
         self.check_actions(&format, &env, &mut diags);
         let vocab = env.vocab.clone();
-        let (sampler, task_names) = self.sampler(&spec, &vocab, &mut diags);
+        let (sampler, task_names, task_types) = self.sampler(&spec, &vocab, &mut diags);
         self.check_instruction(&spec, &task_names, &mut diags);
         let world_scope = world_scope(&vocab, &task_names);
-        let goal = self.checked_expr(&spec.goal, &world_scope, &mut diags);
+        let skills: Vec<String> = env.spec.skills.keys().cloned().collect();
+        let mut world_types = Types::world(&vocab, skills);
+        world_types.vars.extend(task_types);
+        let goal = self.checked_expr(
+            &spec.goal,
+            &world_scope,
+            &world_types,
+            Some("the goal"),
+            &mut diags,
+        );
         let interjection_goals: Vec<Option<Expr>> = spec
             .human
             .iter()
             .flat_map(|h| h.interjections.iter())
             .map(|i| {
-                i.goal
-                    .as_ref()
-                    .and_then(|g| self.checked_expr(g, &world_scope, &mut diags))
+                i.goal.as_ref().and_then(|g| {
+                    self.checked_expr(g, &world_scope, &world_types, Some("the goal"), &mut diags)
+                })
             })
             .collect();
         let flow_scope = flow_scope(&world_scope, &format);
-        self.check_guards(&format, &flow_scope, &mut diags);
+        let flow_types = flow_types(world_types, &format, &feedback, &env);
+        self.check_guards(&format, &flow_scope, &flow_types, &mut diags);
         let graph = self.lower_flow(
             &spec,
             &node,
             &format,
             &env,
             &feedback,
-            &flow_scope,
+            (&flow_scope, &flow_types),
             &mut diags,
         );
         if !diags.is_empty() {
             return Err(Error::spec(diags));
         }
+        self.warn_unhandled_stop(&format, &env, &graph);
         let plans = self.plan_matchers(&format, &graph)?;
         let Some(goal) = goal else {
             return Err(Error::spec(vec![
@@ -221,16 +229,28 @@ impl Compiler {
         feedback
     }
 
-    /// An expression parsed and name-checked in a scope.
+    /// An expression parsed, name-checked and type-checked in a scope; with
+    /// `condition`, it must be true or false (`condition` names it).
     fn checked_expr(
         &self,
         s: &Spanned<String>,
         scope: &NameScope,
+        types: &Types,
+        condition: Option<&str>,
         diags: &mut Vec<Diagnostic>,
     ) -> Option<Expr> {
         match expr::parse(&s.value) {
             Ok(e) => {
-                for err in names::check(&e, scope) {
+                let mut errs = names::check(&e, scope);
+                if errs.is_empty() {
+                    match condition {
+                        Some(what) => types.condition(&e, what, &mut errs),
+                        None => {
+                            types.infer(&e, &mut errs);
+                        }
+                    }
+                }
+                for err in errs {
                     diags.push(self.lang_diag_s(s, err));
                 }
                 Some(e)
@@ -242,14 +262,14 @@ impl Compiler {
         }
     }
 
-    /// The scene sampler (draws, start facts, requirement, slots) and the
-    /// names it defines for the instruction, goal and flow.
+    /// The scene sampler (draws, start facts, requirement, slots), the
+    /// names it defines for the instruction, goal and flow, and their types.
     fn sampler(
         &self,
         spec: &TaskSpec,
         vocab: &Vocab,
         diags: &mut Vec<Diagnostic>,
-    ) -> (Sampler, Vec<String>) {
+    ) -> (Sampler, Vec<String>, HashMap<String, Ty>) {
         let mut sampler = Sampler::default();
         let mut scope = NameScope {
             vars: vec!["objects".into(), "locations".into(), "colors".into()],
@@ -257,17 +277,27 @@ impl Compiler {
             vocab: Some(vocab),
             ..NameScope::default()
         };
+        let mut types = Types::sampler(vocab);
+        let mut defined: HashMap<String, Ty> = HashMap::new();
         for (name, s) in &spec.scene.draw {
-            if let Some(e) = self.checked_expr(s, &scope, diags) {
-                for err in names::check_drawn_literals(&e, vocab) {
+            if let Some(e) = self.checked_expr(s, &scope, &types, None, diags) {
+                for err in names::check_drawn_literals(&e, vocab)
+                    .into_iter()
+                    .chain(names::check_sample_counts(&e))
+                {
                     diags.push(self.lang_diag_s(s, err));
                 }
                 sampler.draws.push((name.clone(), e));
             }
+            let ty = Ty::List(Box::new(Ty::Text(Some(Names::Object))));
+            types.vars.insert(name.clone(), ty.clone());
+            defined.insert(name.clone(), ty);
             scope.vars.push(name.clone());
         }
+        let mut facts = scope.clone();
+        facts.funcs.extend(FACT_FUNCTIONS.iter().copied());
         for s in &spec.scene.start {
-            if let Some(e) = self.checked_expr(s, &scope, diags) {
+            if let Some(e) = self.checked_expr(s, &facts, &types, None, diags) {
                 if fact_shape_ok(&e) {
                     sampler.start.push(e);
                 } else {
@@ -276,12 +306,19 @@ impl Compiler {
             }
         }
         if let Some(r) = &spec.scene.require {
-            sampler.require = self.checked_expr(r, &scope, diags);
+            sampler.require = self.checked_expr(r, &scope, &types, Some("`require`"), diags);
         }
         for (name, s) in &spec.slots {
-            if let Some(e) = self.checked_expr(s, &scope, diags) {
+            let mut ty = Ty::Any;
+            if let Some(e) = self.checked_expr(s, &scope, &types, None, diags) {
+                for err in names::check_sample_counts(&e) {
+                    diags.push(self.lang_diag_s(s, err));
+                }
+                ty = types.infer(&e, &mut vec![]);
                 sampler.slots.push((name.clone(), e));
             }
+            types.vars.insert(name.clone(), ty.clone());
+            defined.insert(name.clone(), ty);
             scope.vars.push(name.clone());
         }
         let names = spec
@@ -291,12 +328,14 @@ impl Compiler {
             .chain(spec.slots.keys())
             .cloned()
             .collect();
-        (sampler, names)
+        (sampler, names, defined)
     }
 
-    /// The instruction template uses only the task's draws and slots.
+    /// The instruction template uses only the task's draws and slots, and
+    /// filters, tests and macros that exist and end.
     fn check_instruction(&self, spec: &TaskSpec, names: &[String], diags: &mut Vec<Diagnostic>) {
         let instruction = &spec.instruction;
+        self.check_template(instruction, diags);
         match crate::prompt::template_variables(&instruction.value) {
             Ok(vars) => {
                 for v in vars.iter().filter(|v| !names.contains(v)) {
@@ -330,11 +369,13 @@ impl Compiler {
         Ok(env)
     }
 
-    /// Forms' `when` guards see the form's slots and the flow scope.
+    /// Forms' `when` guards see the form's slots and the flow scope, and
+    /// are conditions.
     fn check_guards(
         &self,
         format: &CompiledFormat,
         scope: &NameScope,
+        types: &Types,
         diags: &mut Vec<Diagnostic>,
     ) {
         for (ki, k) in format.format.kinds.iter().enumerate() {
@@ -342,7 +383,15 @@ impl Compiler {
                 if let (Some(w), Some(src)) = (&f.when, &format.when_sources[ki][fi]) {
                     let mut s = scope.clone();
                     s.vars.extend(f.pattern.slots().map(|x| x.name.clone()));
-                    for err in names::check(w, &s) {
+                    let mut errs = names::check(w, &s);
+                    if errs.is_empty() {
+                        let mut t = types.clone();
+                        for slot in f.pattern.slots() {
+                            t.vars.insert(slot.name.clone(), slot_ty(&slot.ty));
+                        }
+                        t.condition(w, "`when`", &mut errs);
+                    }
+                    for err in errs {
                         diags.push(self.lang_diag_s(src, err));
                     }
                 }
@@ -359,7 +408,7 @@ impl Compiler {
         format: &CompiledFormat,
         env: &CompiledEnv,
         feedback: &[String],
-        scope: &NameScope,
+        (scope, types): (&NameScope, &Types),
         diags: &mut Vec<Diagnostic>,
     ) -> Graph {
         let Some(src) = spec.flow.as_ref().or(format.flow.as_ref()) else {
@@ -395,12 +444,74 @@ impl Compiler {
             src,
             map: self.loader.sources.scalar_map(src.span, &src.value),
             scope,
+            types,
             graph: Graph::default(),
             diags: vec![],
+            loops: vec![],
         };
         l.lower(&stmts);
         diags.extend(l.diags);
         l.graph
+    }
+
+    /// The planner can write the terminal action (`done`), but no condition
+    /// of the flow names it: the episode would go on to its step bound.
+    fn warn_unhandled_stop(&mut self, format: &CompiledFormat, env: &CompiledEnv, graph: &Graph) {
+        let fmt = &format.format;
+        let Some(action) = fmt.roles.action else {
+            return;
+        };
+        let terminal = env
+            .spec
+            .skills
+            .iter()
+            .find(|(n, a)| a.is_empty() && matches!(n.as_str(), "done" | "stop"))
+            .map(|(n, _)| n.clone());
+        let Some(skill) = terminal else { return };
+        let forms: Vec<&str> = fmt.kinds[action]
+            .forms
+            .iter()
+            .filter(|f| f.skill == skill)
+            .map(|f| f.name.as_str())
+            .collect();
+        let Some(plan) = graph
+            .nodes
+            .iter()
+            .find(|n| matches!(&n.op, Op::Plan { kind, .. } if *kind == action))
+        else {
+            return;
+        };
+        if forms.is_empty() {
+            return;
+        }
+        let mut named = false;
+        for n in &graph.nodes {
+            if let Op::Branch { cond, .. } = &n.op {
+                cond.walk(&mut |e| {
+                    if let crate::lang::expr::ExprKind::Lit(crate::lang::expr::Lit::Str(s)) =
+                        &e.kind
+                        && (forms.contains(&s.as_str()) || *s == skill)
+                    {
+                        named = true;
+                    }
+                });
+            }
+        }
+        if !named {
+            let d = self
+                .diag(
+                    plan.span,
+                    format!(
+                        "the planner can write `{skill}` (form `{}`), but no condition of the flow ends the episode on it",
+                        forms[0]
+                    ),
+                )
+                .with_hint(format!(
+                    "after the plan, add `stop if {}.form == \"{}\"`; without it the episode runs to its step bound",
+                    fmt.kinds[action].name, forms[0]
+                ));
+            self.warn(d);
+        }
     }
 
     /// A completion matcher for every Plan node.
@@ -570,6 +681,55 @@ fn flow_scope<'a>(world: &NameScope<'a>, format: &CompiledFormat) -> NameScope<'
     scope.statement_words = flow::STATEMENT_WORDS;
     scope.forms = forms;
     scope
+}
+
+/// The types flow conditions see: the world's, the episode's names, each
+/// kind as a record of its slots, the act record.
+fn flow_types<'a>(
+    world: Types<'a>,
+    format: &CompiledFormat,
+    feedback: &[String],
+    env: &CompiledEnv,
+) -> Types<'a> {
+    let fmt = &format.format;
+    let mut t = world;
+    t.vars.insert("step".into(), Ty::Int);
+    t.vars.insert("max_steps".into(), Ty::Int);
+    t.vars.insert("goal".into(), Ty::Bool);
+    let mut channels: HashMap<String, Ty> = channels(env.vocab.backend)
+        .iter()
+        .map(|c| (c.to_string(), Ty::Bool))
+        .collect();
+    channels.insert(HUMAN_CHANNEL.into(), Ty::Bool);
+    let _ = feedback;
+    t.vars.insert("channels".into(), Ty::Record(channels));
+    for (ki, k) in fmt.kinds.iter().enumerate() {
+        let mut fields: HashMap<String, Ty> = HashMap::new();
+        fields.insert("form".into(), Ty::Text(None));
+        fields.insert("step".into(), Ty::Int);
+        if fmt.roles.action == Some(ki) {
+            fields.insert("skill".into(), Ty::Text(Some(Names::Skill)));
+        }
+        for p in k.cue.iter().chain(k.forms.iter().map(|f| &f.pattern)) {
+            for s in p.slots() {
+                fields
+                    .entry(s.name.clone())
+                    .or_insert_with(|| slot_ty(&s.ty));
+            }
+        }
+        t.vars.insert(k.name.clone(), Ty::Record(fields));
+    }
+    let act: HashMap<String, Ty> = [
+        ("ok", Ty::Bool),
+        ("skill", Ty::Text(Some(Names::Skill))),
+        ("detail", Ty::Text(None)),
+        ("step", Ty::Int),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect();
+    t.vars.insert(ACT.into(), Ty::Record(act));
+    t
 }
 
 /// Merges a suite variant's changes into a task's YAML: `feedback:` replaced,

@@ -9,7 +9,7 @@ pub mod scene;
 pub mod tabletop;
 pub mod world;
 
-use crate::spec::types::{Backend, EnvSpec, LocationSpec, ObjectKind};
+use crate::spec::types::{ArgType, Backend, EnvSpec, LocationSpec, ObjectKind};
 use indexmap::IndexMap;
 
 /// One object the vocabulary can name.
@@ -208,6 +208,10 @@ pub const SAMPLER_FUNCTIONS: &[Signature] = &[
         0,
         "the objects of a kind in the given colors",
     ),
+];
+
+/// Functions only start facts may use (they place things; they test nothing).
+pub const FACT_FUNCTIONS: &[Signature] = &[
     sig(
         "on",
         &[Param::Object, Param::Place],
@@ -314,6 +318,31 @@ pub fn channel_fields(vocab: &Vocab, channel: &str) -> Option<Vec<String>> {
         v.extend(vocab.kinds.keys().map(|k| Vocab::plural(k)));
     }
     Some(v)
+}
+
+/// The skills a backend implements, with the arguments it reads.
+pub fn implemented_skills(
+    backend: Backend,
+) -> &'static [(&'static str, &'static [(&'static str, ArgType)])] {
+    use ArgType::*;
+    match backend {
+        Backend::Kitchen => &[
+            ("find", &[("object", Object)]),
+            ("pick_up", &[("object", Object)]),
+            ("go_to", &[("location", Location)]),
+            ("put_down", &[("object", Object)]),
+            ("bring", &[]),
+            ("open", &[("drawer", Drawer)]),
+            ("close", &[("drawer", Drawer)]),
+            ("done", &[]),
+            ("stop", &[]),
+        ],
+        Backend::Tabletop => &[
+            ("pick_place", &[("pick", Object), ("place", Place)]),
+            ("done", &[]),
+            ("stop", &[]),
+        ],
+    }
 }
 
 /// The channel that `ask human` and `listen human` need.

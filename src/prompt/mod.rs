@@ -4,6 +4,7 @@
 pub mod format;
 pub mod parse;
 pub mod pattern;
+pub mod template;
 
 use minijinja::{AutoEscape, Environment, UndefinedBehavior};
 

@@ -1,0 +1,378 @@
+//! What an expression's value is, found without running it: a condition
+//! must be true or false (`goal: "3"` is not a goal), and a text literal
+//! compared with a value that names things must name one of them
+//! (`held == 'sprit'` can never hold in an env with no sprit).
+
+use crate::env::Vocab;
+use crate::lang::LangError;
+use crate::lang::expr::{ArithOp, CmpOp, Expr, ExprKind, Lit};
+use crate::lang::pattern::SlotType;
+use crate::spec::types::ArgType;
+use std::collections::HashMap;
+
+/// What a name-valued text names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Names {
+    Object,
+    Location,
+    /// An object, a location or a drawer.
+    Place,
+    Drawer,
+    Color,
+    Kind,
+    Category,
+    Skill,
+}
+
+/// The type of a value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Ty {
+    Bool,
+    Int,
+    Num,
+    /// Text, and what it names, if it names things of the env.
+    Text(Option<Names>),
+    List(Box<Ty>),
+    Record(HashMap<String, Ty>),
+    None,
+    /// Not known here (a value whose type depends on the run).
+    Any,
+}
+
+impl Ty {
+    fn describe(&self) -> &'static str {
+        match self {
+            Ty::Bool => "a condition",
+            Ty::Int => "an integer",
+            Ty::Num => "a number",
+            Ty::Text(Some(Names::Object)) => "an object",
+            Ty::Text(Some(Names::Location)) => "a location",
+            Ty::Text(_) => "text",
+            Ty::List(_) => "a list",
+            Ty::Record(_) => "a record",
+            Ty::None => "none",
+            Ty::Any => "a value",
+        }
+    }
+
+    fn element(&self) -> Ty {
+        match self {
+            Ty::List(t) => (**t).clone(),
+            _ => Ty::Any,
+        }
+    }
+}
+
+/// The type of a pattern slot's value.
+pub fn slot_ty(t: &SlotType) -> Ty {
+    match t {
+        SlotType::Int => Ty::Int,
+        SlotType::Bool { .. } => Ty::Bool,
+        SlotType::List { .. } => Ty::List(Box::new(Ty::Text(None))),
+        SlotType::Named(a) => arg_ty(*a),
+        _ => Ty::Text(None),
+    }
+}
+
+/// The type of a skill argument's value.
+pub fn arg_ty(a: ArgType) -> Ty {
+    match a {
+        ArgType::Object => Ty::Text(Some(Names::Object)),
+        ArgType::Location => Ty::Text(Some(Names::Location)),
+        ArgType::Place => Ty::Text(Some(Names::Place)),
+        ArgType::Drawer => Ty::Text(Some(Names::Drawer)),
+        ArgType::Color => Ty::Text(Some(Names::Color)),
+        ArgType::Str => Ty::Text(None),
+        ArgType::Int => Ty::Int,
+    }
+}
+
+/// Names and their types, and the env that gives names their meaning.
+#[derive(Clone, Debug)]
+pub struct Types<'a> {
+    pub vars: HashMap<String, Ty>,
+    pub vocab: &'a Vocab,
+    /// The env's skills, for `skill` literals.
+    pub skills: Vec<String>,
+}
+
+impl<'a> Types<'a> {
+    /// The names every world scope has.
+    pub fn world(vocab: &'a Vocab, skills: Vec<String>) -> Types<'a> {
+        let obj = || Ty::Text(Some(Names::Object));
+        let mut vars = HashMap::new();
+        vars.insert("objects".into(), Ty::List(Box::new(obj())));
+        vars.insert(
+            "locations".into(),
+            Ty::List(Box::new(Ty::Text(Some(Names::Location)))),
+        );
+        vars.insert("held".into(), obj());
+        vars.insert("robot".into(), Ty::Text(Some(Names::Location)));
+        for k in vocab.kinds.keys() {
+            vars.insert(Vocab::plural(k), Ty::List(Box::new(obj())));
+        }
+        Types {
+            vars,
+            vocab,
+            skills,
+        }
+    }
+
+    /// The names a scene sampler sees.
+    pub fn sampler(vocab: &'a Vocab) -> Types<'a> {
+        let mut t = Types::world(vocab, vec![]);
+        t.vars.retain(|k, _| k == "objects" || k == "locations");
+        t.vars.insert(
+            "colors".into(),
+            Ty::List(Box::new(Ty::Text(Some(Names::Color)))),
+        );
+        t
+    }
+
+    /// The type of an expression; literal problems go to `errs`.
+    pub fn infer(&self, e: &Expr, errs: &mut Vec<LangError>) -> Ty {
+        let mut locals = vec![];
+        self.ty(e, &mut locals, errs)
+    }
+
+    /// Checks that an expression is a condition (`what` names it in
+    /// messages). An event kind alone is one: whether this step has such an
+    /// event (`if ask { ask human }`).
+    pub fn condition(&self, e: &Expr, what: &str, errs: &mut Vec<LangError>) {
+        let t = self.infer(e, errs);
+        if !matches!(t, Ty::Bool | Ty::Any | Ty::Record(_)) {
+            errs.push(
+                LangError::new(
+                    format!("{what} must be true or false, but this is {}", t.describe()),
+                    e.span,
+                )
+                .hint(match t {
+                    Ty::List(_) => "compare it: `len(x) > 0`, or test each item with `all` / `any`",
+                    Ty::Text(_) | Ty::None => "compare it: `held != none`, `x == 'coke'`",
+                    _ => "compare it with `==`, `<`, ...",
+                }),
+            );
+        }
+    }
+
+    fn ty(&self, e: &Expr, locals: &mut Vec<(String, Ty)>, errs: &mut Vec<LangError>) -> Ty {
+        match &e.kind {
+            ExprKind::Lit(Lit::None) => Ty::None,
+            ExprKind::Lit(Lit::Bool(_)) => Ty::Bool,
+            ExprKind::Lit(Lit::Int(_)) => Ty::Int,
+            ExprKind::Lit(Lit::Float(_)) => Ty::Num,
+            ExprKind::Lit(Lit::Str(_)) => Ty::Text(None),
+            ExprKind::Var(n) => locals
+                .iter()
+                .rev()
+                .find(|(l, _)| l == n)
+                .map(|(_, t)| t.clone())
+                .or_else(|| self.vars.get(n).cloned())
+                .unwrap_or(Ty::Any),
+            ExprKind::Field(base, f) => match self.ty(base, locals, errs) {
+                Ty::Record(fields) => fields.get(f).cloned().unwrap_or(Ty::Any),
+                _ => Ty::Any,
+            },
+            ExprKind::Index(base, i) => {
+                self.ty(i, locals, errs);
+                self.ty(base, locals, errs).element()
+            }
+            ExprKind::Call(name, args) => {
+                let tys: Vec<Ty> = args.iter().map(|a| self.ty(a, locals, errs)).collect();
+                call_ty(name, &tys, self.vocab)
+            }
+            ExprKind::List(items) => {
+                let tys: Vec<Ty> = items.iter().map(|a| self.ty(a, locals, errs)).collect();
+                let first = tys.first().cloned().unwrap_or(Ty::Any);
+                Ty::List(Box::new(if tys.iter().all(|t| *t == first) {
+                    first
+                } else {
+                    Ty::Any
+                }))
+            }
+            ExprKind::Not(a) => {
+                self.ty(a, locals, errs);
+                Ty::Bool
+            }
+            ExprKind::And(items) | ExprKind::Or(items) => {
+                for a in items {
+                    self.ty(a, locals, errs);
+                }
+                Ty::Bool
+            }
+            ExprKind::Cmp(op, a, b) => {
+                let (ta, tb) = (self.ty(a, locals, errs), self.ty(b, locals, errs));
+                self.check_literals(*op, (a, &ta), (b, &tb), errs);
+                Ty::Bool
+            }
+            ExprKind::Arith(op, a, b) => {
+                let (ta, tb) = (self.ty(a, locals, errs), self.ty(b, locals, errs));
+                match (op, &ta, &tb) {
+                    (_, Ty::List(_), _) => ta,
+                    (ArithOp::Add | ArithOp::Sub, Ty::Int, Ty::Int) => Ty::Int,
+                    (_, Ty::Any, _) | (_, _, Ty::Any) => Ty::Any,
+                    _ => Ty::Num,
+                }
+            }
+            ExprKind::Quant {
+                var, domain, body, ..
+            } => {
+                let d = self.ty(domain, locals, errs).element();
+                locals.push((var.clone(), d));
+                self.condition_in(body, locals, errs);
+                locals.pop();
+                Ty::Bool
+            }
+        }
+    }
+
+    fn condition_in(&self, e: &Expr, locals: &mut Vec<(String, Ty)>, errs: &mut Vec<LangError>) {
+        let t = self.ty(e, locals, errs);
+        if !matches!(t, Ty::Bool | Ty::Any) {
+            errs.push(LangError::new(
+                format!(
+                    "the body of `all` / `any` must be true or false, but this is {}",
+                    t.describe()
+                ),
+                e.span,
+            ));
+        }
+    }
+
+    /// Text literals on one side of `==`, `!=`, `in` must be names of what
+    /// the other side names.
+    fn check_literals(
+        &self,
+        op: CmpOp,
+        (a, ta): (&Expr, &Ty),
+        (b, tb): (&Expr, &Ty),
+        errs: &mut Vec<LangError>,
+    ) {
+        let named = |t: &Ty| match t {
+            Ty::Text(Some(n)) => Some(*n),
+            _ => None,
+        };
+        let lits = |e: &Expr| -> Vec<Literal> {
+            match &e.kind {
+                ExprKind::Lit(Lit::Str(s)) => vec![(s.clone(), e.span)],
+                _ => vec![],
+            }
+        };
+        let list_lits = |e: &Expr| -> Vec<Literal> {
+            match &e.kind {
+                ExprKind::List(items) => items
+                    .iter()
+                    .filter_map(|i| match &i.kind {
+                        ExprKind::Lit(Lit::Str(s)) => Some((s.clone(), i.span)),
+                        _ => None,
+                    })
+                    .collect(),
+                _ => vec![],
+            }
+        };
+        let pairs: Vec<(Names, Vec<Literal>)> = match op {
+            CmpOp::Eq | CmpOp::Ne => {
+                let mut v = vec![];
+                if let Some(n) = named(tb) {
+                    v.push((n, lits(a)));
+                }
+                if let Some(n) = named(ta) {
+                    v.push((n, lits(b)));
+                }
+                v
+            }
+            CmpOp::In | CmpOp::NotIn => {
+                let mut v = vec![];
+                if let Some(n) = named(ta) {
+                    v.push((n, list_lits(b)));
+                }
+                if let Some(n) = named(&tb.element()) {
+                    v.push((n, lits(a)));
+                }
+                v
+            }
+            _ => vec![],
+        };
+        for (names, lits) in pairs {
+            for (s, span) in lits {
+                if let Some(e) = self.unknown(names, &s, span) {
+                    errs.push(e);
+                }
+            }
+        }
+    }
+
+    /// The error for a literal that names nothing of its kind in the env.
+    fn unknown(&self, names: Names, s: &str, span: (usize, usize)) -> Option<LangError> {
+        let v = self.vocab;
+        let (what, valid): (&str, Vec<&str>) = match names {
+            Names::Object => ("object", v.objects.keys().map(String::as_str).collect()),
+            Names::Location => ("location", v.locations.keys().map(String::as_str).collect()),
+            Names::Place => (
+                "object, location or drawer",
+                v.objects
+                    .keys()
+                    .chain(v.locations.keys())
+                    .chain(v.drawers.iter())
+                    .map(String::as_str)
+                    .collect(),
+            ),
+            Names::Drawer => ("drawer", v.drawers.iter().map(String::as_str).collect()),
+            Names::Color => ("color", v.colors.keys().map(String::as_str).collect()),
+            Names::Kind => ("object kind", v.kinds.keys().map(String::as_str).collect()),
+            Names::Category => (
+                "category",
+                v.categories.iter().map(String::as_str).collect(),
+            ),
+            Names::Skill => ("skill", self.skills.iter().map(String::as_str).collect()),
+        };
+        if valid.is_empty() || valid.iter().any(|x| x.eq_ignore_ascii_case(s)) {
+            return None;
+        }
+        let hint = match crate::error::did_you_mean(s, valid.iter().copied()) {
+            Some(d) => d,
+            None if valid.len() <= 24 => crate::error::names_hint(s, &format!("{what}s"), &valid),
+            None => format!("it can never equal an {what} of this env"),
+        };
+        Some(
+            LangError::new(
+                format!("`{s}` is not {} {what} of this env", article(what)),
+                span,
+            )
+            .hint(hint),
+        )
+    }
+}
+
+/// A text literal and where it is.
+type Literal = (String, (usize, usize));
+
+fn article(w: &str) -> &'static str {
+    if w.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    }
+}
+
+/// The type a function returns for arguments of these types.
+fn call_ty(name: &str, args: &[Ty], vocab: &Vocab) -> Ty {
+    let obj = || Ty::Text(Some(Names::Object));
+    let first = args.first().cloned().unwrap_or(Ty::Any);
+    match name {
+        "on" | "in" | "at" | "stacked" | "is" | "open" | "distinct" | "goal" => Ty::Bool,
+        "color" => Ty::Text(Some(Names::Color)),
+        "kind" => Ty::Text(Some(Names::Kind)),
+        "location_of" => Ty::Text(Some(Names::Location)),
+        "bottom" => obj(),
+        "tagged" => Ty::List(Box::new(Ty::Text(Some(Names::Location)))),
+        "len" => Ty::Int,
+        "name" => Ty::Text(None),
+        "of_kind" | "in_category" | "colored" => Ty::List(Box::new(obj())),
+        "colors_of" => Ty::List(Box::new(Ty::Text(Some(Names::Color)))),
+        "sample" | "shuffle" => first,
+        "choice" => first.element(),
+        k if vocab.kinds.get(k).is_some_and(|k| k.colored) => obj(),
+        _ => Ty::Any,
+    }
+}
