@@ -36,8 +36,8 @@ pub use replay::{EnvMode, Report, RunReport, fork, picture_at, replay, replay_di
 pub use run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
 pub use run::sink::{Memory, Recorder, Sink};
 pub use run::{Setup, first_prompt, run_episode, run_episode_with};
-pub use spec::schema;
 pub use spec::types::{SpecKind, VariantSpec};
+pub use spec::{project_specs, schema};
 pub use transcript::{Exported, ImportReport, export, import};
 
 /// Every module, for this crate's tests, benches and examples. Not a stable

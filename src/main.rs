@@ -10,20 +10,29 @@ use monologue::{
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// `print!` that ignores a closed stdout (`monologue ... | head` is not an error).
+/// `print!` that fails on a write error (a full disk: exit 2) but not on a
+/// closed pipe (`monologue ... | head` is not an error).
 macro_rules! out {
-    ($($t:tt)*) => {{
-        use std::io::Write as _;
-        let _ = write!(std::io::stdout().lock(), $($t)*);
-    }};
+    ($($t:tt)*) => {
+        emit(format_args!($($t)*))?
+    };
 }
 
-/// `println!` that ignores a closed stdout.
+/// `println!`, as [`out!`].
 macro_rules! outln {
-    ($($t:tt)*) => {{
-        use std::io::Write as _;
-        let _ = writeln!(std::io::stdout().lock(), $($t)*);
-    }};
+    ($($t:tt)*) => {
+        emit(format_args!("{}\n", format_args!($($t)*)))?
+    };
+}
+
+/// Writes to stdout and flushes, so a failure is seen here, not lost at exit.
+fn emit(args: std::fmt::Arguments) -> Result<()> {
+    use std::io::Write as _;
+    let mut stdout = std::io::stdout().lock();
+    match stdout.write_fmt(args).and_then(|_| stdout.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::io("stdout", e)),
+        _ => Ok(()),
+    }
 }
 
 #[derive(Parser)]
@@ -164,8 +173,11 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
         /// Fail if any line matches no pattern (default: keep it as an `unparsed` event).
-        #[arg(long)]
+        #[arg(long, conflicts_with = "lenient")]
         strict: bool,
+        /// Import even when most lines match no pattern (default: that is an error).
+        #[arg(long)]
+        lenient: bool,
     },
     /// Render transcripts back to text on stdout.
     Export {
@@ -303,13 +315,19 @@ fn on_ctrl_c() {
     let _ = ctrlc::set_handler(monologue::interrupt);
 }
 
-fn format_path(arg: &str) -> PathBuf {
+/// A format given as a file, or by name: `specs/formats/NAME.yaml` of the
+/// project (found from the working directory upward).
+fn format_path(arg: &str) -> Result<PathBuf> {
     let p = Path::new(arg);
-    if p.exists() || arg.ends_with(".yaml") || arg.ends_with(".yml") || arg.contains('/') {
-        p.to_path_buf()
-    } else {
-        Path::new("specs/formats").join(format!("{arg}.yaml"))
+    if p.is_file() || arg.ends_with(".yaml") || arg.ends_with(".yml") || arg.contains('/') {
+        return Ok(p.to_path_buf());
     }
+    let Some(specs) = monologue::project_specs() else {
+        return Err(Error::input(format!(
+            "no format file `{arg}`, and no specs/ directory here or above to find it by name"
+        )));
+    };
+    Ok(specs.join("formats").join(format!("{arg}.yaml")))
 }
 
 fn run(cmd: Command) -> Result<ExitCode> {
@@ -370,7 +388,8 @@ fn run(cmd: Command) -> Result<ExitCode> {
             input,
             out,
             strict,
-        } => import(&format, &input, &out, strict),
+            lenient,
+        } => import(&format, &input, &out, strict, lenient),
         Command::Export { format, dir } => export(&format, &dir),
         Command::Schema { kind } => schema(kind),
     }
@@ -378,7 +397,11 @@ fn run(cmd: Command) -> Result<ExitCode> {
 
 fn check(paths: Vec<PathBuf>) -> Result<ExitCode> {
     let paths = if paths.is_empty() {
-        vec![PathBuf::from("specs")]
+        vec![monologue::project_specs().ok_or_else(|| {
+            Error::input(
+                "no specs/ directory here or above; name the spec files or directories to check",
+            )
+        })?]
     } else {
         paths
     };
@@ -438,6 +461,12 @@ fn run_one(
     };
     on_ctrl_c();
     let o = run_episode(&t, seed, p.as_mut(), config.record(), h.as_mut(), &mut rec)?;
+    if let Some(e) = rec.stdout_error() {
+        return Err(Error::io(
+            format!("stdout (the episode was recorded in {})", out.display()),
+            std::io::Error::new(e.kind(), e.to_string()),
+        ));
+    }
     eprintln!(
         "{}: {} after {} steps ({}{}); {} planner calls, {} cached -> {}",
         t.name,
@@ -588,14 +617,22 @@ fn graph(task: &Path, format: GraphFormat) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn import(format: &str, input: &Path, out: &Path, strict: bool) -> Result<ExitCode> {
-    let f = Compiler::new().compile_format(&format_path(format), None)?;
-    let report = monologue::import(&f.format, input, out)?;
-    for line in &report.unparsed {
+fn import(format: &str, input: &Path, out: &Path, strict: bool, lenient: bool) -> Result<ExitCode> {
+    let f = Compiler::new().compile_format(&format_path(format)?, None)?;
+    let report = monologue::import(&f.format, input, out, lenient)?;
+    const SHOWN: usize = 20;
+    for line in report.unparsed.iter().take(SHOWN) {
         eprintln!(
             "{}:{line}: warning: no pattern of format `{}` matches this line; kept as an `unparsed` event",
             input.display(),
             f.format.name
+        );
+    }
+    if report.unparsed.len() > SHOWN {
+        eprintln!(
+            "{}: warning: {} more lines match no pattern",
+            input.display(),
+            report.unparsed.len() - SHOWN
         );
     }
     outln!(
@@ -614,7 +651,7 @@ fn import(format: &str, input: &Path, out: &Path, strict: bool) -> Result<ExitCo
 }
 
 fn export(format: &str, dir: &Path) -> Result<ExitCode> {
-    let f = Compiler::new().compile_format(&format_path(format), None)?;
+    let f = Compiler::new().compile_format(&format_path(format)?, None)?;
     let exported = monologue::export(&f.format, dir)?;
     out!("{}", exported.text);
     for k in &exported.skipped {

@@ -76,7 +76,8 @@ fn import_export_is_byte_for_byte_even_without_text_fields() {
     for (i, (file, fmt)) in CASES.iter().enumerate() {
         let f = format(fmt);
         let dir = tmpdir(&format!("{i}"));
-        let report = monologue::internals::transcript::import(&f, Path::new(file), &dir).unwrap();
+        let report =
+            monologue::internals::transcript::import(&f, Path::new(file), &dir, false).unwrap();
         assert!(!report.files.is_empty(), "{file}: no episodes");
         let original = std::fs::read_to_string(file).unwrap();
         assert_eq!(

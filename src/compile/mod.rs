@@ -391,8 +391,11 @@ pub fn spec_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
         } else if p.exists() {
             out.push(p.clone());
         } else {
+            let hint = crate::error::missing_file_hint(p)
+                .map(|h| format!("; {h}"))
+                .unwrap_or_default();
             return Err(Error::input(format!(
-                "{}: no such file or directory",
+                "{}: no such file or directory{hint}",
                 p.display()
             )));
         }

@@ -48,8 +48,14 @@ impl Cache {
         {
             std::fs::create_dir_all(dir).map_err(|e| Error::io(dir.display(), e))?;
         }
-        let err =
-            |e: rusqlite::Error| Error::run(format!("response cache {}: {e}", path.display()));
+        let err = |e: rusqlite::Error| {
+            Error::input(format!(
+                "the response cache {} cannot be used: {e}; delete the file (it holds only \
+                 answers that can be asked again), point MONOLOGUE_CACHE at another file, \
+                 or pass --no-cache",
+                path.display()
+            ))
+        };
         let conn = Connection::open(path).map_err(err)?;
         conn.busy_timeout(std::time::Duration::from_secs(30))
             .map_err(err)?;
@@ -61,6 +67,11 @@ impl Cache {
             "CREATE TABLE IF NOT EXISTS responses (key TEXT PRIMARY KEY, body TEXT NOT NULL)",
             [],
         )
+        .map_err(err)?;
+        // A file that is a database but not ours, or damaged past its header.
+        conn.query_row("SELECT COUNT(*) FROM responses WHERE key = ''", [], |r| {
+            r.get::<_, i64>(0)
+        })
         .map_err(err)?;
         Ok(Cache { conn })
     }

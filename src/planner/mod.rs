@@ -195,11 +195,15 @@ impl PlannerConfig {
         }
     }
 
-    /// The configuration as recorded in transcript headers (never a secret).
+    /// The configuration as recorded in transcript headers (never a secret:
+    /// credentials written into the base URL are left out).
     pub fn record(&self) -> Json {
         let mut v = serde_json::to_value(&self.spec).unwrap_or(Json::Null);
         if let Some(o) = v.as_object_mut() {
             o.remove("completions");
+            if let Some(url) = &self.spec.base_url {
+                o.insert("base_url".into(), without_credentials(url).into());
+            }
             if let Some(p) = &self.path {
                 o.insert("path".into(), p.display().to_string().into());
             }
@@ -231,6 +235,18 @@ impl PlannerConfig {
                 ));
             }
         })
+    }
+}
+
+/// A URL without the `user:password@` part it may carry.
+pub fn without_credentials(url: &str) -> String {
+    let Some((scheme, rest)) = url.split_once("://") else {
+        return url.to_string();
+    };
+    let host_end = rest.find('/').unwrap_or(rest.len());
+    match rest[..host_end].rfind('@') {
+        Some(at) => format!("{scheme}://{}", &rest[at + 1..]),
+        None => url.to_string(),
     }
 }
 

@@ -104,6 +104,8 @@ impl OpenAi {
             ));
         }
         let url = format!("{}/{endpoint}", self.base);
+        // What errors say: the endpoint without credentials.
+        let shown = format!("{}/{endpoint}", super::without_credentials(&self.base));
         let mut last = String::new();
         let mut rng = rand::rng();
         for attempt in 1..=self.spec.attempts.max(1) {
@@ -124,7 +126,12 @@ impl OpenAi {
                         },
                     ));
                 }
-                Err(Failure::Fatal(message)) => return Err(PlannerError::Request { url, message }),
+                Err(Failure::Fatal(message)) => {
+                    return Err(PlannerError::Request {
+                        url: shown,
+                        message,
+                    });
+                }
                 Err(Failure::Retry(why, after)) => {
                     last = why;
                     after
@@ -153,7 +160,7 @@ impl OpenAi {
                 "gave up after {} attempts; last error: {last}",
                 self.spec.attempts.max(1)
             ),
-            url,
+            url: shown,
         })
     }
 
@@ -267,7 +274,7 @@ impl OpenAi {
                      scored by the logits after it, llama-cpp-python issue #1983, for models \
                      without a BOS token), so SayCan scores would be meaningless; patch the \
                      server with scripts/llama_logprobs_patch.py (scripts/local-llm.sh does)",
-                    self.base
+                    super::without_credentials(&self.base)
                 )));
             }
         }

@@ -26,6 +26,8 @@ pub struct Recorder {
     path: PathBuf,
     partial: PathBuf,
     live: bool,
+    /// The first failure to print the live text (not a closed pipe).
+    stdout_error: Option<std::io::Error>,
 }
 
 /// The name a transcript has while its episode runs.
@@ -51,7 +53,23 @@ impl Recorder {
             path: path.to_path_buf(),
             partial,
             live,
+            stdout_error: None,
         })
+    }
+
+    /// Printing the live text failed (a full disk, not a closed pipe), and how.
+    pub fn stdout_error(&self) -> Option<&std::io::Error> {
+        self.stdout_error.as_ref()
+    }
+
+    fn print(&mut self, text: &[u8]) {
+        let mut out = std::io::stdout().lock();
+        if let Err(e) = out.write_all(text).and_then(|_| out.flush())
+            && e.kind() != std::io::ErrorKind::BrokenPipe
+            && self.stdout_error.is_none()
+        {
+            self.stdout_error = Some(e);
+        }
     }
 
     fn write(&mut self, r: &Record) -> Result<()> {
@@ -77,18 +95,14 @@ impl Sink for Recorder {
     fn event(&mut self, ev: &Event, text: &str) -> Result<()> {
         self.write(&Record::Event(ev.clone()))?;
         if self.live && !text.is_empty() {
-            let mut out = std::io::stdout().lock();
-            let _ = out.write_all(text.as_bytes());
-            let _ = out.flush();
+            self.print(text.as_bytes());
         }
         Ok(())
     }
 
     fn outcome(&mut self, o: &Outcome) -> Result<()> {
         if self.live {
-            let mut out = std::io::stdout().lock();
-            let _ = out.write_all(b"\n");
-            let _ = out.flush();
+            self.print(b"\n");
         }
         self.write(&Record::Outcome(o.clone()))?;
         // Flushed, not synced: a killed process loses nothing (the page cache

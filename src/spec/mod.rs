@@ -34,6 +34,24 @@ pub struct Loaded<T> {
     pub node: Node,
 }
 
+/// The project's `specs/` directory: the nearest `specs/` with an `envs/`,
+/// `formats/` or `tasks/` inside, from the working directory upward (as
+/// cargo finds Cargo.toml).
+pub fn project_specs() -> Option<PathBuf> {
+    let cwd = std::env::current_dir().ok()?;
+    cwd.ancestors()
+        .map(|a| a.join("specs"))
+        .find(|s| {
+            ["envs", "formats", "tasks"]
+                .iter()
+                .any(|k| s.join(k).is_dir())
+        })
+        .map(|s| match s.strip_prefix(&cwd) {
+            Ok(rel) => rel.to_path_buf(),
+            Err(_) => s,
+        })
+}
+
 /// Cleans `a/b/../c` into `a/c` without touching the file system.
 pub fn normalize(path: &Path) -> PathBuf {
     let mut out = PathBuf::new();

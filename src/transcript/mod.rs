@@ -18,10 +18,22 @@ pub struct ImportReport {
     pub unparsed: Vec<usize>,
 }
 
-/// Parses a text file in `fmt` and writes one transcript per episode into `out`.
-pub fn import(fmt: &Format, input: &Path, out: &Path) -> Result<ImportReport> {
+/// Parses a text file in `fmt` and writes one transcript per episode into
+/// `out`. When most of its lines match no pattern, the text is not in this
+/// format and nothing is written, unless `lenient`.
+pub fn import(fmt: &Format, input: &Path, out: &Path, lenient: bool) -> Result<ImportReport> {
     let text = read_text(input, MAX_TRANSCRIPT_BYTES).map_err(|e| Error::read(input, &e))?;
     let parsed = parse_text(fmt, &text);
+    let lines = text.lines().filter(|l| !l.trim().is_empty()).count();
+    if !lenient && lines > 0 && parsed.unparsed.len() * 2 > lines {
+        return Err(Error::run(format!(
+            "{}: {} of its {lines} lines match no pattern of format `{}`; is it in another \
+             format? (--lenient imports it anyway, each such line as an `unparsed` event)",
+            input.display(),
+            parsed.unparsed.len(),
+            fmt.name
+        )));
+    }
     std::fs::create_dir_all(out).map_err(|e| Error::io(out.display(), e))?;
     let stem = input
         .file_stem()
