@@ -344,11 +344,15 @@ pub fn resolve_recorded(path: &str, transcript: Option<&Path>) -> (PathBuf, Vec<
         }
         tried.push(p);
     }
+    // Older versions recorded the path as given on the command line.
+    let legacy = !written.starts_with("..");
     let p = crate::spec::normalize(written);
-    if p.is_file() || tried.is_empty() {
+    if (legacy && p.is_file()) || tried.is_empty() {
         return (p, tried);
     }
-    tried.push(p.clone());
+    if legacy {
+        tried.push(p.clone());
+    }
     (p, tried)
 }
 

@@ -1,7 +1,9 @@
 //! A real model in the loop: SmolLM2-135M on the local llama-cpp-python
-//! server (`scripts/local-llm.sh start`). Runs only when `MONOLOGUE_LLM_URL`
-//! is set (`eval "$(scripts/local-llm.sh env)"` sets it and the two below);
-//! otherwise each test says it was skipped and passes.
+//! server (`scripts/local-llm.sh start`). Opt-in and slow: the tests are
+//! `#[ignore]`d with the reason, and run with
+//! `eval "$(scripts/local-llm.sh env)"; cargo test --release --test real_llm -- --ignored`
+//! (which sets `MONOLOGUE_LLM_URL` and the two below). Run without a server
+//! they fail, saying so; they never pass without one.
 //!
 //! One kitchen and one sim task, generating and scoring: the transcripts are
 //! valid, replay `identical` with recorded and live feedback, and a second run
@@ -26,14 +28,13 @@ use std::process::{Command, Stdio};
 /// on what it decoded before: the tests take turns.
 static SERVER: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-fn server() -> Option<String> {
-    let url = std::env::var("MONOLOGUE_LLM_URL")
+const NEEDS_SERVER: &str = "needs the local LLM server: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test real_llm -- --ignored";
+
+fn server() -> String {
+    std::env::var("MONOLOGUE_LLM_URL")
         .ok()
-        .filter(|u| !u.is_empty());
-    if url.is_none() {
-        eprintln!("skipped: MONOLOGUE_LLM_URL is not set (see scripts/local-llm.sh)");
-    }
-    url
+        .filter(|u| !u.is_empty())
+        .unwrap_or_else(|| panic!("MONOLOGUE_LLM_URL is not set: {NEEDS_SERVER}"))
 }
 
 fn planner(c: &mut Compiler, file: &str, url: &str, cache: &Path) -> PlannerConfig {
@@ -52,8 +53,9 @@ const TASKS: [(&str, u64); 2] = [
 ];
 
 #[test]
+#[ignore = "needs the local LLM server: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test real_llm -- --ignored"]
 fn a_real_model_runs_replays_and_is_cached() {
-    let Some(url) = server() else { return };
+    let url = server();
     let _turn = SERVER.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tmp("loop");
     let cache = dir.join("responses.sqlite");
@@ -109,8 +111,9 @@ fn a_real_model_runs_replays_and_is_cached() {
 }
 
 #[test]
+#[ignore = "needs the local LLM server: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test real_llm -- --ignored"]
 fn saycan_scores_match_the_models_own_log_likelihoods() {
-    let Some(url) = server() else { return };
+    let url = server();
     let (Ok(python), Ok(model)) = (
         std::env::var("MONOLOGUE_LLM_PYTHON"),
         std::env::var("MONOLOGUE_LLM_MODEL"),

@@ -253,7 +253,12 @@ fn run_prints_the_listing_text_and_exits_by_outcome() {
         dir.join("f.jsonl").to_str().unwrap(),
     ]);
     assert_eq!(failed.status.code(), Some(1));
-    let bad = monologue(&["run", "tests/bad/unknown_key_task.yaml"]);
+    let bad = monologue(&[
+        "run",
+        "tests/bad/unknown_key_task.yaml",
+        "--out",
+        dir.join("bad.jsonl").to_str().unwrap(),
+    ]);
     assert_eq!(bad.status.code(), Some(2));
     let no_url = monologue(&[
         "run",
@@ -262,6 +267,8 @@ fn run_prints_the_listing_text_and_exits_by_outcome() {
         "specs/planners/openai_chat.yaml",
         "--base-url",
         "",
+        "--out",
+        dir.join("no_url.jsonl").to_str().unwrap(),
     ]);
     assert!(no_url.status.code() != Some(0));
 }

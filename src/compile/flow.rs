@@ -282,7 +282,7 @@ impl Lowerer<'_> {
                     s.span,
                     format!("repeat at most {n}"),
                 );
-                self.loop_body(l, l, 0, body, s.span)?;
+                self.nested_loop(n, s.span, |this| this.loop_body(l, l, 0, body, s.span))?;
                 Some((l, vec![(l, 1)]))
             }
             StmtKind::While { cond, bound, body } => {

@@ -89,6 +89,152 @@ fn circle(
     }
 }
 
+/// Height of a label, pixels (the 8x8 font at scale 1).
+const LABEL_H: f32 = 8.0;
+
+/// A label to place near a point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    pub text: String,
+    /// The point it names, pixels.
+    pub x: f32,
+    pub y: f32,
+    /// How far from the point the label must stay (the shape's radius).
+    pub clear: f32,
+    pub rgb: [u8; 3],
+}
+
+impl Label {
+    fn width(&self) -> f32 {
+        8.0 * self.text.chars().count() as f32
+    }
+
+    /// Top-left corners to try, nearest first: below, above, right, left,
+    /// then the same further out.
+    fn candidates(&self) -> Vec<(f32, f32)> {
+        let (w, c) = (self.width(), self.clear + 3.0);
+        let mut out = vec![];
+        for ring in 0..8 {
+            let d = ring as f32 * (LABEL_H + 3.0);
+            out.push((self.x - w / 2.0, self.y + c + d));
+            out.push((self.x - w / 2.0, self.y - c - LABEL_H - d));
+            out.push((self.x + c + d, self.y - LABEL_H / 2.0));
+            out.push((self.x - c - d - w, self.y - LABEL_H / 2.0));
+            out.push((self.x + c + d, self.y + c + d));
+            out.push((self.x - c - d - w, self.y - c - LABEL_H - d));
+        }
+        out
+    }
+}
+
+/// A thin line from a label moved away from its point back to the point.
+fn leader(pm: &mut Pixmap, l: &Label, at: (f32, f32)) {
+    let (cx, cy) = (at.0 + l.width() / 2.0, at.1 + LABEL_H / 2.0);
+    let far = ((cx - l.x).powi(2) + (cy - l.y).powi(2)).sqrt();
+    if far <= l.clear + 3.0 + LABEL_H * 1.5 {
+        return;
+    }
+    let mut pb = PathBuilder::new();
+    pb.move_to(
+        cx.clamp(at.0, at.0 + l.width()),
+        if l.y < at.1 { at.1 } else { at.1 + LABEL_H },
+    );
+    pb.line_to(l.x, l.y);
+    if let Some(path) = pb.finish() {
+        pm.stroke_path(
+            &path,
+            &paint([90, 90, 90], 160),
+            &Stroke {
+                width: 1.0,
+                ..Stroke::default()
+            },
+            Transform::identity(),
+            None,
+        );
+    }
+}
+
+/// The labels of a table: every object (with its level in a stack) and
+/// every named location.
+pub fn labels(table: &Table, world: &World) -> Vec<Label> {
+    let mut out = vec![];
+    for (i, b) in table.bodies.iter().enumerate() {
+        let p = table.position(i);
+        let (x, y) = px(p[0], p[1]);
+        let level = (p[2] / 0.04).round() as i32;
+        let text = if level > 0 && b.shape == Shape::Box {
+            format!("{} (level {})", b.name, level + 1)
+        } else {
+            b.name.clone()
+        };
+        out.push(Label {
+            text,
+            x,
+            y,
+            clear: b.half[0] * SCALE,
+            rgb: [30, 30, 30],
+        });
+    }
+    for (name, l) in &world.vocab.locations {
+        let Some(xy) = l.xy else { continue };
+        let (x, y) = px(xy[0], xy[1]);
+        out.push(Label {
+            text: name.clone(),
+            x,
+            y,
+            clear: 3.0,
+            rgb: [110, 100, 85],
+        });
+    }
+    out
+}
+
+/// Where each label goes (top-left corners): the first candidate inside the
+/// picture (below the title) that overlaps no label placed before it; if
+/// none is free, the candidate that overlaps least.
+pub fn place(labels: &[Label], width: f32, height: f32) -> Vec<(f32, f32)> {
+    let mut placed: Vec<[f32; 4]> = vec![];
+    let mut out = vec![];
+    for l in labels {
+        let w = l.width();
+        let inside = |&(x, y): &(f32, f32)| {
+            x >= 1.0 && y >= TITLE && x + w <= width - 1.0 && y + LABEL_H <= height - 1.0
+        };
+        let overlap = |(x, y): (f32, f32)| -> f32 {
+            placed
+                .iter()
+                .map(|r| {
+                    let ox = (x + w + 2.0).min(r[2]) - (x - 2.0).max(r[0]);
+                    let oy = (y + LABEL_H + 2.0).min(r[3]) - (y - 2.0).max(r[1]);
+                    ox.max(0.0) * oy.max(0.0)
+                })
+                .sum()
+        };
+        let clamp = |(x, y): (f32, f32)| {
+            (
+                x.clamp(1.0, (width - 1.0 - w).max(1.0)),
+                y.clamp(TITLE, height - 1.0 - LABEL_H),
+            )
+        };
+        let tries: Vec<(f32, f32)> = l.candidates();
+        let at = tries
+            .iter()
+            .copied()
+            .find(|c| inside(c) && overlap(*c) == 0.0)
+            .unwrap_or_else(|| {
+                tries
+                    .iter()
+                    .copied()
+                    .map(clamp)
+                    .min_by(|a, b| overlap(*a).total_cmp(&overlap(*b)))
+                    .unwrap_or((1.0, TITLE))
+            });
+        placed.push([at.0, at.1, at.0 + w, at.1 + LABEL_H]);
+        out.push(at);
+    }
+    out
+}
+
 /// Renders the table as a PNG.
 pub fn render(table: &Table, world: &World, title: &str) -> Result<Vec<u8>> {
     let w = ((X[1] - X[0]) * SCALE) as u32;
@@ -113,19 +259,11 @@ pub fn render(table: &Table, world: &World, title: &str) -> Result<Vec<u8>> {
         );
     }
     text(&mut pm, title, 8.0, 8.0, 1.5, [40, 40, 40]);
-    for (name, l) in &world.vocab.locations {
+    for l in world.vocab.locations.values() {
         let Some(xy) = l.xy else { continue };
         let (x, y) = px(xy[0], xy[1]);
         let grey = paint([150, 140, 125], 255);
         circle(&mut pm, x, y, 3.0, Some(&grey), None);
-        text(
-            &mut pm,
-            name,
-            x - 4.0 * name.len() as f32,
-            y + 6.0,
-            1.0,
-            [130, 120, 105],
-        );
     }
     // Bottom to top, so what is on top is drawn last.
     let mut order: Vec<usize> = (0..table.bodies.len()).collect();
@@ -205,24 +343,15 @@ pub fn render(table: &Table, world: &World, title: &str) -> Result<Vec<u8>> {
                 }
             }
         }
-        // Labels of what stands higher in a stack go above the object, one line per level.
-        let level = (p[2] / 0.04).round() as i32;
-        let (tag, ty) = if level > 0 && b.shape == Shape::Box {
-            (
-                format!("{} (level {})", b.name, level + 1),
-                y - r - 4.0 - 10.0 * level as f32,
-            )
-        } else {
-            (b.name.clone(), y + r + 4.0)
-        };
-        text(
-            &mut pm,
-            &tag,
-            x - 4.0 * tag.len() as f32,
-            ty,
-            1.0,
-            [30, 30, 30],
-        );
+    }
+    // Labels last, on top of every shape, each where it overlaps no other.
+    let wanted = labels(table, world);
+    for (l, at) in wanted.iter().zip(place(&wanted, w as f32, h as f32)) {
+        leader(&mut pm, l, at);
+        if let Some(r) = Rect::from_xywh(at.0 - 1.0, at.1 - 1.0, l.width() + 2.0, LABEL_H + 2.0) {
+            pm.fill_rect(r, &paint([250, 250, 248], 200), Transform::identity(), None);
+        }
+        text(&mut pm, &l.text, at.0, at.1, 1.0, l.rgb);
     }
     pm.encode_png()
         .map_err(|e| Error::run(format!("encoding the picture: {e}")))

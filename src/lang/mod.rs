@@ -166,7 +166,7 @@ pub fn char_offset(s: &str, byte: usize) -> usize {
 /// operators (`not`), quantifiers, `else if` chains and operator chains
 /// (`a + b + ...`, `x.f.g...`) each count a level. The parsers, the
 /// evaluator and the checks recurse once per level.
-pub const MAX_NESTING: usize = 64;
+pub const MAX_NESTING: usize = 32;
 
 /// Words that start a flow statement (a new statement ends the nesting of
 /// the one before it at the same level).

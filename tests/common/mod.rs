@@ -61,9 +61,15 @@ fn run_into(
     .unwrap()
 }
 
-/// The `monologue` binary.
+/// The `monologue` binary, with a home directory and response cache of its
+/// own in the temp dir: no test writes into the real home directory.
 pub fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_monologue"))
+    let home = std::env::temp_dir().join(format!("monologue-test-{}-home", std::process::id()));
+    let mut c = Command::new(env!("CARGO_BIN_EXE_monologue"));
+    c.env("HOME", &home)
+        .env("XDG_CACHE_HOME", home.join(".cache"))
+        .env("MONOLOGUE_CACHE", home.join("responses.sqlite"));
+    c
 }
 
 /// Runs the binary with `args`.

@@ -1,0 +1,3 @@
+kind: task
+extends: /dev/urandom
+name: extends_device

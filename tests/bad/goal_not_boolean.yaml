@@ -1,0 +1,3 @@
+extends: ./support/good_task.yaml
+name: goal_not_boolean
+goal: "3"

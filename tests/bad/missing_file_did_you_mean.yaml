@@ -1,0 +1,2 @@
+extends: ./support/good_taks.yaml
+name: missing_file_did_you_mean

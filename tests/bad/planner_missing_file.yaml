@@ -1,0 +1,4 @@
+kind: planner
+name: planner_missing_file
+type: scripted
+file: no_such_script.txt
