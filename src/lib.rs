@@ -20,6 +20,7 @@ mod prompt;
 mod record;
 mod replay;
 mod run;
+mod snap;
 mod source;
 mod spec;
 mod transcript;
@@ -36,6 +37,7 @@ pub use replay::{EnvMode, Report, RunReport, fork, picture_at, replay, replay_di
 pub use run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
 pub use run::sink::{Memory, Recorder, Sink};
 pub use run::{Setup, first_prompt, run_episode, run_episode_with};
+pub use snap::{Artefact, Difference, Mode as SnapMode, SnapOptions, SnapReport, run as snap};
 pub use spec::types::{SpecKind, VariantSpec};
 pub use spec::{project_specs, schema};
 pub use transcript::{Exported, ImportReport, export, import};
@@ -91,6 +93,10 @@ pub mod internals {
     /// See the crate's `run` module.
     pub mod run {
         pub use crate::run::*;
+    }
+    /// See the crate's `snap` module.
+    pub mod snap {
+        pub use crate::snap::*;
     }
     /// See the crate's `source` module.
     pub mod source {

@@ -3,9 +3,10 @@
 
 use clap::{Parser, Subcommand, ValueEnum};
 use monologue::{
-    Compiler, EndReason, EnvMode, Error, EvalOptions, Human, PlannerConfig, PlannerOptions,
-    Recorder, Result, ScriptedHuman, SpecKind, TerminalHuman, Transcript, VariantSpec, check_paths,
-    eval_suite, first_prompt, interrupted, picture_at, run_episode,
+    Compiler, Difference, EndReason, EnvMode, Error, EvalOptions, Human, PlannerConfig,
+    PlannerOptions, Recorder, Result, ScriptedHuman, SnapMode, SnapOptions, SpecKind,
+    TerminalHuman, Transcript, VariantSpec, check_paths, eval_suite, first_prompt, interrupted,
+    picture_at, run_episode,
 };
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -186,6 +187,32 @@ enum Command {
         format: String,
         /// A directory of transcripts, or one transcript.
         dir: PathBuf,
+    },
+    /// Snapshot tests of a spec folder: first prompts, graphs and oracle episodes of every task.
+    Snap {
+        /// Spec files or directories (default: the project's specs/).
+        paths: Vec<PathBuf>,
+        /// Seeds of the prompt and episode snapshots, as A..B (B included).
+        #[arg(long, default_value = "0..2", value_parser = seed_range)]
+        seeds: std::ops::Range<u64>,
+        /// The snapshot folder (default: snapshots/ beside the specs).
+        #[arg(long)]
+        dir: Option<PathBuf>,
+        /// Compare only, write nothing; exit 1 on any difference (the default when CI is set).
+        #[arg(long, conflicts_with_all = ["accept", "review"])]
+        check: bool,
+        /// Accept every new and changed snapshot.
+        #[arg(long, conflicts_with = "review")]
+        accept: bool,
+        /// Go through the new and changed snapshots one by one.
+        #[arg(long)]
+        review: bool,
+        /// Remove snapshots of tasks that no longer exist.
+        #[arg(long)]
+        prune: bool,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
     },
     /// Print the JSON Schema of spec files (for editor completion and checking).
     Schema {
@@ -391,6 +418,27 @@ fn run(cmd: Command) -> Result<ExitCode> {
             lenient,
         } => import(&format, &input, &out, strict, lenient),
         Command::Export { format, dir } => export(&format, &dir),
+        Command::Snap {
+            paths,
+            seeds,
+            dir,
+            check,
+            accept,
+            review,
+            prune,
+            json,
+        } => {
+            let mode = if check || (!accept && !review && std::env::var_os("CI").is_some()) {
+                SnapMode::Check
+            } else if accept {
+                SnapMode::Accept
+            } else if review {
+                SnapMode::Review
+            } else {
+                SnapMode::Pending
+            };
+            snap(paths, seeds, dir, mode, prune, json)
+        }
         Command::Schema { kind } => schema(kind),
     }
 }
@@ -658,6 +706,96 @@ fn export(format: &str, dir: &Path) -> Result<ExitCode> {
         eprintln!("skipped {}: {}", k.path, k.reason);
     }
     Ok(verdict(exported.skipped.is_empty()))
+}
+
+/// `A..B`, both included, as the range `A..B+1`.
+fn seed_range(s: &str) -> std::result::Result<std::ops::Range<u64>, String> {
+    let (a, b) = s.split_once("..").ok_or("write seeds as A..B, e.g. 0..2")?;
+    let (a, b): (u64, u64) = (
+        a.trim()
+            .parse()
+            .map_err(|_| format!("`{a}` is not a seed"))?,
+        b.trim()
+            .parse()
+            .map_err(|_| format!("`{b}` is not a seed"))?,
+    );
+    if b < a || b - a >= 1000 {
+        return Err("seeds A..B with A <= B and at most 1000 seeds".into());
+    }
+    Ok(a..b + 1)
+}
+
+fn snap(
+    paths: Vec<PathBuf>,
+    seeds: std::ops::Range<u64>,
+    dir: Option<PathBuf>,
+    mode: SnapMode,
+    prune: bool,
+    json: bool,
+) -> Result<ExitCode> {
+    let paths = if paths.is_empty() {
+        vec![monologue::project_specs().ok_or_else(|| {
+            Error::input("no specs/ directory here or above; name the spec folders to snapshot")
+        })?]
+    } else {
+        paths
+    };
+    let opts = SnapOptions {
+        seeds,
+        dir,
+        mode,
+        prune,
+    };
+    let mut ask = |d: &Difference| -> Result<char> {
+        use std::io::{BufRead, Write};
+        let mut err = std::io::stderr().lock();
+        let _ = writeln!(
+            err,
+            "\n{} {}: {} ({})\n{}",
+            if d.new { "new" } else { "changed" },
+            d.task,
+            d.artefact.name(),
+            d.path,
+            d.diff
+        );
+        loop {
+            let _ = write!(err, "accept (a), reject (r), skip (s)? ");
+            let _ = err.flush();
+            let mut line = String::new();
+            let n = std::io::stdin()
+                .lock()
+                .read_line(&mut line)
+                .map_err(|e| Error::io("stdin", e))?;
+            if n == 0 {
+                return Ok('s');
+            }
+            match line.trim() {
+                "a" | "A" => return Ok('a'),
+                "r" | "R" => return Ok('r'),
+                "s" | "S" | "" => return Ok('s'),
+                _ => {}
+            }
+        }
+    };
+    let report = monologue::snap(&paths, &opts, &mut ask)?;
+    let text = if mode == SnapMode::Review {
+        report
+            .text()
+            .lines()
+            .filter(|l| !l.starts_with(['-', '+', ' ', '@']))
+            .map(|l| format!("{l}\n"))
+            .collect()
+    } else {
+        report.text()
+    };
+    print_report(json, &report, text)?;
+    Ok(if !report.problems.is_empty() {
+        ExitCode::from(2)
+    } else if report.clean() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 fn schema(kind: Option<KindArg>) -> Result<ExitCode> {

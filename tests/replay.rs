@@ -289,14 +289,17 @@ fn whole_runs_replay_and_diff() {
         assert_ne!(f.success_a, f.success_b);
     }
     // A run whose task no longer replays is grouped by where it diverges.
+    // (Copies sit as deep as the originals: task paths are recorded
+    // relative to the transcript's directory.)
     let broken = dir.join("broken");
-    std::fs::create_dir_all(&broken).unwrap();
+    let deep = broken.join("variant/task");
+    std::fs::create_dir_all(&deep).unwrap();
     let one = monologue::internals::record::transcript_files(&a).unwrap()[0].clone();
     let mut t = Transcript::read(&one).unwrap();
     let first_plan = t.events.iter_mut().find(|e| e.plan.is_some()).unwrap();
     first_plan.plan.as_mut().unwrap().prompt_hash = "blake3:00".into();
-    t.write(&broken.join("x.jsonl")).unwrap();
-    std::fs::copy(&one, broken.join("y.jsonl")).unwrap();
+    t.write(&deep.join("x.jsonl")).unwrap();
+    std::fs::copy(&one, deep.join("y.jsonl")).unwrap();
     let r = replay_dir(&broken, EnvMode::Recorded, None).unwrap();
     assert_eq!((r.episodes, r.identical), (2, 1));
     assert_eq!(r.groups.len(), 1);

@@ -1,9 +1,9 @@
-//! Snapshot tests, kept in snapshots/: the first prompt of every task file
-//! at seeds 0, 1 and 2, every compiled episode graph, and the diagnostics of
-//! every bad spec under tests/bad/. A new task or bad spec file is covered
-//! without code; any change to a snapshot fails until it is reviewed.
+//! Snapshot tests, kept in snapshots/: the prompts, graphs and episodes of
+//! every shipped task (through `monologue snap`), and the diagnostics of
+//! every bad spec under tests/bad/ (insta). A new task or bad spec file is
+//! covered without code; any change to a snapshot fails until it is reviewed.
 
-use monologue::internals::compile::{Compiler, check_paths};
+use monologue::internals::compile::check_paths;
 use std::path::{Path, PathBuf};
 
 fn settings() -> insta::Settings {
@@ -20,34 +20,25 @@ fn relative(path: &Path) -> PathBuf {
         .to_path_buf()
 }
 
+/// The first prompts (seeds 0-2), graphs and oracle episodes of every
+/// shipped task and of every task under every suite variant, checked with
+/// `monologue snap`, the same mechanism users get: review changes with
+/// `cargo run --release -- snap --review` (or `--accept`).
 #[test]
-fn first_prompts() {
-    settings().bind(|| {
-        insta::glob!("../specs/tasks", "**/*.yaml", |path| {
-            let mut c = Compiler::new();
-            let task = c
-                .compile_task(&relative(path))
-                .unwrap_or_else(|e| panic!("{}", e));
-            for seed in 0..3 {
-                let prompt = monologue::internals::run::first_prompt(&task, seed)
-                    .unwrap_or_else(|e| panic!("{}", e));
-                insta::assert_snapshot!(format!("prompt_seed{seed}"), prompt);
-            }
-        });
-    });
-}
-
-#[test]
-fn graphs() {
-    settings().bind(|| {
-        insta::glob!("../specs/tasks", "**/*.yaml", |path| {
-            let mut c = Compiler::new();
-            let task = c
-                .compile_task(&relative(path))
-                .unwrap_or_else(|e| panic!("{}", e));
-            insta::assert_snapshot!("graph", task.graph.to_dot(&task.name));
-        });
-    });
+fn shipped_specs_match_their_snapshots() {
+    let opts = monologue::SnapOptions {
+        seeds: 0..3,
+        dir: None,
+        mode: monologue::SnapMode::Check,
+        prune: false,
+    };
+    let report = monologue::snap(&[PathBuf::from("specs")], &opts, &mut |_| Ok('s')).unwrap();
+    assert!(
+        report.clean(),
+        "{}\nreview with: cargo run --release -- snap --review",
+        report.text()
+    );
+    assert!(report.same >= 150 * 3, "{}", report.text());
 }
 
 #[test]

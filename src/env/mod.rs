@@ -30,7 +30,7 @@ pub struct ObjInfo {
 pub struct Vocab {
     pub backend: Backend,
     /// Every nameable object, in vocabulary order.
-    pub objects: IndexMap<String, ObjInfo>,
+    pub objects: IndexMap<String, std::sync::Arc<ObjInfo>>,
     /// Object kinds.
     pub kinds: IndexMap<String, ObjectKind>,
     pub colors: IndexMap<String, [u8; 3]>,
@@ -54,12 +54,12 @@ impl Vocab {
                     let name = format!("{color} {kname}");
                     objects.insert(
                         name.clone(),
-                        ObjInfo {
+                        std::sync::Arc::new(ObjInfo {
                             name,
                             kind: Some(kname.clone()),
                             color: Some(color.clone()),
                             categories: kind.categories.clone(),
-                        },
+                        }),
                     );
                 }
             }
@@ -75,12 +75,12 @@ impl Vocab {
             }
             objects.insert(
                 name.clone(),
-                ObjInfo {
+                std::sync::Arc::new(ObjInfo {
                     name: name.clone(),
                     kind: o.kind.clone(),
                     color: o.color.clone(),
                     categories,
-                },
+                }),
             );
         }
         let mut categories: Vec<String> = vec![];

@@ -9,7 +9,7 @@ use serde::Serialize;
 use std::sync::Arc;
 
 /// What an object rests on.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "snake_case", tag = "on", content = "name")]
 pub enum Support {
     /// The table or floor, nowhere in particular.
@@ -27,8 +27,8 @@ pub enum Support {
 /// An object in the scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Placed {
-    /// Vocabulary facts about it.
-    pub info: ObjInfo,
+    /// Vocabulary facts about it (shared: worlds are cloned at every search step).
+    pub info: Arc<ObjInfo>,
     /// What it rests on.
     pub support: Support,
 }
@@ -240,8 +240,31 @@ fn names_of(v: &Value) -> Option<Vec<String>> {
     })
 }
 
+/// A world read without being changed, as an expression scope (a search
+/// evaluates its goal on thousands of states; none needs a copy).
+pub struct Reading<'a>(pub &'a World);
+
+impl Scope for Reading<'_> {
+    fn var(&self, name: &str) -> Option<Value> {
+        self.0.var(name)
+    }
+    fn call(&mut self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
+        self.0.call_pure(name, args)
+    }
+}
+
 impl Scope for World {
     fn var(&self, name: &str) -> Option<Value> {
+        World::var(self, name)
+    }
+    fn call(&mut self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
+        self.call_pure(name, args)
+    }
+}
+
+impl World {
+    /// The value of a name of the world's scope.
+    pub fn var(&self, name: &str) -> Option<Value> {
         if let Some(v) = self.names.get(name) {
             return Some(v.clone());
         }
@@ -270,7 +293,8 @@ impl Scope for World {
         }
     }
 
-    fn call(&mut self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
+    /// A world function (none of them changes the world).
+    pub fn call_pure(&self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
         let n = |i: usize| args.get(i).and_then(|v| v.as_name()).unwrap_or("");
         Some(Ok(match (name, args.len()) {
             ("on" | "in", 2) => Value::Bool(self.on(n(0), n(1))),
@@ -389,7 +413,7 @@ pub fn object_fields(
     for (kind, spec) in &world.vocab.kinds {
         let of_kind: Vec<&ObjInfo> = visible
             .iter()
-            .filter_map(|v| world.vocab.objects.get(v))
+            .filter_map(|v| world.vocab.objects.get(v).map(|o| o.as_ref()))
             .filter(|o| o.kind.as_deref() == Some(kind))
             .collect();
         let items: Vec<String> = if spec.colored {

@@ -1,7 +1,7 @@
 //! Planning on the env's noise-free model: weighted A* from a world state to
 //! one where the goal holds, guided by how much of the goal a state satisfies.
 
-use crate::env::world::{Support, World};
+use crate::env::world::{Reading, Support, World};
 use crate::env::{Action, Environment};
 use crate::lang::evaluator;
 use crate::lang::evaluator::Value;
@@ -17,42 +17,39 @@ pub const MAX_STATES: usize = 50_000;
 
 /// Does the goal hold in this world?
 pub fn holds(goal: &Expr, world: &World) -> bool {
-    let mut w = world.clone();
-    evaluator::eval(goal, &mut w)
+    evaluator::eval(goal, &mut Reading(world))
         .map(|v| v.truthy())
         .unwrap_or(false)
 }
 
-/// A canonical key of a world state.
-fn key(w: &World) -> String {
-    let mut parts: Vec<String> = w
+/// A canonical key of a world state: a hash of what rests on what, where
+/// the robot is, what it holds and which drawers are open (64 bits: among
+/// the at most 50,000 states of a search, a collision is about 1 in 10^10).
+fn key(w: &World) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut parts: Vec<(&str, &Support)> = w
         .objects
         .iter()
-        .map(|o| format!("{}={:?}", o.info.name, o.support))
+        .map(|o| (o.info.name.as_str(), &o.support))
         .collect();
     parts.sort();
-    let mut open = w.open.clone();
+    let mut open: Vec<&String> = w.open.iter().collect();
     open.sort();
-    format!(
-        "{:?}|{:?}|{}|{}",
-        w.robot,
-        w.held,
-        parts.join(","),
-        open.join(",")
-    )
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    (&w.robot, &w.held, parts, open).hash(&mut h);
+    h.finish()
 }
 
 /// How far a world is towards the goal, in [0, 1]: conjunctions average,
 /// disjunctions and `any` take the best, `all` takes the fraction of items
 /// that hold, `stacked` the longest tower's share; anything else is 0 or 1.
 pub fn progress(goal: &Expr, world: &World) -> f64 {
-    let mut w = world.clone();
-    soft(goal, &mut w, &mut vec![])
+    soft(goal, world, &mut vec![])
 }
 
-fn soft(e: &Expr, w: &mut World, locals: &mut Vec<(String, Value)>) -> f64 {
-    let crisp = |e: &Expr, w: &mut World, locals: &Vec<(String, Value)>| -> f64 {
-        evaluator::eval_with(e, w, locals)
+fn soft(e: &Expr, w: &World, locals: &mut Vec<(String, Value)>) -> f64 {
+    let crisp = |e: &Expr, w: &World, locals: &Vec<(String, Value)>| -> f64 {
+        evaluator::eval_with(e, &mut Reading(w), locals)
             .map(|v| if v.truthy() { 1.0 } else { 0.0 })
             .unwrap_or(0.0)
     };
@@ -67,7 +64,8 @@ fn soft(e: &Expr, w: &mut World, locals: &mut Vec<(String, Value)>) -> f64 {
             domain,
             body,
         } => {
-            let Ok(Value::List(items)) = evaluator::eval_with(domain, w, locals) else {
+            let Ok(Value::List(items)) = evaluator::eval_with(domain, &mut Reading(w), locals)
+            else {
                 return 0.0;
             };
             if items.is_empty() {
@@ -86,7 +84,8 @@ fn soft(e: &Expr, w: &mut World, locals: &mut Vec<(String, Value)>) -> f64 {
             }
         }
         ExprKind::Call(f, args) if f == "stacked" && args.len() == 1 => {
-            let Ok(Value::List(items)) = evaluator::eval_with(&args[0], w, locals) else {
+            let Ok(Value::List(items)) = evaluator::eval_with(&args[0], &mut Reading(w), locals)
+            else {
                 return 0.0;
             };
             let names: Vec<String> = items
@@ -136,7 +135,7 @@ pub fn plan(model: &dyn Environment, start: &World, goal: &Expr) -> Option<(Vec<
     // (world, how it was reached: parent and action, depth)
     type SearchNode = (World, Option<(usize, Action)>, usize);
     let mut nodes: Vec<SearchNode> = vec![(start.clone(), None, 0)];
-    let mut seen: HashSet<String> = HashSet::new();
+    let mut seen: HashSet<u64> = HashSet::new();
     seen.insert(key(start));
     let mut frontier: BinaryHeap<Reverse<(i64, usize)>> = BinaryHeap::new();
     frontier.push(Reverse(((h(start) * 1000.0) as i64, 0)));
