@@ -27,6 +27,7 @@ mod transcript;
 
 pub use cancel::{interrupt, interrupted};
 pub use compile::{CheckReport, CompiledSuite, CompiledTask, Compiler, check_paths};
+pub use env::process::close_idle as close_processes;
 pub use env::{ActResult, Action, EnvError};
 pub use error::{Diagnostic, Error, ErrorKind, Result, Severity};
 pub use eval::{EvalOptions, Summary, eval_suite};

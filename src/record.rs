@@ -62,6 +62,9 @@ pub struct Header {
     /// The sampled scene.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scene: Option<Json>,
+    /// What the env reported at the start (a process env's task text and facts).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub facts: Option<Map<String, Json>>,
     /// Where an imported episode came from, and its place in that file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<Source>,

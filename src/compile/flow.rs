@@ -39,7 +39,7 @@ pub(super) struct Lowerer<'a> {
 /// The most times nested loops may run their innermost body.
 pub const MAX_LOOP_RUNS: u64 = 1_000_000;
 
-struct Channels<'a>(&'a [String], &'a [&'static str]);
+struct Channels<'a>(&'a [String], &'a [String]);
 
 impl Scope for Channels<'_> {
     fn var(&self, name: &str) -> Option<Value> {
@@ -86,9 +86,12 @@ impl Lowerer<'_> {
         }
     }
 
-    fn all_channels(&self) -> Vec<&'static str> {
-        let mut v: Vec<&'static str> = channels(self.env.vocab.backend).to_vec();
-        v.push(HUMAN_CHANNEL);
+    fn all_channels(&self) -> Vec<String> {
+        let mut v: Vec<String> = channels(&self.env.vocab)
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        v.push(HUMAN_CHANNEL.to_string());
         v
     }
 
@@ -392,7 +395,7 @@ impl Lowerer<'_> {
 
     fn feedback(&mut self, ch: &Name, at: (usize, usize)) -> Option<(usize, Vec<Hole>)> {
         let Some(fields) = channel_fields(&self.env.vocab, &ch.name) else {
-            let valid = channels(self.env.vocab.backend);
+            let valid = channels(&self.env.vocab);
             self.err(
                 ch.span,
                 format!(
@@ -400,7 +403,7 @@ impl Lowerer<'_> {
                     self.env.vocab.backend.name(),
                     ch.name
                 ),
-                names_hint(&ch.name, "channels", valid),
+                names_hint(&ch.name, "channels", &valid),
             );
             return None;
         };

@@ -105,7 +105,9 @@ impl Compiler {
         let loaded: Loaded<EnvSpec> = self.loader.load_env_with(path, from, overrides)?;
         let mut diags = vec![];
         self.check_ranges(&loaded.node, ranges::ENV, &mut diags);
-        let spec = loaded.spec;
+        let mut spec = loaded.spec;
+        spec.source_dir = normalize(path).parent().map(Path::to_path_buf);
+        self.check_process(&spec, &loaded.node, &mut diags);
         let vocab = Vocab::new(&spec);
         for (kname, kind) in &spec.vocabulary.kinds {
             if kind.colored && spec.vocabulary.colors.is_empty() {
@@ -204,9 +206,62 @@ impl Compiler {
         })
     }
 
+    /// A process env names a program and declares its channels; other
+    /// backends have neither.
+    fn check_process(&self, spec: &EnvSpec, node: &Node, diags: &mut Vec<Diagnostic>) {
+        let at = |k: &str| node_at(node, &[k]).map(|n| n.span).unwrap_or(node.span);
+        match (spec.backend, &spec.process) {
+            (crate::spec::types::Backend::Process, None) => diags.push(
+                self.diag(
+                    node.span,
+                    "a `process` env needs `process: {command: [...]}`",
+                )
+                .with_hint("see docs/process-env.md"),
+            ),
+            (crate::spec::types::Backend::Process, Some(p)) => {
+                if p.command.is_empty() {
+                    diags.push(self.diag(at("process"), "the process env's command is empty"));
+                }
+                if !(0.01..=86_400.0).contains(&p.timeout_s) {
+                    diags.push(
+                        self.diag(
+                            at("process"),
+                            format!("`timeout_s` is {}, out of range", p.timeout_s),
+                        )
+                        .with_hint("use a number from 0.01 to 86400 (seconds)"),
+                    );
+                }
+                if spec.channels.is_empty() {
+                    diags.push(
+                        self.diag(node.span, "a `process` env declares its feedback channels")
+                            .with_hint("add `channels: {observation: [text]}` (channel -> fields)"),
+                    );
+                }
+            }
+            (_, Some(_)) => diags.push(self.diag(
+                at("process"),
+                format!(
+                    "`process:` is for `backend: process`, not {}",
+                    spec.backend.name()
+                ),
+            )),
+            (_, None) if !spec.channels.is_empty() => diags.push(
+                self.diag(
+                    at("channels"),
+                    format!("the {} backend's channels are fixed", spec.backend.name()),
+                )
+                .with_hint("`channels:` is for `backend: process`"),
+            ),
+            _ => {}
+        }
+    }
+
     /// Every skill the env declares is one its backend implements, with the
     /// arguments the backend reads.
     fn check_skills_implemented(&self, spec: &EnvSpec, node: &Node, diags: &mut Vec<Diagnostic>) {
+        if spec.backend == crate::spec::types::Backend::Process {
+            return;
+        }
         let implemented = crate::env::implemented_skills(spec.backend);
         let names: Vec<&str> = implemented.iter().map(|(n, _)| *n).collect();
         for (skill, args) in &spec.skills {

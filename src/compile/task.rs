@@ -69,6 +69,8 @@ pub struct CompiledTask {
     pub human: HumanSpec,
     /// Per interjection: the goal it switches to.
     pub interjection_goals: Vec<Option<Expr>>,
+    /// Reset parameters for a process env.
+    pub env_params: serde_json::Map<String, serde_json::Value>,
 }
 
 impl CompiledTask {
@@ -112,7 +114,11 @@ impl Compiler {
         self.check_actions(&format, &env, &mut diags);
         let vocab = env.vocab.clone();
         let (sampler, task_names, task_types) = self.sampler(&spec, &vocab, &mut diags);
-        self.check_instruction(&spec, &task_names, &mut diags);
+        let mut template_names = task_names.clone();
+        if vocab.backend == crate::spec::types::Backend::Process {
+            template_names.push("env_task".into());
+        }
+        self.check_instruction(&spec, &template_names, &mut diags);
         let world_scope = world_scope(&vocab, &task_names);
         let skills: Vec<String> = env.spec.skills.keys().cloned().collect();
         let mut world_types = Types::world(&vocab, skills);
@@ -174,6 +180,7 @@ impl Compiler {
             plans,
             human: spec.human.clone().unwrap_or_default(),
             interjection_goals,
+            env_params: spec.env_params.clone(),
         })
     }
 
@@ -209,7 +216,7 @@ impl Compiler {
         env: &CompiledEnv,
         diags: &mut Vec<Diagnostic>,
     ) -> Vec<String> {
-        let mut valid: Vec<&str> = channels(env.vocab.backend).to_vec();
+        let mut valid: Vec<&str> = channels(&env.vocab);
         valid.push(HUMAN_CHANNEL);
         let mut feedback: Vec<String> = vec![];
         for ch in &spec.feedback {
@@ -696,7 +703,7 @@ fn flow_types<'a>(
     t.vars.insert("step".into(), Ty::Int);
     t.vars.insert("max_steps".into(), Ty::Int);
     t.vars.insert("goal".into(), Ty::Bool);
-    let mut channels: HashMap<String, Ty> = channels(env.vocab.backend)
+    let mut channels: HashMap<String, Ty> = channels(&env.vocab)
         .iter()
         .map(|c| (c.to_string(), Ty::Bool))
         .collect();

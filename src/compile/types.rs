@@ -82,7 +82,7 @@ pub fn arg_ty(a: ArgType) -> Ty {
         ArgType::Place => Ty::Text(Some(Names::Place)),
         ArgType::Drawer => Ty::Text(Some(Names::Drawer)),
         ArgType::Color => Ty::Text(Some(Names::Color)),
-        ArgType::Str => Ty::Text(None),
+        ArgType::Str | ArgType::Action => Ty::Text(None),
         ArgType::Int => Ty::Int,
     }
 }
@@ -110,6 +110,17 @@ impl<'a> Types<'a> {
         vars.insert("robot".into(), Ty::Text(Some(Names::Location)));
         for k in vocab.kinds.keys() {
             vars.insert(Vocab::plural(k), Ty::List(Box::new(obj())));
+        }
+        if vocab.backend == crate::spec::types::Backend::Process {
+            for (k, t) in [
+                ("success", Ty::Bool),
+                ("done", Ty::Bool),
+                ("score", Ty::Num),
+                ("reward", Ty::Num),
+                ("env_task", Ty::Text(None)),
+            ] {
+                vars.insert(k.into(), t);
+            }
         }
         Types {
             vars,

@@ -231,6 +231,7 @@ impl Environment for KitchenEnv {
                     ok: false,
                     detail: Some(why.to_string()),
                     disturbance: None,
+                    facts: Default::default(),
                 });
             }
         };
@@ -239,6 +240,7 @@ impl Environment for KitchenEnv {
                 ok: false,
                 detail: Some(format!("the {} skill failed", a.skill)),
                 disturbance: None,
+                facts: Default::default(),
             });
         }
         self.world = next;
@@ -246,6 +248,7 @@ impl Environment for KitchenEnv {
             ok: true,
             detail: None,
             disturbance: None,
+            facts: Default::default(),
         };
         for d in self.spec.policy.disturbances.clone() {
             if !(d.after.is_empty() || d.after.contains(&a.skill))

@@ -5,6 +5,7 @@
 pub mod kitchen;
 pub mod physics;
 pub mod picture;
+pub mod process;
 pub mod scene;
 pub mod tabletop;
 pub mod world;
@@ -41,6 +42,8 @@ pub struct Vocab {
     pub drawers: Vec<String>,
     /// Every location tag.
     pub tags: Vec<String>,
+    /// Feedback channels and the fields their events carry.
+    pub channels: IndexMap<String, Vec<String>>,
 }
 
 impl Vocab {
@@ -104,7 +107,9 @@ impl Vocab {
                 }
             }
         }
+        let channels = backend_channels(env, &v.kinds);
         Vocab {
+            channels,
             backend: env.backend,
             objects,
             kinds: v.kinds.clone(),
@@ -272,6 +277,10 @@ pub const WORLD_FUNCTIONS: &[Signature] = &[
     ),
 ];
 
+/// What a process env reports after every answer, readable in goals and
+/// conditions (`goal: "success"`, `stop if done`), and the task text it gives.
+pub const PROCESS_FACTS: &[&str] = &["success", "done", "score", "reward", "env_task"];
+
 /// Names of the world state every backend offers.
 pub fn world_vars(vocab: &Vocab) -> Vec<String> {
     let mut v = vec![
@@ -280,6 +289,9 @@ pub fn world_vars(vocab: &Vocab) -> Vec<String> {
         "held".to_string(),
         "robot".to_string(),
     ];
+    if vocab.backend == Backend::Process {
+        v.extend(PROCESS_FACTS.iter().map(|s| s.to_string()));
+    }
     for k in vocab.kinds.keys() {
         v.push(Vocab::plural(k));
     }
@@ -296,28 +308,43 @@ pub fn kind_functions(vocab: &Vocab) -> Vec<String> {
         .collect()
 }
 
-/// Feedback channels of a backend.
-pub fn channels(backend: Backend) -> &'static [&'static str] {
-    match backend {
-        Backend::Tabletop => &["objects", "success", "scene"],
-        Backend::Kitchen => &["success", "scene"],
+/// The feedback channels of an env and their fields: fixed for the built-in
+/// backends (the tabletop's `objects` also has one list per kind), declared
+/// for a process env.
+fn backend_channels(
+    env: &EnvSpec,
+    kinds: &IndexMap<String, ObjectKind>,
+) -> IndexMap<String, Vec<String>> {
+    let fixed = |v: &[(&str, &[&str])]| -> IndexMap<String, Vec<String>> {
+        v.iter()
+            .map(|(c, f)| (c.to_string(), f.iter().map(|s| s.to_string()).collect()))
+            .collect()
+    };
+    match env.backend {
+        Backend::Tabletop => {
+            let mut c = fixed(&[
+                ("objects", &["objects", "visible", "occluded"]),
+                ("success", &["ok"]),
+                ("scene", &["done"]),
+            ]);
+            if let Some(o) = c.get_mut("objects") {
+                o.extend(kinds.keys().map(|k| Vocab::plural(k)));
+            }
+            c
+        }
+        Backend::Kitchen => fixed(&[("success", &["ok"]), ("scene", &["seen"])]),
+        Backend::Process => env.channels.clone(),
     }
 }
 
-/// The fields a channel's events carry (tabletop `objects` also has one list per kind).
+/// The feedback channels of an env, in order.
+pub fn channels(vocab: &Vocab) -> Vec<&str> {
+    vocab.channels.keys().map(String::as_str).collect()
+}
+
+/// The fields a channel's events carry.
 pub fn channel_fields(vocab: &Vocab, channel: &str) -> Option<Vec<String>> {
-    let fixed: &[&str] = match (vocab.backend, channel) {
-        (Backend::Tabletop, "objects") => &["objects", "visible", "occluded"],
-        (_, "success") => &["ok"],
-        (Backend::Tabletop, "scene") => &["done"],
-        (Backend::Kitchen, "scene") => &["seen"],
-        _ => return None,
-    };
-    let mut v: Vec<String> = fixed.iter().map(|s| s.to_string()).collect();
-    if channel == "objects" {
-        v.extend(vocab.kinds.keys().map(|k| Vocab::plural(k)));
-    }
-    Some(v)
+    vocab.channels.get(channel).cloned()
 }
 
 /// The skills a backend implements, with the arguments it reads.
@@ -342,6 +369,8 @@ pub fn implemented_skills(
             ("done", &[]),
             ("stop", &[]),
         ],
+        // A process env implements the skills its file declares.
+        Backend::Process => &[],
     }
 }
 
@@ -406,6 +435,10 @@ pub struct ActResult {
     /// An adversarial disturbance that struck after the action.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub disturbance: Option<String>,
+    /// What the env reports after the action (a process env: `done`,
+    /// `success`, `score`, `reward`); recorded, and restored on replay.
+    #[serde(default, skip_serializing_if = "serde_json::Map::is_empty")]
+    pub facts: serde_json::Map<String, serde_json::Value>,
 }
 
 /// Why an environment could not do what it was asked. An action that
@@ -468,18 +501,40 @@ pub trait Environment: Send {
     fn model(&self, world: &world::World, action: &Action) -> Result<world::World, EnvError>;
     /// SayCan-style affordance of an action now (1: feasible, 0: not).
     fn affordance(&self, action: &Action) -> f64;
+    /// The actions possible now, when the env lists them (a process env's
+    /// valid actions, as lines).
+    fn valid_actions(&self) -> Option<Vec<String>> {
+        None
+    }
+    /// The next action of a solution from here, when the env knows one.
+    fn expert(&self) -> Option<String> {
+        None
+    }
+    /// Why the env cannot run the episode at all (a program that would not
+    /// start or reset); the episode then ends as `env_error` at once.
+    fn failure(&self) -> Option<EnvError> {
+        None
+    }
+    /// What the env reported when the episode started (recorded in the
+    /// header, so a recorded replay starts from it).
+    fn start_facts(&self) -> serde_json::Map<String, serde_json::Value> {
+        serde_json::Map::new()
+    }
 }
 
-/// Opens the environment of a task for one episode.
+/// Opens the environment of a task for one episode (`params`: a task's
+/// reset parameters for a process env).
 pub fn open(
     env: &std::sync::Arc<crate::spec::types::EnvSpec>,
     vocab: std::sync::Arc<Vocab>,
     scene: &scene::Scene,
     seed: u64,
+    params: &serde_json::Map<String, serde_json::Value>,
 ) -> Box<dyn Environment> {
     match env.backend {
         Backend::Kitchen => Box::new(kitchen::KitchenEnv::new(env, vocab, scene, seed)),
         Backend::Tabletop => Box::new(tabletop::PhysicsTabletop::new(env, vocab, scene, seed)),
+        Backend::Process => Box::new(process::ProcessEnv::open(env, vocab, scene, seed, params)),
     }
 }
 

@@ -614,6 +614,7 @@ impl Environment for PhysicsTabletop {
                 ok: true,
                 detail: None,
                 disturbance: None,
+                facts: Default::default(),
             });
         }
         if let Err(why) = apply(&self.world, a) {
@@ -622,6 +623,7 @@ impl Environment for PhysicsTabletop {
                 ok: false,
                 detail: Some(why.to_string()),
                 disturbance: None,
+                facts: Default::default(),
             });
         }
         let rate = self
@@ -638,6 +640,7 @@ impl Environment for PhysicsTabletop {
                 ok: false,
                 detail: Some("the suction grasp failed".into()),
                 disturbance: None,
+                facts: Default::default(),
             });
         }
         let Some(pick) = self.index(a.arg("pick")) else {
@@ -645,6 +648,7 @@ impl Environment for PhysicsTabletop {
                 ok: false,
                 detail: Some(format!("there is no {}", a.arg("pick"))),
                 disturbance: None,
+                facts: Default::default(),
             });
         };
         // Where the place is: a named location, or the top of the stack on the target object.
@@ -691,6 +695,7 @@ impl Environment for PhysicsTabletop {
             ok: true,
             detail: (!s.settled).then(|| "the scene did not come to rest".to_string()),
             disturbance: None,
+            facts: Default::default(),
         };
         for d in self.spec.policy.disturbances.clone() {
             if !(d.after.is_empty() || d.after.contains(&a.skill))

@@ -159,6 +159,8 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
     std::thread::scope(|s| {
         for _ in 0..workers {
             s.spawn(|| {
+                // A worker's process envs are closed when it is done.
+                let _close = CloseIdle;
                 let mut planner = match opts.planner.open() {
                     Ok(p) => p,
                     Err(e) => return fail(e),
@@ -203,6 +205,15 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
         .into_inner()
         .map_err(|_| Error::run("a worker panicked"))?;
     Ok(Ran { tallies })
+}
+
+/// Closes the worker thread's idle process envs when dropped.
+struct CloseIdle;
+
+impl Drop for CloseIdle {
+    fn drop(&mut self) {
+        crate::env::process::close_idle();
+    }
 }
 
 /// One episode into its transcript file.

@@ -95,6 +95,7 @@ impl SlotType {
 /// Slot type names a pattern may use.
 pub const TYPE_NAMES: &[&str] = &[
     "str", "word", "int", "bool", "list", "object", "place", "location", "drawer", "color",
+    "action",
 ];
 
 /// The slot name that no pattern may use (events keep their rendered text there).
@@ -327,6 +328,7 @@ fn slot_type(p: Pair<Rule>) -> Result<SlotType, LangError> {
                 "location" => SlotType::Named(ArgType::Location),
                 "drawer" => SlotType::Named(ArgType::Drawer),
                 "color" => SlotType::Named(ArgType::Color),
+                "action" => SlotType::Named(ArgType::Action),
                 other => {
                     return Err(
                         LangError::new(format!("unknown slot type `{other}`"), tspan)

@@ -1,26 +1,33 @@
 //! The oracle: reads the true world state and the goal, plans on the env's
 //! noise-free model, and writes the next correct line. After a failure the
-//! world shows it, so it simply plans again (re-trying failed actions).
+//! world shows it, so it simply plans again (re-trying failed actions). An
+//! env that knows a solution (a process env's expert) is followed instead.
 
 use super::lines::next_text;
 use super::{Completion, PlanRequest, Planner, PlannerError};
+use crate::env::Action;
+use crate::spec::types::ArgType;
 
 /// The oracle planner.
 pub struct Oracle;
 
 impl Planner for Oracle {
     fn complete(&mut self, req: &PlanRequest) -> Result<Completion, PlannerError> {
-        let world = req.env.world();
-        let start = req.env.world();
-        let text = next_text(
-            req.task,
-            req.kind,
-            req.suffixes,
-            req.env,
-            world,
-            req.goal,
-            start,
-        );
+        let text = match expert_line(req) {
+            Some(t) => t,
+            None => {
+                let world = req.env.world();
+                next_text(
+                    req.task,
+                    req.kind,
+                    req.suffixes,
+                    req.env,
+                    world,
+                    req.goal,
+                    world,
+                )
+            }
+        };
         Ok(Completion {
             text,
             attempts: 1,
@@ -28,4 +35,25 @@ impl Planner for Oracle {
             ..Completion::default()
         })
     }
+}
+
+/// The env's expert action as a line of the action kind: the free-text
+/// skill (one argument of type `action`) with the expert's words.
+fn expert_line(req: &PlanRequest) -> Option<String> {
+    if req.task.format.format.roles.action != Some(req.kind) {
+        return None;
+    }
+    let expert = req.env.expert()?;
+    let (skill, arg) = req.task.env.spec.skills.iter().find_map(|(s, args)| {
+        let mut it = args.iter();
+        match (it.next(), it.next()) {
+            (Some((a, ArgType::Action)), None) => Some((s.as_str(), a.as_str())),
+            _ => None,
+        }
+    })?;
+    req.task.action_text(
+        req.kind,
+        req.suffixes,
+        &Action::new(skill, &[(arg, &expert)]),
+    )
 }

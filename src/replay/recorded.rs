@@ -6,6 +6,7 @@ use crate::compile::CompiledTask;
 use crate::env::world::World;
 use crate::env::{ActResult, Action, EnvError, Environment, ObserveContext};
 use crate::error::Result;
+use crate::lang::evaluator::Value;
 use crate::planner::{Completion, PlanRequest, Planner, PlannerError};
 use crate::record::{ACT, Transcript};
 use crate::run::human::{Human, Remark};
@@ -65,8 +66,12 @@ pub struct RecordedEnv {
 }
 
 impl RecordedEnv {
-    /// The env of a recording, starting from the scene's world.
-    pub fn new(t: &Transcript, world: World) -> RecordedEnv {
+    /// The env of a recording, starting from the scene's world and what
+    /// the env reported at the start.
+    pub fn new(t: &Transcript, mut world: World) -> RecordedEnv {
+        for (k, v) in t.header.facts.iter().flatten() {
+            world.names.insert(k.clone(), Value::from_json(v));
+        }
         let mut feedback: HashMap<String, VecDeque<Map<String, Json>>> = HashMap::new();
         let mut acts = VecDeque::new();
         for e in &t.events {
@@ -97,9 +102,14 @@ impl Environment for RecordedEnv {
         &mut self.world
     }
     fn execute(&mut self, _a: &Action) -> std::result::Result<ActResult, EnvError> {
-        self.acts
+        let r = self
+            .acts
             .pop_front()
-            .ok_or_else(|| EnvError::Exhausted("the recording has no more actions".into()))
+            .ok_or_else(|| EnvError::Exhausted("the recording has no more actions".into()))?;
+        for (k, v) in &r.facts {
+            self.world.names.insert(k.clone(), Value::from_json(v));
+        }
+        Ok(r)
     }
     fn observe(
         &mut self,

@@ -92,9 +92,19 @@ impl<'t> Episode<'t> {
         })?;
         let env = match make_env {
             Some(make) => make(&scene),
-            None => crate::env::open(&task.env.spec, task.env.vocab.clone(), &scene, seed),
+            None => crate::env::open(
+                &task.env.spec,
+                task.env.vocab.clone(),
+                &scene,
+                seed,
+                &task.env_params,
+            ),
         };
-        let instruction = render_instruction(task, &scene)?;
+        // An env that could not start still makes an episode: it ends at once.
+        let instruction = match env.failure() {
+            Some(_) => String::new(),
+            None => render_instruction(task, &env.world().names)?,
+        };
         Ok(Episode {
             task,
             scene,
@@ -387,10 +397,10 @@ impl<'t> Episode<'t> {
     }
 }
 
-/// The task's instruction rendered with the scene's names.
-fn render_instruction(task: &CompiledTask, scene: &Scene) -> Result<String> {
-    let ctx: IndexMap<String, minijinja::Value> = scene
-        .names
+/// The task's instruction rendered with the world's names: the scene's
+/// draws and slots, and what the env said at the start (`env_task`).
+fn render_instruction(task: &CompiledTask, names: &IndexMap<String, Value>) -> Result<String> {
+    let ctx: IndexMap<String, minijinja::Value> = names
         .iter()
         .map(|(k, v)| (k.clone(), to_jinja(v)))
         .collect();
@@ -424,6 +434,7 @@ pub fn header(task: &CompiledTask, seed: u64, planner: Json, scene: &Scene) -> H
         variant: None,
         prefix_sha256: Some(sha256_hex(task.format.format.prefix.as_bytes())),
         scene: serde_json::to_value(scene).ok(),
+        facts: None,
         source: None,
     }
 }
@@ -470,8 +481,13 @@ pub fn run_episode_with(
     human.reset();
     let mut h = header(task, seed, setup.planner_record, &ep.scene);
     h.variant = setup.variant;
+    let facts = ep.env.start_facts();
+    h.facts = (!facts.is_empty()).then_some(facts);
     sink.header(&h)?;
     let (reason, detail) = loop {
+        if let Some(e) = ep.env.failure() {
+            break (EndReason::EnvError, Some(e.to_string()));
+        }
         match ep.advance(human, sink)? {
             Stop::End(r, d) => break (r, d),
             Stop::Plan(node) => {

@@ -79,6 +79,7 @@ impl Episode<'_> {
                 ArgType::Place => objects.iter().chain(&locations).cloned().collect(),
                 ArgType::Drawer => w.vocab.drawers.clone(),
                 ArgType::Color => w.vocab.colors.keys().cloned().collect(),
+                ArgType::Action => self.env.valid_actions().unwrap_or_default(),
                 ArgType::Str | ArgType::Int => vec![],
             }
         };

@@ -69,7 +69,7 @@ impl EpisodeScope<'_> {
 
     fn channels(&self) -> Value {
         let mut r = IndexMap::new();
-        for c in crate::env::channels(self.task.env.vocab.backend) {
+        for c in crate::env::channels(&self.task.env.vocab) {
             r.insert(
                 c.to_string(),
                 Value::Bool(self.task.feedback.iter().any(|f| f == c)),

@@ -75,6 +75,7 @@ pub struct EnvSpec {
     #[serde(default)]
     pub units: Units,
     /// Names the planner and the tasks may use.
+    #[serde(default)]
     pub vocabulary: Vocabulary,
     /// The workspace (tabletop).
     pub workspace: Option<Workspace>,
@@ -86,6 +87,33 @@ pub struct EnvSpec {
     /// What feedback the robot gets and how noisy it is.
     #[serde(default)]
     pub perception: Perception,
+    /// The program of a `process` env, and how to talk to it.
+    pub process: Option<ProcessSpec>,
+    /// A `process` env's feedback channels: channel -> the fields its events carry.
+    #[serde(default)]
+    pub channels: IndexMap<String, Vec<String>>,
+    /// The directory of the file this env was loaded from (relative program paths).
+    #[serde(skip)]
+    pub source_dir: Option<std::path::PathBuf>,
+}
+
+/// An external simulator run as a child process (see docs/process-env.md).
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ProcessSpec {
+    /// The program and its arguments; `${NAME}` / `${NAME:-default}` come
+    /// from the environment; relative paths are relative to the env file.
+    pub command: Vec<String>,
+    /// Most seconds one message may take.
+    #[serde(default = "default_process_timeout")]
+    pub timeout_s: f64,
+    /// Sent with every reset (a task's `env_params` are added to them).
+    #[serde(default)]
+    pub params: serde_json::Map<String, serde_json::Value>,
+}
+
+fn default_process_timeout() -> f64 {
+    30.0
 }
 
 /// Environment backends.
@@ -96,6 +124,8 @@ pub enum Backend {
     Tabletop,
     /// Symbolic kitchen (mobile manipulation).
     Kitchen,
+    /// An external program speaking the process protocol.
+    Process,
 }
 
 impl Backend {
@@ -104,6 +134,7 @@ impl Backend {
         match self {
             Backend::Tabletop => "tabletop",
             Backend::Kitchen => "kitchen",
+            Backend::Process => "process",
         }
     }
 }
@@ -237,6 +268,8 @@ pub enum ArgType {
     Str,
     /// An integer.
     Int,
+    /// A line the env offers now (one of its valid actions).
+    Action,
 }
 
 impl ArgType {
@@ -250,6 +283,7 @@ impl ArgType {
             ArgType::Color => "color",
             ArgType::Str => "str",
             ArgType::Int => "int",
+            ArgType::Action => "action",
         }
     }
 }
@@ -569,6 +603,9 @@ pub struct TaskSpec {
     pub flow: Option<Spanned<String>>,
     /// A scripted human for this task.
     pub human: Option<HumanSpec>,
+    /// Reset parameters for a `process` env, added to the env file's.
+    #[serde(default)]
+    pub env_params: serde_json::Map<String, serde_json::Value>,
 }
 
 /// Changes a task makes to its env.

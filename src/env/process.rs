@@ -1,0 +1,551 @@
+//! An external simulator as a child process speaking JSON Lines (the
+//! protocol of docs/process-env.md): hello, reset with the episode's seed
+//! and parameters, act with the parsed action and its text, close. Each
+//! message has a timeout; a crash, a hang or a line that is not a JSON
+//! object ends the episode as `env_error` with the tail of the program's
+//! stderr. One process per thread serves its episodes one after the other
+//! (an eval worker keeps its process across episodes); a failed one is
+//! dropped and the next episode starts another.
+
+use super::world::World;
+use super::{ActResult, Action, EnvError, Environment, ObserveContext, Vocab};
+use crate::cancel::interrupted;
+use crate::lang::evaluator::Value;
+use crate::spec::types::{EnvSpec, ProcessSpec};
+use serde_json::{Map, Value as Json, json};
+use std::cell::RefCell;
+use std::collections::{HashMap, VecDeque};
+use std::io::{BufRead, BufReader, Write};
+use std::path::Path;
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::mpsc::{Receiver, RecvTimeoutError};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// The protocol version this side speaks.
+pub const PROTOCOL: u64 = 1;
+/// Lines of stderr kept for messages.
+const STDERR_TAIL: usize = 20;
+/// Longest line read from the program, bytes.
+const MAX_LINE: usize = 16 << 20;
+
+/// A running program, after a successful hello.
+struct Program {
+    child: Child,
+    stdin: ChildStdin,
+    lines: Receiver<Result<String, String>>,
+    stderr: Arc<Mutex<VecDeque<String>>>,
+    timeout: Duration,
+    /// What hello answered.
+    capabilities: Map<String, Json>,
+}
+
+thread_local! {
+    /// This thread's programs, by command line, waiting for their next episode.
+    static IDLE: RefCell<HashMap<String, Program>> = RefCell::new(HashMap::new());
+}
+
+impl Program {
+    fn start(spec: &ProcessSpec, base: &Path, key: &str) -> Result<Program, EnvError> {
+        let argv: Vec<String> = spec.command.iter().map(|a| expand(a, base)).collect();
+        let (exe, args) = argv
+            .split_first()
+            .ok_or_else(|| EnvError::Backend("the process env has an empty command".into()))?;
+        let mut child = Command::new(exe)
+            .args(args)
+            .current_dir(if base.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                base
+            })
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .map_err(|e| EnvError::Backend(format!("cannot start `{key}`: {e}")))?;
+        let (stdin, stdout, stderr) =
+            match (child.stdin.take(), child.stdout.take(), child.stderr.take()) {
+                (Some(i), Some(o), Some(e)) => (i, o, e),
+                _ => {
+                    return Err(EnvError::Backend(format!(
+                        "`{key}`: no pipes to the process"
+                    )));
+                }
+            };
+        let (tx, lines) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut r = BufReader::new(stdout);
+            loop {
+                let mut buf = Vec::new();
+                let got = read_line_capped(&mut r, &mut buf);
+                let msg = match got {
+                    Ok(0) => break,
+                    Ok(_) => {
+                        String::from_utf8(buf).map_err(|_| "a line that is not UTF-8".to_string())
+                    }
+                    Err(e) => Err(e),
+                };
+                let stop = msg.is_err();
+                if tx.send(msg).is_err() || stop {
+                    break;
+                }
+            }
+        });
+        let tail = Arc::new(Mutex::new(VecDeque::new()));
+        let sink = tail.clone();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+                if let Ok(mut t) = sink.lock() {
+                    if t.len() == STDERR_TAIL {
+                        t.pop_front();
+                    }
+                    t.push_back(line);
+                }
+            }
+        });
+        let mut p = Program {
+            child,
+            stdin,
+            lines,
+            stderr: tail,
+            timeout: Duration::try_from_secs_f64(spec.timeout_s.clamp(0.01, 86_400.0))
+                .unwrap_or(Duration::from_secs(30)),
+            capabilities: Map::new(),
+        };
+        let hello = p.ask(
+            json!({"op": "hello", "protocol": PROTOCOL, "monologue": env!("CARGO_PKG_VERSION")}),
+            "hello",
+        )?;
+        if hello.get("protocol").and_then(Json::as_u64) != Some(PROTOCOL) {
+            return Err(p.fail(format!(
+                "`{key}` speaks protocol {}, not {PROTOCOL}",
+                hello
+                    .get("protocol")
+                    .map(|v| v.to_string())
+                    .unwrap_or("(none)".into())
+            )));
+        }
+        p.capabilities = hello;
+        Ok(p)
+    }
+
+    /// Sends a request and reads its answer (the same `op`), within the timeout.
+    fn ask(&mut self, req: Json, op: &str) -> Result<Map<String, Json>, EnvError> {
+        let line = req.to_string() + "\n";
+        if let Err(e) = self
+            .stdin
+            .write_all(line.as_bytes())
+            .and_then(|_| self.stdin.flush())
+        {
+            return Err(self.fail(format!("writing `{op}` to the process failed: {e}")));
+        }
+        let until = Instant::now() + self.timeout;
+        let text = loop {
+            if interrupted() {
+                return Err(self.fail("interrupted by the user".into()));
+            }
+            let left = until.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                return Err(self.fail(format!(
+                    "no answer to `{op}` within {:.1} s",
+                    self.timeout.as_secs_f64()
+                )));
+            }
+            match self.lines.recv_timeout(left.min(Duration::from_millis(50))) {
+                Ok(Ok(t)) if t.trim().is_empty() => continue,
+                Ok(Ok(t)) => break t,
+                Ok(Err(why)) => return Err(self.fail(format!("the process wrote {why}"))),
+                Err(RecvTimeoutError::Timeout) => continue,
+                Err(RecvTimeoutError::Disconnected) => {
+                    let status = self.child.wait().map(|s| s.to_string()).unwrap_or_default();
+                    return Err(self.fail(format!(
+                        "the process ended ({status}) before answering `{op}`"
+                    )));
+                }
+            }
+        };
+        let answer: Map<String, Json> = match serde_json::from_str::<Json>(&text) {
+            Ok(Json::Object(m)) => m,
+            _ => {
+                let shown: String = text.chars().take(200).collect();
+                return Err(self.fail(format!(
+                    "the process answered `{op}` with a line that is not a JSON object: {shown:?}"
+                )));
+            }
+        };
+        match answer.get("op").and_then(Json::as_str) {
+            Some(o) if o == op => Ok(answer),
+            Some("error") => {
+                let msg = answer
+                    .get("message")
+                    .and_then(Json::as_str)
+                    .unwrap_or("(no message)");
+                Err(EnvError::Backend(format!("the process says: {msg}")))
+            }
+            other => Err(self.fail(format!("the process answered `{op}` with op {other:?}"))),
+        }
+    }
+
+    /// An error with the tail of the program's stderr; the program is killed.
+    fn fail(&mut self, why: String) -> EnvError {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+        std::thread::sleep(Duration::from_millis(20));
+        let tail: Vec<String> = self
+            .stderr
+            .lock()
+            .map(|t| t.iter().cloned().collect())
+            .unwrap_or_default();
+        if tail.is_empty() {
+            EnvError::Backend(why)
+        } else {
+            EnvError::Backend(format!(
+                "{why}; its stderr ended with:\n{}",
+                tail.join("\n")
+            ))
+        }
+    }
+
+    fn close(mut self) {
+        // Drop kills what has not exited by the deadline.
+        let _ = self.stdin.write_all(b"{\"op\":\"close\"}\n");
+        let _ = self.stdin.flush();
+        let until = Instant::now() + Duration::from_secs(1);
+        while Instant::now() < until {
+            if let Ok(Some(_)) = self.child.try_wait() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+impl Drop for Program {
+    fn drop(&mut self) {
+        if let Ok(None) = self.child.try_wait() {
+            let _ = self.child.kill();
+            let _ = self.child.wait();
+        }
+    }
+}
+
+/// Each channel the env file declares is one the program observes, with
+/// at least the declared fields.
+fn check_channels(
+    hello: &Map<String, Json>,
+    declared: &indexmap::IndexMap<String, Vec<String>>,
+    key: &str,
+) -> Result<(), String> {
+    let offered = hello.get("channels").and_then(Json::as_object);
+    for (ch, fields) in declared {
+        let Some(have) = offered.and_then(|o| o.get(ch)).and_then(Json::as_array) else {
+            return Err(format!(
+                "`{key}` does not observe the channel `{ch}` its env file declares"
+            ));
+        };
+        for f in fields {
+            if !have.iter().any(|h| h.as_str() == Some(f)) {
+                return Err(format!("`{key}`'s channel `{ch}` has no field `{f}`"));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Reads one line of at most [`MAX_LINE`] bytes (without its newline).
+fn read_line_capped(r: &mut impl BufRead, buf: &mut Vec<u8>) -> Result<usize, String> {
+    loop {
+        let chunk = r
+            .fill_buf()
+            .map_err(|e| format!("an unreadable line: {e}"))?;
+        if chunk.is_empty() {
+            return Ok(buf.len());
+        }
+        match chunk.iter().position(|&b| b == b'\n') {
+            Some(i) => {
+                buf.extend_from_slice(&chunk[..i]);
+                r.consume(i + 1);
+                return Ok(buf.len() + 1);
+            }
+            None => {
+                let n = chunk.len();
+                buf.extend_from_slice(chunk);
+                r.consume(n);
+                if buf.len() > MAX_LINE {
+                    return Err(format!("a line longer than {} MiB", MAX_LINE >> 20));
+                }
+            }
+        }
+    }
+}
+
+/// `${NAME}` and `${NAME:-default}` from the environment; a relative path
+/// (one that names an existing file next to the env file) made absolute.
+fn expand(arg: &str, base: &Path) -> String {
+    let mut out = String::new();
+    let mut rest = arg;
+    while let Some(i) = rest.find("${") {
+        out.push_str(&rest[..i]);
+        let Some(j) = rest[i..].find('}') else {
+            out.push_str(&rest[i..]);
+            rest = "";
+            break;
+        };
+        let inner = &rest[i + 2..i + j];
+        let (name, default) = match inner.split_once(":-") {
+            Some((n, d)) => (n, Some(d)),
+            None => (inner, None),
+        };
+        let v = std::env::var(name).ok().filter(|v| !v.is_empty());
+        out.push_str(&v.or(default.map(str::to_string)).unwrap_or_default());
+        rest = &rest[i + j + 1..];
+    }
+    out.push_str(rest);
+    let p = Path::new(&out);
+    if p.is_relative()
+        && (out.starts_with("./") || out.starts_with("../") || base.join(p).is_file())
+    {
+        let joined = std::path::absolute(base.join(p)).unwrap_or_else(|_| base.join(p));
+        return crate::spec::normalize(&joined).display().to_string();
+    }
+    out
+}
+
+/// The command line of a process env, for keying and messages.
+pub fn command_key(spec: &ProcessSpec, base: &Path) -> String {
+    spec.command
+        .iter()
+        .map(|a| expand(a, base))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// A process env running one episode.
+pub struct ProcessEnv {
+    world: World,
+    program: Option<Program>,
+    key: String,
+    /// Why the episode cannot go on, if it cannot.
+    broken: Option<EnvError>,
+    observations: Map<String, Json>,
+    valid: Option<Vec<String>>,
+    expert: Option<String>,
+    start: Map<String, Json>,
+}
+
+impl ProcessEnv {
+    /// Takes this thread's idle program for the command (or starts one) and
+    /// resets it with the seed and parameters. A failure is kept and every
+    /// call then says so (the episode ends as `env_error`).
+    pub fn open(
+        spec: &Arc<EnvSpec>,
+        vocab: Arc<Vocab>,
+        scene: &super::scene::Scene,
+        seed: u64,
+        task_params: &Map<String, Json>,
+    ) -> ProcessEnv {
+        let world = scene.world(vocab);
+        let mut env = ProcessEnv {
+            world,
+            program: None,
+            key: String::new(),
+            broken: None,
+            observations: Map::new(),
+            valid: None,
+            expert: None,
+            start: Map::new(),
+        };
+        let Some(ps) = &spec.process else {
+            env.broken = Some(EnvError::Backend("a process env needs `process:`".into()));
+            return env;
+        };
+        let base = spec.source_dir.clone().unwrap_or_default();
+        env.key = command_key(ps, &base);
+        let idle = IDLE.with(|m| m.borrow_mut().remove(&env.key));
+        let program = match idle {
+            Some(p) => Ok(p),
+            None => Program::start(ps, &base, &env.key),
+        };
+        let mut params = ps.params.clone();
+        params.extend(task_params.clone());
+        let program = program.and_then(|mut p| {
+            check_channels(&p.capabilities, &spec.channels, &env.key).map_err(|e| p.fail(e))?;
+            Ok(p)
+        });
+        match program {
+            Ok(mut p) => match p.ask(
+                json!({"op": "reset", "seed": seed, "params": params}),
+                "reset",
+            ) {
+                Ok(answer) => {
+                    env.program = Some(p);
+                    env.take(&answer);
+                    if let Some(task) = answer.get("task").and_then(Json::as_str) {
+                        env.world
+                            .names
+                            .insert("env_task".into(), Value::Str(task.to_string()));
+                        env.start.insert("env_task".into(), task.into());
+                    }
+                    for k in ["done", "success", "score", "reward"] {
+                        if let Some(v) = env.world.names.get(k) {
+                            env.start.insert(k.into(), v.to_json());
+                        }
+                    }
+                }
+                Err(e) => env.broken = Some(e),
+            },
+            Err(e) => env.broken = Some(e),
+        }
+        env
+    }
+
+    /// Keeps what an answer says: observations, valid actions, the expert's
+    /// next action, and the facts goals read.
+    fn take(&mut self, answer: &Map<String, Json>) -> Map<String, Json> {
+        if let Some(Json::Object(o)) = answer.get("observations") {
+            for (k, v) in o {
+                self.observations.insert(k.clone(), v.clone());
+            }
+        }
+        self.valid = answer
+            .get("valid_actions")
+            .and_then(Json::as_array)
+            .map(|a| {
+                a.iter()
+                    .filter_map(|x| x.as_str().map(str::to_string))
+                    .collect()
+            });
+        self.expert = answer
+            .get("expert")
+            .and_then(Json::as_str)
+            .map(str::to_string);
+        let mut facts = Map::new();
+        for k in ["done", "success", "score", "reward"] {
+            let v = answer.get(k).cloned().unwrap_or(match k {
+                "done" | "success" => Json::Bool(false),
+                _ => json!(0.0),
+            });
+            self.world.names.insert(k.into(), Value::from_json(&v));
+            facts.insert(k.into(), v);
+        }
+        facts
+    }
+
+    fn program(&mut self) -> Result<&mut Program, EnvError> {
+        if let Some(e) = &self.broken {
+            return Err(e.clone());
+        }
+        self.program
+            .as_mut()
+            .ok_or_else(|| EnvError::Backend("the process is gone".into()))
+    }
+}
+
+impl Drop for ProcessEnv {
+    /// A healthy program goes back to this thread for the next episode.
+    fn drop(&mut self) {
+        if let Some(p) = self.program.take() {
+            if self.broken.is_some() {
+                drop(p);
+                return;
+            }
+            let key = self.key.clone();
+            IDLE.with(|m| {
+                if let Some(old) = m.borrow_mut().insert(key, p) {
+                    old.close();
+                }
+            });
+        }
+    }
+}
+
+/// Closes this thread's idle programs (an eval worker calls it when done).
+pub fn close_idle() {
+    let all: Vec<Program> = IDLE.with(|m| m.borrow_mut().drain().map(|(_, p)| p).collect());
+    for p in all {
+        p.close();
+    }
+}
+
+impl Environment for ProcessEnv {
+    fn world(&self) -> &World {
+        &self.world
+    }
+
+    fn world_mut(&mut self) -> &mut World {
+        &mut self.world
+    }
+
+    fn execute(&mut self, a: &Action) -> Result<ActResult, EnvError> {
+        let text = a.args.values().cloned().collect::<Vec<_>>().join(" ");
+        let req = json!({"op": "act", "action": {"skill": a.skill, "args": a.args, "text": text}});
+        let answer = match self.program()?.ask(req, "act") {
+            Ok(a) => a,
+            Err(e) => {
+                self.broken = Some(e.clone());
+                return Err(e);
+            }
+        };
+        let facts = self.take(&answer);
+        Ok(ActResult {
+            ok: answer.get("ok").and_then(Json::as_bool).unwrap_or(true),
+            detail: answer
+                .get("detail")
+                .and_then(Json::as_str)
+                .map(str::to_string),
+            disturbance: None,
+            facts,
+        })
+    }
+
+    fn observe(
+        &mut self,
+        channel: &str,
+        _ctx: &ObserveContext,
+    ) -> Result<Map<String, Json>, EnvError> {
+        self.program()?;
+        match self.observations.get(channel) {
+            Some(Json::Object(fields)) => Ok(fields.clone()),
+            Some(other) => Err(EnvError::Backend(format!(
+                "the process's `{channel}` observation is {other}, not an object of fields"
+            ))),
+            None => Err(EnvError::Backend(format!(
+                "the process gave no `{channel}` observation"
+            ))),
+        }
+    }
+
+    fn successors(&self, _w: &World) -> Vec<(Action, World)> {
+        vec![]
+    }
+
+    fn model(&self, w: &World, _a: &Action) -> Result<World, EnvError> {
+        Ok(w.clone())
+    }
+
+    fn affordance(&self, a: &Action) -> f64 {
+        match &self.valid {
+            Some(v) if a.args.values().any(|x| v.contains(x)) => 1.0,
+            Some(_) => 0.0,
+            None => 1.0,
+        }
+    }
+
+    fn valid_actions(&self) -> Option<Vec<String>> {
+        self.valid.clone()
+    }
+
+    fn expert(&self) -> Option<String> {
+        self.expert.clone()
+    }
+
+    fn start_facts(&self) -> Map<String, Json> {
+        self.start.clone()
+    }
+
+    fn failure(&self) -> Option<EnvError> {
+        self.broken.clone()
+    }
+}
