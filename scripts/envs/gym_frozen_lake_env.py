@@ -34,7 +34,7 @@ def answer(op, done=False, success=False, reward=0.0, **extra):
     r, c = divmod(state, len(desc[0]))
     gr, gc = next((i, row.index("G")) for i, row in enumerate(desc) if "G" in row)
     obs = f"You are at row {r}, column {c}, on {TILES[desc[r][c]]}. The goal is at row {gr}, column {gc}."
-    return {"op": op, "observations": {"observation": {"text": obs}}, "valid_actions": sorted(MOVES),
+    return {"op": op, "observations": {"observation": {"message": obs}}, "valid_actions": sorted(MOVES),
             "expert": None if done else expert(), "done": done, "success": success,
             "score": 1.0 if success else 0.0, "reward": reward, **extra}
 
@@ -43,7 +43,7 @@ def handle(req):
     if req.get("op") == "hello":
         return {"op": "hello", "protocol": 1, "name": "gym_frozen_lake",
                 "capabilities": {"valid_actions": True, "expert": True, "seeding": True},
-                "channels": {"observation": ["text"]}}
+                "channels": {"observation": ["message"]}}
     if req.get("op") == "reset":
         p = req.get("params") or {}
         env = gym.make("FrozenLake-v1", is_slippery=bool(p.get("is_slippery", False)),

@@ -192,7 +192,7 @@ def check_step(answer, op, caps, channels):
         for field in fields:
             if field not in obs[name]:
                 raise Violation("%s: channel %r lacks field %r" % (op, name, field))
-            if field == "text" and not isinstance(obs[name][field], str):
+            if field == "message" and not isinstance(obs[name][field], str):
                 raise Violation("%s: %s.text is not a string" % (op, name))
     for key in ("done", "success"):
         need(answer, key, (bool,), op)

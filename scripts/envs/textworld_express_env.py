@@ -27,7 +27,7 @@ import time
 
 PROTOCOL = 1
 NAME = "textworld_express"
-CHANNELS = {"observation": ["text"], "look": ["text"], "inventory": ["text"]}
+CHANNELS = {"observation": ["message"], "look": ["message"], "inventory": ["message"]}
 
 # What the engine answers to a command it does not parse (1.1.0 says
 # "Unknown action: I'm not sure what you mean."); the others are kept for
@@ -71,7 +71,14 @@ class Adapter:
     def ensure_env(self):
         if self.env is None:
             t0 = time.monotonic()
-            from textworld_express import TextWorldExpressEnv  # slow: py4j + JVM
+            try:
+                from textworld_express import TextWorldExpressEnv  # slow: py4j + JVM
+            except ImportError as e:
+                raise RuntimeError(
+                    "textworld_express is not installed for %s (%s): run "
+                    "scripts/process-envs.sh install, then "
+                    'eval "$(scripts/process-envs.sh env)"' % (sys.executable, e)
+                ) from e
 
             self.env = TextWorldExpressEnv(envStepLimit=self.step_limit)
             log("JVM started in %.2fs" % (time.monotonic() - t0))
@@ -219,9 +226,9 @@ class Adapter:
     @staticmethod
     def observations(obs, infos):
         return {
-            "observation": {"text": one_line(obs)},
-            "look": {"text": one_line(infos.get("look"))},
-            "inventory": {"text": one_line(infos.get("inventory"))},
+            "observation": {"message": one_line(obs)},
+            "look": {"message": one_line(infos.get("look"))},
+            "inventory": {"message": one_line(infos.get("inventory"))},
         }
 
 

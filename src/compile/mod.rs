@@ -362,19 +362,6 @@ impl Compiler {
                 }
             }
         }
-        let channels = ["objects", "success", "scene", "human"];
-        for v in spec.variants.values() {
-            for ch in v.feedback.iter().flatten() {
-                if !channels.contains(&ch.value.as_str()) {
-                    let d =
-                        self.loader
-                            .unknown_name(ch.span, "feedback channel", &ch.value, &channels);
-                    if !diags.contains(&d) {
-                        diags.push(d);
-                    }
-                }
-            }
-        }
         let planner = match &spec.planner {
             Some(p) => {
                 let path = self.loader.resolve_spanned(p);

@@ -516,6 +516,12 @@ pub fn run_episode_with(
 /// The exact prompt of the first planning step of a task at a seed.
 pub fn first_prompt(task: &CompiledTask, seed: u64) -> Result<String> {
     let mut ep = Episode::new(task, seed, None)?;
+    if let Some(e) = ep.env.failure() {
+        return Err(Error::run(format!(
+            "{}: the env did not start: {e}",
+            task.path.display()
+        )));
+    }
     let mut sink = sink::Memory::default();
     let mut human = human::Scripted::new(&task.human);
     match ep.advance(&mut human, &mut sink)? {
