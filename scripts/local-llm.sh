@@ -173,9 +173,15 @@ case "$cmd" in
     env)
         # For the integration test (tests/real_llm.rs): the server, and the
         # Python and model the reference scores are computed with.
-        echo "export MONOLOGUE_LLM_URL=$url"
-        echo "export MONOLOGUE_LLM_PYTHON=$py"
-        echo "export MONOLOGUE_LLM_MODEL=$(model_path)"
+        # With --model gemma3, the Gemma server's URL (the constrained tests
+        # run against both models).
+        if [ "$model" = gemma3 ]; then
+            echo "export MONOLOGUE_GEMMA_URL=$url"
+        else
+            echo "export MONOLOGUE_LLM_URL=$url"
+            echo "export MONOLOGUE_LLM_PYTHON=$py"
+            echo "export MONOLOGUE_LLM_MODEL=$(model_path)"
+        fi
         ;;
     *)
         echo "usage: $0 install|start|stop|status|env [DIR] [--model smollm2|gemma3]" >&2

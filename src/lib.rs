@@ -10,6 +10,7 @@
 
 mod cancel;
 mod compile;
+mod constrain;
 mod env;
 mod error;
 mod eval;
@@ -27,6 +28,7 @@ mod transcript;
 
 pub use cancel::{interrupt, interrupted};
 pub use compile::{CheckReport, CompiledSuite, CompiledTask, Compiler, check_paths};
+pub use constrain::{Line, MAX_CHOICES, Vocabulary};
 pub use env::process::close_idle as close_processes;
 pub use env::{ActResult, Action, EnvError};
 pub use error::{Diagnostic, Error, ErrorKind, Result, Severity};
@@ -37,7 +39,7 @@ pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};
 pub use replay::{EnvMode, Report, RunReport, fork, picture_at, replay, replay_dir, task_of};
 pub use run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
 pub use run::sink::{Memory, Recorder, Sink};
-pub use run::{Setup, first_prompt, run_episode, run_episode_with};
+pub use run::{Setup, first_line, first_prompt, run_episode, run_episode_with};
 pub use snap::{Artefact, Difference, Mode as SnapMode, SnapOptions, SnapReport, run as snap};
 pub use spec::types::{SpecKind, VariantSpec};
 pub use spec::{project_specs, schema};
@@ -54,6 +56,10 @@ pub mod internals {
     /// See the crate's `compile` module.
     pub mod compile {
         pub use crate::compile::*;
+    }
+    /// See the crate's `constrain` module.
+    pub mod constrain {
+        pub use crate::constrain::*;
     }
     /// See the crate's `env` module.
     pub mod env {

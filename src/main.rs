@@ -5,8 +5,8 @@ use clap::{Parser, Subcommand, ValueEnum};
 use monologue::{
     Compiler, Difference, EndReason, EnvMode, Error, EvalOptions, Human, PlannerConfig,
     PlannerOptions, Recorder, Result, ScriptedHuman, SnapMode, SnapOptions, SpecKind,
-    TerminalHuman, Transcript, VariantSpec, check_paths, eval_suite, first_prompt, interrupted,
-    picture_at, run_episode,
+    TerminalHuman, Transcript, VariantSpec, check_paths, eval_suite, first_line, first_prompt,
+    interrupted, picture_at, run_episode,
 };
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -61,6 +61,17 @@ enum Command {
         /// Scene seed.
         #[arg(long, default_value_t = 0)]
         seed: u64,
+    },
+    /// The language of the planner's first line, as constrained decoding takes it.
+    Grammar {
+        /// The task file.
+        task: PathBuf,
+        /// Scene seed (the vocabulary is the world's at the first Plan node).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Which form.
+        #[arg(long = "as", value_enum, default_value_t = GrammarAs::Gbnf)]
+        form: GrammarAs,
     },
     /// Run one episode, print its text as it grows and record it as JSONL.
     Run {
@@ -247,6 +258,19 @@ impl LlmArgs {
     }
 }
 
+/// Forms of `monologue grammar`.
+#[derive(Clone, Copy, ValueEnum)]
+enum GrammarAs {
+    /// A GBNF grammar (llama.cpp `grammar`).
+    Gbnf,
+    /// An anchored regular expression (guided regex).
+    Regex,
+    /// Every line, one per line (guided choice), when finite.
+    Choices,
+    /// A JSON Schema of the line as an object (structured outputs).
+    JsonSchema,
+}
+
 #[derive(Clone, Copy, ValueEnum)]
 enum HumanArg {
     /// Answers and remarks from the task file.
@@ -361,6 +385,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
     match cmd {
         Command::Check { paths } => check(paths),
         Command::Render { task, seed } => render(&task, seed),
+        Command::Grammar { task, seed, form } => grammar(&task, seed, form),
         Command::Run {
             task,
             planner,
@@ -478,6 +503,32 @@ fn render(task: &Path, seed: u64) -> Result<ExitCode> {
     let t = Compiler::new().compile_task(task)?;
     out!("{}", first_prompt(&t, seed)?);
     Ok(ExitCode::SUCCESS)
+}
+
+fn grammar(task: &Path, seed: u64, form: GrammarAs) -> Result<ExitCode> {
+    let t = Compiler::new().compile_task(task)?;
+    let line = first_line(&t, seed)?;
+    let text = match form {
+        GrammarAs::Gbnf => line.gbnf(),
+        GrammarAs::Regex => format!("{}\n", line.regex()),
+        GrammarAs::JsonSchema => json_text(&line.json_schema()),
+        GrammarAs::Choices => match line.choices() {
+            Some(lines) => json_text(&lines.into()),
+            None => {
+                return Err(Error::input(format!(
+                    "{}: the first line has free text or more than {} alternatives; it has no finite list (use --as gbnf or regex)",
+                    task.display(),
+                    monologue::MAX_CHOICES
+                )));
+            }
+        },
+    };
+    out!("{text}");
+    Ok(ExitCode::SUCCESS)
+}
+
+fn json_text(v: &serde_json::Value) -> String {
+    format!("{}\n", serde_json::to_string_pretty(v).unwrap_or_default())
 }
 
 fn run_one(

@@ -203,3 +203,103 @@ fn saycan_scores_match_the_models_own_log_likelihoods() {
         }
     }
 }
+
+const NEEDS_GEMMA: &str = "needs both local LLM servers: eval \"$(scripts/local-llm.sh env)\"; scripts/local-llm.sh start --model gemma3; eval \"$(scripts/local-llm.sh env --model gemma3)\"";
+
+/// Constrained planners write only lines the format parses: no `invalid`
+/// event in any episode, with SmolLM2 and Gemma 3, a grammar and a JSON
+/// Schema, on a kitchen and a sim task.
+#[test]
+#[ignore = "needs both local LLM servers: scripts/local-llm.sh start [--model gemma3], eval their env, cargo test --release --test real_llm -- --ignored"]
+fn constrained_lines_always_parse() {
+    let smol = server();
+    let gemma = std::env::var("MONOLOGUE_GEMMA_URL")
+        .ok()
+        .filter(|u| !u.is_empty())
+        .unwrap_or_else(|| panic!("MONOLOGUE_GEMMA_URL is not set: {NEEDS_GEMMA}"));
+    let _turn = SERVER.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tmp("constrained");
+    let cache = dir.join("responses.sqlite");
+    let mut c = Compiler::new();
+    for (path, seed) in TASKS {
+        let task = c.compile_task(Path::new(path)).unwrap();
+        for (file, url) in [
+            ("specs/planners/smollm2_grammar.yaml", &smol),
+            ("specs/planners/gemma3_grammar.yaml", &gemma),
+            ("specs/planners/gemma3_chat.yaml", &gemma),
+        ] {
+            let cfg = planner(&mut c, file, url, &cache);
+            let t = record(&task, seed, &cfg, &dir.join("episode.jsonl"));
+            let what = format!("{path} with {file}");
+            let o = t.outcome.as_ref().expect("finished");
+            assert!(
+                !matches!(
+                    o.reason,
+                    EndReason::PlannerError | EndReason::EnvError | EndReason::Invalid
+                ),
+                "{what}: {o:?}"
+            );
+            let invalid = t.events.iter().filter(|e| e.kind == "invalid").count();
+            assert_eq!(invalid, 0, "{what}: {invalid} invalid events");
+            assert!(o.planner_calls > 0, "{what}: {o:?}");
+        }
+    }
+}
+
+/// Every shipped task's first-line grammar loads in llama.cpp's own GBNF
+/// parser (`LlamaGrammar.from_string`, which refuses what the server would).
+#[test]
+#[ignore = "needs the local LLM server's Python: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test real_llm -- --ignored"]
+fn every_grammar_loads_in_llama_cpp() {
+    let python = std::env::var("MONOLOGUE_LLM_PYTHON")
+        .unwrap_or_else(|_| panic!("MONOLOGUE_LLM_PYTHON is not set: {NEEDS_SERVER}"));
+    let mut grammars = vec![];
+    for entry in walk("specs/tasks") {
+        if entry.to_string_lossy().contains("textworld") {
+            continue;
+        }
+        let task = Compiler::new().compile_task(&entry).unwrap();
+        let line = monologue::first_line(&task, 0).unwrap();
+        grammars.push(serde_json::json!({"path": entry, "gbnf": line.gbnf()}));
+    }
+    assert!(grammars.len() > 10);
+    let script = r#"
+import json, sys
+from llama_cpp import LlamaGrammar
+bad = []
+for g in json.load(sys.stdin):
+    try:
+        LlamaGrammar.from_string(g["gbnf"], verbose=False)
+    except Exception as e:
+        bad.append(f"{g['path']}: {e}")
+print("\n".join(bad))
+sys.exit(1 if bad else 0)
+"#;
+    let mut child = Command::new(&python)
+        .args(["-c", script])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    serde_json::to_writer(child.stdin.take().unwrap(), &grammars).unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "grammars llama.cpp refuses:\n{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+}
+
+fn walk(dir: &str) -> Vec<PathBuf> {
+    let mut out = vec![];
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            out.extend(walk(p.to_str().unwrap()));
+        } else if p.extension().is_some_and(|x| x == "yaml") {
+            out.push(p);
+        }
+    }
+    out.sort();
+    out
+}

@@ -3,6 +3,7 @@
 //! the goal), `text_feedback` (sees only what the prompt shows), `scripted`.
 
 pub mod cache;
+mod chat;
 pub mod lines;
 pub mod openai;
 pub mod oracle;
@@ -16,6 +17,7 @@ use crate::error::{Error, Result};
 use crate::lang::expr::Expr;
 use crate::record::Event;
 use crate::spec::types::{PlannerSpec, PlannerType};
+pub use chat::turns as chat_turns;
 use serde_json::Value as Json;
 use std::path::{Path, PathBuf};
 
@@ -162,6 +164,11 @@ impl PlannerConfig {
                 timeout_s: 60.0,
                 attempts: 5,
                 backoff_ms: 500,
+                constrain: Default::default(),
+                constrain_field: None,
+                schema_style: Default::default(),
+                system: None,
+                messages: Default::default(),
                 completions: vec![],
                 file: None,
                 score_max_tokens: 0,

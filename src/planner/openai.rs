@@ -10,10 +10,12 @@
 //! read from the environment and only ever sent as a header.
 
 use super::cache::{self, Cache};
+use super::chat;
 use super::{Completion, PlanRequest, Planner, PlannerError, PlannerOptions};
 use crate::cancel::interrupted;
+use crate::constrain::{Line, MAX_CHOICES, Vocabulary};
 use crate::error::{Error, Result};
-use crate::spec::types::{ApiMode, PlannerSpec};
+use crate::spec::types::{ApiMode, Constrain, PlannerSpec, SchemaStyle};
 use rand::Rng;
 use serde_json::{Value as Json, json};
 use std::time::{Duration, Instant};
@@ -462,40 +464,95 @@ fn text_of(v: &Json, chat: bool) -> std::result::Result<String, String> {
     })
 }
 
+impl OpenAi {
+    /// The request for a generated line: the prompt (or its messages), the
+    /// sampling settings, and the constraint of the line, if any.
+    fn body(
+        &self,
+        req: &PlanRequest,
+        line: Option<&Line>,
+    ) -> std::result::Result<Json, PlannerError> {
+        let mut body = json!({
+            "model": self.model(),
+            "max_tokens": self.spec.max_tokens,
+            "temperature": self.spec.temperature,
+            "stop": self.stops(req),
+        });
+        if self.spec.mode == ApiMode::Chat {
+            body["messages"] = chat::messages(&self.spec, req).into();
+        } else {
+            body["prompt"] = req.prompt.into();
+        }
+        let Some(line) = line else {
+            return Ok(body);
+        };
+        let field = self
+            .spec
+            .constrain_field
+            .clone()
+            .unwrap_or_else(|| self.spec.constrain.default_field().to_string());
+        body[field.as_str()] = match self.spec.constrain {
+            Constrain::None => return Ok(body),
+            Constrain::Grammar => line.gbnf().into(),
+            Constrain::Regex => line.regex().into(),
+            Constrain::Choice => line.choices().map(Json::from).ok_or_else(|| {
+                PlannerError::Unsupported(format!(
+                    "`constrain: choice` needs a finite line, and this one has free text or more than {MAX_CHOICES} alternatives: use `grammar` or `regex`"
+                ))
+            })?,
+            Constrain::JsonSchema if field == "response_format" => match self.spec.schema_style {
+                SchemaStyle::Openai => json!({
+                    "type": "json_schema",
+                    "json_schema": {"name": "line", "strict": true, "schema": line.json_schema()},
+                }),
+                SchemaStyle::LlamaCpp => json!({"type": "json_object", "schema": line.json_schema()}),
+            },
+            Constrain::JsonSchema => line.json_schema(),
+        };
+        // A JSON reply may span lines: stop strings would cut it.
+        if self.spec.constrain == Constrain::JsonSchema
+            && let Some(o) = body.as_object_mut()
+        {
+            o.remove("stop");
+        }
+        Ok(body)
+    }
+}
+
 impl Planner for OpenAi {
     fn complete(&mut self, req: &PlanRequest) -> std::result::Result<Completion, PlannerError> {
         let chat = self.spec.mode == ApiMode::Chat;
-        let (endpoint, body) = if chat {
-            let system = "You continue a transcript of a robot planner. Reply with the text that comes next on the current line only.";
-            (
-                "chat/completions",
-                json!({
-                    "model": self.model(),
-                    "messages": [{"role": "system", "content": system}, {"role": "user", "content": req.prompt}],
-                    "max_tokens": self.spec.max_tokens,
-                    "temperature": self.spec.temperature,
-                    "stop": self.stops(req),
-                }),
-            )
+        let line = (!self.spec.constrain.is_none())
+            .then(|| Line::of(req.task, req.kind, req.suffixes, &Vocabulary::now(req.env)));
+        let body = self.body(req, line.as_ref())?;
+        let endpoint = if chat {
+            "chat/completions"
         } else {
-            (
-                "completions",
-                json!({
-                    "model": self.model(),
-                    "prompt": req.prompt,
-                    "max_tokens": self.spec.max_tokens,
-                    "temperature": self.spec.temperature,
-                    "stop": self.stops(req),
-                }),
-            )
+            "completions"
         };
         let (v, mut c) = self.request(endpoint, &body, &|v| text_of(v, chat).map(|_| ()))?;
         let text = text_of(&v, chat).map_err(PlannerError::Server)?;
-        c.text = if chat {
-            let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
-            continuation(req.prompt, first)
-        } else {
-            text
+        c.text = match (&line, self.spec.constrain) {
+            (Some(line), Constrain::JsonSchema) => {
+                let object: Json = serde_json::from_str(text.trim()).map_err(|e| {
+                    PlannerError::Server(format!(
+                        "the reply is not the JSON the schema asks for ({e}): {}",
+                        snippet(&text)
+                    ))
+                })?;
+                line.render_json(req.task, &object).map_err(|e| {
+                    PlannerError::Server(format!(
+                        "the reply's JSON does not make a line ({e}): {}",
+                        snippet(&text)
+                    ))
+                })?
+            }
+            (Some(_), _) => text.lines().next().unwrap_or("").to_string(),
+            (None, _) if chat => {
+                let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
+                continuation(req.prompt, first)
+            }
+            (None, _) => text,
         };
         // Servers honour at most four stop strings (some none): cut here too.
         if let Some(cut) = req

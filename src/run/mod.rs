@@ -513,6 +513,36 @@ pub fn run_episode_with(
     Ok(outcome)
 }
 
+/// The language of the planner's first line in an episode of `task` at
+/// `seed`: the Plan node's kind and suffixes, with the vocabulary of the
+/// world at that point (what a constrained planner sends with its request).
+pub fn first_line(task: &CompiledTask, seed: u64) -> Result<crate::constrain::Line> {
+    let mut ep = Episode::new(task, seed, None)?;
+    if let Some(e) = ep.env.failure() {
+        return Err(Error::run(format!(
+            "{}: the env did not start: {e}",
+            task.path.display()
+        )));
+    }
+    let mut sink = sink::Memory::default();
+    let mut human = human::Scripted::new(&task.human);
+    match ep.advance(&mut human, &mut sink)? {
+        Stop::Plan(node) => match &task.graph.nodes[node].op {
+            crate::graph::Op::Plan { kind, suffixes } => {
+                let vocab = crate::constrain::Vocabulary::now(ep.env.as_ref());
+                Ok(crate::constrain::Line::of(task, *kind, suffixes, &vocab))
+            }
+            _ => Err(Error::run(
+                "the episode stopped at a node that is not a Plan node",
+            )),
+        },
+        Stop::End(..) => Err(Error::input(format!(
+            "{}: the flow ends before the planner is asked anything",
+            task.path.display()
+        ))),
+    }
+}
+
 /// The exact prompt of the first planning step of a task at a seed.
 pub fn first_prompt(task: &CompiledTask, seed: u64) -> Result<String> {
     let mut ep = Episode::new(task, seed, None)?;

@@ -4,6 +4,7 @@
 
 use super::{Episode, Stats};
 use crate::cancel::interrupted;
+use crate::constrain::Vocabulary;
 use crate::env::Action;
 use crate::error::{Error, Result};
 use crate::graph::{EndReason, Op};
@@ -68,21 +69,9 @@ impl Episode<'_> {
     /// SayCan candidates for an action kind: every form with every argument the scene offers.
     fn candidates(&self, kind: usize) -> Vec<(Action, String)> {
         let task = self.task;
-        let w = self.env.world();
         let fmt = &task.format.format;
-        let objects: Vec<String> = w.objects.iter().map(|o| o.info.name.clone()).collect();
-        let locations: Vec<String> = w.vocab.locations.keys().cloned().collect();
-        let values = |ty: &ArgType| -> Vec<String> {
-            match ty {
-                ArgType::Object => objects.clone(),
-                ArgType::Location => locations.clone(),
-                ArgType::Place => objects.iter().chain(&locations).cloned().collect(),
-                ArgType::Drawer => w.vocab.drawers.clone(),
-                ArgType::Color => w.vocab.colors.keys().cloned().collect(),
-                ArgType::Action => self.env.valid_actions().unwrap_or_default(),
-                ArgType::Str | ArgType::Int => vec![],
-            }
-        };
+        let vocab = Vocabulary::now(self.env.as_ref());
+        let values = |ty: &ArgType| vocab.values(*ty).unwrap_or_default();
         let mut out = vec![];
         for (skill, args) in &task.env.spec.skills {
             if !fmt.kinds[kind].forms.iter().any(|f| &f.skill == skill) {

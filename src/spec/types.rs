@@ -713,6 +713,27 @@ pub struct PlannerSpec {
     /// results depend on the order it saw them in wants 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_parallel: Option<u32>,
+    /// Constrained decoding: the language of the next line (from the
+    /// format's forms and the env's vocabulary now) sent with each request.
+    #[serde(default, skip_serializing_if = "Constrain::is_none")]
+    pub constrain: Constrain,
+    /// The request field the constraint goes in, for servers that spell it
+    /// differently. Default: `grammar` (llama.cpp), `guided_regex`,
+    /// `guided_choice` (vLLM), `response_format` (OpenAI's JSON Schema
+    /// wrapper; any other field gets the bare schema, e.g. Ollama's `format`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub constrain_field: Option<String>,
+    /// How a JSON Schema is wrapped in `response_format`: OpenAI's
+    /// `{"type": "json_schema", "json_schema": {...}}` or llama-cpp-python's
+    /// `{"type": "json_object", "schema": ...}`.
+    #[serde(default, skip_serializing_if = "SchemaStyle::is_openai")]
+    pub schema_style: SchemaStyle,
+    /// Chat mode: the system message (`""` sends none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub system: Option<String>,
+    /// Chat mode: how the prompt becomes messages.
+    #[serde(default, skip_serializing_if = "MessageLayout::is_single")]
+    pub messages: MessageLayout,
     /// Scripted completions, in order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub completions: Vec<String>,
@@ -749,6 +770,79 @@ pub enum PlannerType {
     Recorded,
     /// Sees only the prompt text and follows the paper's feedback protocol.
     TextFeedback,
+}
+
+/// What constrains a generated line (see `monologue grammar`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Constrain {
+    /// Free generation; the line is parsed afterwards.
+    #[default]
+    None,
+    /// A GBNF grammar (llama.cpp, llama-cpp-python).
+    Grammar,
+    /// A regular expression (vLLM, SGLang guided regex).
+    Regex,
+    /// The list of every line (guided choice), when it is finite.
+    Choice,
+    /// A JSON Schema of the line as an object (structured outputs); the
+    /// line is rendered from the object the server returns.
+    JsonSchema,
+}
+
+impl Constrain {
+    /// No constraint.
+    pub fn is_none(&self) -> bool {
+        *self == Constrain::None
+    }
+
+    /// The request field it goes in by default.
+    pub fn default_field(&self) -> &'static str {
+        match self {
+            Constrain::None => "",
+            Constrain::Grammar => "grammar",
+            Constrain::Regex => "guided_regex",
+            Constrain::Choice => "guided_choice",
+            Constrain::JsonSchema => "response_format",
+        }
+    }
+}
+
+/// How `response_format` carries a JSON Schema.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SchemaStyle {
+    /// `{"type": "json_schema", "json_schema": {"name", "strict", "schema"}}`.
+    #[default]
+    Openai,
+    /// `{"type": "json_object", "schema": ...}` (llama-cpp-python).
+    LlamaCpp,
+}
+
+impl SchemaStyle {
+    /// The default style.
+    pub fn is_openai(&self) -> bool {
+        *self == SchemaStyle::Openai
+    }
+}
+
+/// How a chat planner lays the prompt out into messages.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum MessageLayout {
+    /// The whole prompt as one user message.
+    #[default]
+    Single,
+    /// The planner's own lines (few-shot and this episode's) as assistant
+    /// turns, everything between them as user turns, ending with the cue.
+    Turns,
+}
+
+impl MessageLayout {
+    /// The default layout.
+    pub fn is_single(&self) -> bool {
+        *self == MessageLayout::Single
+    }
 }
 
 /// OpenAI API modes.
