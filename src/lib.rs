@@ -20,6 +20,7 @@ mod planner;
 mod prompt;
 mod record;
 mod replay;
+mod report;
 mod run;
 mod snap;
 mod source;
@@ -37,6 +38,7 @@ pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError,
 pub use record::{EndReason, Event, Header, Outcome, Transcript};
 pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};
 pub use replay::{EnvMode, Report, RunReport, fork, picture_at, replay, replay_dir, task_of};
+pub use report::{ReportOptions, ReportStats, write_report};
 pub use run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
 pub use run::sink::{Memory, Recorder, Sink};
 pub use run::{Setup, first_line, first_prompt, run_episode, run_episode_with};
@@ -96,6 +98,10 @@ pub mod internals {
     /// See the crate's `replay` module.
     pub mod replay {
         pub use crate::replay::*;
+    }
+    /// See the crate's `report` module.
+    pub mod report {
+        pub use crate::report::*;
     }
     /// See the crate's `run` module.
     pub mod run {

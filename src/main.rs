@@ -4,9 +4,9 @@
 use clap::{Parser, Subcommand, ValueEnum};
 use monologue::{
     Compiler, Difference, EndReason, EnvMode, Error, EvalOptions, Human, PlannerConfig,
-    PlannerOptions, Recorder, Result, ScriptedHuman, SnapMode, SnapOptions, SpecKind,
-    TerminalHuman, Transcript, VariantSpec, check_paths, eval_suite, first_line, first_prompt,
-    interrupted, picture_at, run_episode,
+    PlannerOptions, Recorder, ReportOptions, Result, ScriptedHuman, SnapMode, SnapOptions,
+    SpecKind, TerminalHuman, Transcript, VariantSpec, check_paths, eval_suite, first_line,
+    first_prompt, interrupted, picture_at, run_episode, write_report,
 };
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -111,8 +111,25 @@ enum Command {
         /// The planner file (default: the suite's, else the oracle).
         #[arg(long)]
         planner: Option<PathBuf>,
+        /// Also write the HTML report, to OUT/report.
+        #[arg(long)]
+        report: bool,
         #[command(flatten)]
         llm: LlmArgs,
+    },
+    /// A run as a static HTML site: summary, episodes, episode pages, and a comparison with another run.
+    Report {
+        /// The run directory (`eval --out`).
+        run: PathBuf,
+        /// Another run directory to compare with.
+        #[arg(long)]
+        against: Option<PathBuf>,
+        /// Where the site goes (open OUT/index.html).
+        #[arg(long)]
+        out: PathBuf,
+        /// Worker threads (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
     },
     /// Draw the table of a tabletop task from above, at the start or at a step of a transcript.
     Scene {
@@ -409,8 +426,15 @@ fn run(cmd: Command) -> Result<ExitCode> {
             episodes,
             jobs,
             planner,
+            report,
             llm,
-        } => eval(&suite, out, episodes, jobs, planner, &llm),
+        } => eval(&suite, out, episodes, jobs, planner, report, &llm),
+        Command::Report {
+            run,
+            against,
+            out,
+            jobs,
+        } => report(run, against, out, jobs),
         Command::Scene {
             task,
             seed,
@@ -593,17 +617,14 @@ fn eval(
     episodes: Option<u32>,
     jobs: Option<usize>,
     planner: Option<PathBuf>,
+    with_report: bool,
     llm: &LlmArgs,
 ) -> Result<ExitCode> {
     let mut c = Compiler::new();
     let s = c.compile_suite(suite)?;
     let planner_path = planner.or_else(|| s.planner.clone());
     let config = planner_config(&mut c, planner_path.as_deref(), llm)?;
-    let jobs = jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-    });
+    let jobs = jobs.unwrap_or_else(cores);
     let opts = EvalOptions {
         out: out.clone(),
         jobs,
@@ -615,11 +636,49 @@ fn eval(
     let summary = eval_suite(&mut c, &s, &opts)?;
     out!("{}", summary.markdown());
     eprintln!("summaries in {}/summary.md, .json, .csv", out.display());
+    if with_report && !interrupted() {
+        report(out.clone(), None, out.join("report"), Some(jobs))?;
+    }
     Ok(if interrupted() {
         ExitCode::from(130)
     } else {
         ExitCode::SUCCESS
     })
+}
+
+fn cores() -> usize {
+    std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1)
+}
+
+fn report(
+    run: PathBuf,
+    against: Option<PathBuf>,
+    out: PathBuf,
+    jobs: Option<usize>,
+) -> Result<ExitCode> {
+    let started = std::time::Instant::now();
+    let stats = write_report(&ReportOptions {
+        run,
+        against,
+        out: out.clone(),
+        jobs: jobs.unwrap_or_else(cores),
+    })?;
+    eprintln!(
+        "report: {} episodes, {} pictures, {} problem files{} in {:.1} s -> {}",
+        stats.episodes,
+        stats.pictures,
+        stats.problems,
+        if stats.flipped > 0 {
+            format!(", {} flipped", stats.flipped)
+        } else {
+            String::new()
+        },
+        started.elapsed().as_secs_f64(),
+        out.join("index.html").display()
+    );
+    Ok(ExitCode::SUCCESS)
 }
 
 fn scene(

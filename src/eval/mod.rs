@@ -6,7 +6,7 @@
 pub mod manifest;
 mod summary;
 
-pub use summary::{Row, Summary, Tally, summarize, wilson};
+pub use summary::{Row, Summary, Tally, row, summarize, wilson};
 
 use crate::cancel::interrupted;
 use crate::compile::{CompiledSuite, CompiledTask, Compiler};

@@ -105,7 +105,7 @@ impl Tally {
 }
 
 /// A summary row of a group of episodes, of which `expected` were to run.
-fn row(family: &str, task: &str, variant: &str, t: &Tally, expected: u64) -> Row {
+pub fn row(family: &str, task: &str, variant: &str, t: &Tally, expected: u64) -> Row {
     let (n, k) = (t.episodes, t.successes);
     let (lo, hi) = wilson(k, n);
     Row {

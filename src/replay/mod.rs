@@ -20,7 +20,7 @@ use crate::run::sink::{Memory, Sink};
 use crate::spec::Spanned;
 use crate::spec::types::VariantSpec;
 pub use compare::{Divergence, What, compare};
-pub use picture::picture_at;
+pub use picture::{picture_at, pictures};
 pub use recorded::{RecordedEnv, RecordedHuman, RecordedPlanner};
 use serde::Serialize;
 use serde_json::Value as Json;
@@ -209,6 +209,42 @@ fn run_again(
         })
         .collect();
     Ok((events, outcome))
+}
+
+/// The prompts the planner saw in a recorded episode, in order, made
+/// again by replaying it against its recorded feedback.
+pub fn prompts(task: &CompiledTask, recorded: &Transcript) -> Result<Vec<String>> {
+    struct Capturing<'t> {
+        inner: RecordedPlanner,
+        prompts: &'t mut Vec<String>,
+    }
+    impl Planner for Capturing<'_> {
+        fn complete(&mut self, req: &PlanRequest) -> std::result::Result<Completion, PlannerError> {
+            self.prompts.push(req.prompt.to_string());
+            self.inner.complete(req)
+        }
+    }
+    let seed = recorded
+        .header
+        .seed
+        .ok_or_else(|| Error::input("the transcript has no seed"))?;
+    let mut prompts = vec![];
+    let mut planner = Capturing {
+        inner: RecordedPlanner::new(recorded),
+        prompts: &mut prompts,
+    };
+    let mut human = RecordedHuman::new(recorded, task);
+    let mut sink = Memory::default();
+    let vocab = task.env.vocab.clone();
+    let setup = crate::run::Setup {
+        planner_record: Json::Null,
+        variant: None,
+        env: Some(Box::new(move |scene: &crate::env::scene::Scene| {
+            Box::new(RecordedEnv::new(recorded, scene.world(vocab))) as Box<dyn Environment>
+        })),
+    };
+    crate::run::run_episode_with(task, seed, &mut planner, &mut human, &mut sink, setup)?;
+    Ok(prompts)
 }
 
 /// The task file or the few-shot prefix is not the one recorded.

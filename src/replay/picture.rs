@@ -62,6 +62,43 @@ pub fn picture_at(
     env.picture(&title)
 }
 
+/// The table at the start and after every step of a recorded episode, in
+/// one re-execution: `(0, start)`, then `(k, after step k)`.
+pub fn pictures(
+    task: &CompiledTask,
+    seed: u64,
+    recorded: &Transcript,
+) -> Result<Vec<(u32, Vec<u8>)>> {
+    if task.env.vocab.backend != Backend::Tabletop {
+        return Ok(vec![]);
+    }
+    check_same_task(task, recorded)?;
+    let scene = scene::sample(&task.sampler, &task.env.vocab, seed).map_err(|e| {
+        Error::run(format!(
+            "sampling the scene ({}): {}",
+            e.field, e.error.message
+        ))
+    })?;
+    let mut env = PhysicsTabletop::new(&task.env.spec, task.env.vocab.clone(), &scene, seed);
+    let mut out = vec![(0, env.picture(&format!("{}  seed {seed}", task.name))?)];
+    for ev in recorded.events.iter().filter(|e| e.kind == ACT) {
+        let skill = ev.data.get("skill").and_then(|s| s.as_str()).unwrap_or("");
+        let names = task
+            .env
+            .spec
+            .skills
+            .get(skill)
+            .into_iter()
+            .flat_map(|a| a.keys());
+        let action = Action::from_data(skill, names, &ev.data);
+        env.execute(&action)
+            .map_err(|e| Error::run(e.to_string()))?;
+        let title = format!("{}  seed {seed}  after step {}", task.name, ev.step);
+        out.push((ev.step, env.picture(&title)?));
+    }
+    Ok(out)
+}
+
 /// The transcript is of this task: the same file content, or a file of the
 /// same name (an edited version of it).
 fn check_same_task(task: &CompiledTask, t: &Transcript) -> Result<()> {

@@ -1,0 +1,725 @@
+//! The pages' contexts, built from a loaded run: what each template shows.
+
+use super::chart;
+use super::load::{Episode, Run};
+use crate::compile::{CompiledTask, Compiler};
+use crate::error::{Error, Result};
+use crate::eval::{Row, Tally, row};
+use crate::prompt::format::Format;
+use crate::record::{ACT, Event, INVALID, Transcript, UNPARSED, prompt_hash};
+use crate::replay::diff::{EpisodeDiff, Flip, RunDiff, diff};
+use minijinja::{Environment, Value, context};
+use serde::Serialize;
+use serde_json::Value as Json;
+use std::collections::HashMap;
+
+pub const STYLE: &str = include_str!("templates/style.css");
+pub const SCRIPT: &str = include_str!("templates/report.js");
+
+/// The templates, autoescaped (`.html`).
+pub fn templates() -> Result<Environment<'static>> {
+    let mut env = Environment::new();
+    for (name, src) in [
+        ("base.html", include_str!("templates/base.html")),
+        ("_event.html", include_str!("templates/_event.html")),
+        ("index.html", include_str!("templates/index.html")),
+        ("episodes.html", include_str!("templates/episodes.html")),
+        ("episode.html", include_str!("templates/episode.html")),
+        ("diff.html", include_str!("templates/diff.html")),
+        (
+            "diff_episode.html",
+            include_str!("templates/diff_episode.html"),
+        ),
+    ] {
+        env.add_template(name, src)
+            .map_err(|e| Error::run(format!("the report template {name}: {e:#}")))?;
+    }
+    Ok(env)
+}
+
+/// What every page's context has.
+#[derive(Clone, Serialize)]
+pub struct Base {
+    pub root: String,
+    pub has_diff: bool,
+    pub against_name: Option<String>,
+    pub generated_by: String,
+}
+
+/// Any serializable value as a template value.
+fn ser<T: Serialize>(v: T) -> Value {
+    Value::from(minijinja::value::Serde(v))
+}
+
+impl Base {
+    fn value(&self) -> Value {
+        ser(self)
+    }
+}
+
+/// The page of an episode whose transcript is at `rel` in the run.
+pub fn episode_path(rel: &str) -> String {
+    format!("episodes/{}.html", rel.trim_end_matches(".jsonl"))
+}
+
+/// The diff page of an episode at `rel` in both runs.
+pub fn diff_path(rel: &str) -> String {
+    format!("diff/{}.html", rel.trim_end_matches(".jsonl"))
+}
+
+/// A file beside a page: `episodes/v/t/seed-0000.html` + `step-1.png` ->
+/// `episodes/v/t/seed-0000/step-1.png`.
+pub fn sibling(page: &str, name: &str) -> String {
+    format!("{}/{name}", page.trim_end_matches(".html"))
+}
+
+/// A relative path as an href: each segment percent-encoded.
+fn href(path: &str) -> String {
+    path.split('/')
+        .map(|seg| {
+            seg.bytes()
+                .map(|b| match b {
+                    b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'.' | b'_' | b'~' | b'-' | b'+' => {
+                        (b as char).to_string()
+                    }
+                    _ => format!("%{b:02X}"),
+                })
+                .collect::<String>()
+        })
+        .collect::<Vec<_>>()
+        .join("/")
+}
+
+/// The compiled task of every (task file, variant) in a run, compiled once.
+pub struct Tasks {
+    by_key: HashMap<String, std::result::Result<CompiledTask, String>>,
+}
+
+fn task_key(t: &Transcript) -> String {
+    let task = t
+        .header
+        .task
+        .as_ref()
+        .map(|f| f.sha256.as_str())
+        .unwrap_or("");
+    format!("{task}|{}", t.header.variant.clone().unwrap_or(Json::Null))
+}
+
+impl Tasks {
+    pub fn compile(run: &Run) -> Tasks {
+        let mut c = Compiler::new();
+        let mut by_key = HashMap::new();
+        for ep in &run.episodes {
+            let key = task_key(&ep.transcript);
+            by_key.entry(key).or_insert_with(|| {
+                crate::replay::task_of(&mut c, &ep.transcript, Some(&ep.path), None)
+                    .map_err(|e| e.to_string().trim_start_matches("error: ").to_string())
+            });
+        }
+        Tasks { by_key }
+    }
+
+    fn of(&self, t: &Transcript) -> std::result::Result<&CompiledTask, String> {
+        match self.by_key.get(&task_key(t)) {
+            Some(Ok(task)) => Ok(task),
+            Some(Err(e)) => Err(e.clone()),
+            None => Err("the task was not compiled".into()),
+        }
+    }
+}
+
+fn pct(x: f64) -> String {
+    format!("{:.1}", x * 100.0)
+}
+
+fn view_row(r: &Row) -> Value {
+    context! {
+        family => r.family.clone(),
+        task => r.task.clone(),
+        variant => r.variant.clone(),
+        episodes => r.episodes,
+        successes => r.successes,
+        rate_pct => pct(r.rate),
+        ci_low_pct => pct(r.ci_low),
+        ci_high_pct => pct(r.ci_high),
+        not_run => r.not_run,
+        mean_steps => format!("{:.1}", r.mean_steps),
+    }
+}
+
+/// Variants and families in the run's order: the manifest's, then as found.
+fn orders(run: &Run) -> (Vec<String>, Vec<String>) {
+    let mut variants: Vec<String> = vec![];
+    let mut families: Vec<String> = vec![];
+    if let Some(m) = &run.manifest {
+        variants.extend(
+            m.variants
+                .iter()
+                .filter_map(|v| v.get("name").and_then(Json::as_str))
+                .map(str::to_string),
+        );
+        for t in &m.tasks {
+            if !families.contains(&t.family) {
+                families.push(t.family.clone());
+            }
+        }
+    }
+    for ep in &run.episodes {
+        if !variants.contains(&ep.variant) {
+            variants.push(ep.variant.clone());
+        }
+        if !families.contains(&ep.family) {
+            families.push(ep.family.clone());
+        }
+    }
+    (variants, families)
+}
+
+/// Per family and variant (and `total`), from the transcripts themselves.
+fn family_rows(run: &Run, variants: &[String], families: &[String]) -> Vec<Row> {
+    let seeds = run.manifest.as_ref().map(|m| u64::from(m.seeds));
+    let tasks_in = |f: Option<&String>| -> u64 {
+        let m = run.manifest.as_ref();
+        m.map(|m| {
+            m.tasks
+                .iter()
+                .filter(|t| f.is_none_or(|f| &t.family == f))
+                .count() as u64
+        })
+        .unwrap_or(0)
+    };
+    let mut out = vec![];
+    for f in families.iter().map(Some).chain(std::iter::once(None)) {
+        for v in variants {
+            let mut t = Tally::default();
+            for ep in run
+                .episodes
+                .iter()
+                .filter(|e| &e.variant == v && f.is_none_or(|f| &e.family == f))
+            {
+                if let Some(o) = &ep.transcript.outcome {
+                    t.add(o, false);
+                }
+            }
+            let expected = seeds.map_or(u64::from(t.episodes), |s| s * tasks_in(f));
+            let name = f.map(String::as_str).unwrap_or("total");
+            out.push(row(name, "*", v, &t, expected));
+        }
+    }
+    out
+}
+
+/// Where the transcripts and summary.json disagree, said once.
+fn summary_note(run: &Run, rows: &[Row]) -> Option<String> {
+    let Some(summary) = &run.summary else {
+        return Some(
+            "no summary.json: the eval did not finish; the numbers below are counted from the transcripts found"
+                .into(),
+        );
+    };
+    let theirs = summary.get("families").and_then(Json::as_array)?;
+    for r in rows {
+        let t = theirs.iter().find(|t| {
+            t["family"].as_str() == Some(&r.family) && t["variant"].as_str() == Some(&r.variant)
+        });
+        let same = t.is_some_and(|t| {
+            t["episodes"].as_u64() == Some(u64::from(r.episodes))
+                && t["successes"].as_u64() == Some(u64::from(r.successes))
+        });
+        if !same {
+            return Some(format!(
+                "summary.json disagrees with the transcripts for {} / {}: the table counts the transcripts ({}/{})",
+                r.family, r.variant, r.successes, r.episodes
+            ));
+        }
+    }
+    None
+}
+
+fn problems(run: &Run) -> Vec<Value> {
+    run.problems
+        .iter()
+        .map(|p| context! { path => p.path.clone(), why => p.why.clone() })
+        .collect()
+}
+
+fn manifest_view(run: &Run) -> Value {
+    let Some(m) = &run.manifest else {
+        return Value::from(());
+    };
+    let variants: Vec<Value> = m
+        .variants
+        .iter()
+        .map(|v| {
+            context! {
+                name => v.get("name").and_then(Json::as_str).unwrap_or("default"),
+                feedback => ser(v.get("feedback").cloned().unwrap_or(Json::Array(vec![]))),
+                disturbances => ser(v.get("disturbances").cloned()),
+            }
+        })
+        .collect();
+    let tasks: Vec<Value> = m
+        .tasks
+        .iter()
+        .map(|t| context! { family => t.family.clone(), path => t.path.clone() })
+        .collect();
+    context! {
+        suite_name => m.suite_name.clone(),
+        suite_path => m.suite.path.clone(),
+        planner_name => m.planner.get("name").and_then(Json::as_str).unwrap_or("?"),
+        planner_json => serde_json::to_string_pretty(&m.planner).unwrap_or_default(),
+        monologue => m.monologue.clone(),
+        seeds => m.seeds,
+        variants => variants,
+        tasks => tasks,
+    }
+}
+
+/// The index: manifest, summary table and chart, task x variant grid.
+pub fn index(run: &Run, base: &Base) -> Value {
+    let (variants, families) = orders(run);
+    let rows = family_rows(run, &variants, &families);
+    let mut tasks: Vec<(String, String)> = vec![];
+    for ep in &run.episodes {
+        let k = (ep.family.clone(), ep.task.clone());
+        if !tasks.contains(&k) {
+            tasks.push(k);
+        }
+    }
+    let grid_rows: Vec<Value> = tasks
+        .iter()
+        .map(|(family, task)| {
+            let cells: Vec<Value> = variants
+                .iter()
+                .map(|v| {
+                    let eps: Vec<&Episode> = run
+                        .episodes
+                        .iter()
+                        .filter(|e| &e.task == task && &e.variant == v)
+                        .collect();
+                    let n = eps.len();
+                    let k = eps
+                        .iter()
+                        .filter(|e| e.transcript.outcome.as_ref().is_some_and(|o| o.success))
+                        .count();
+                    let rate = if n == 0 { 0.0 } else { k as f64 / n as f64 };
+                    context! {
+                        variant => v,
+                        successes => k,
+                        episodes => n,
+                        rate_pct => pct(rate),
+                        href => format!("episodes.html#task={}&variant={}", href(task), href(v)),
+                    }
+                })
+                .collect();
+            context! { family => family, task => task, cells => cells }
+        })
+        .collect();
+    let title = run
+        .manifest
+        .as_ref()
+        .map(|m| m.suite_name.clone())
+        .unwrap_or_else(|| super::display_name(&run.dir));
+    context! {
+        title => title,
+        manifest => manifest_view(run),
+        summary_note => summary_note(run, &rows),
+        families => rows.iter().map(view_row).collect::<Vec<_>>(),
+        chart => ser(chart::chart(&rows, &variants)),
+        grid => context! { variants => variants, rows => grid_rows },
+        problems => problems(run),
+        counts => context! { episodes => run.episodes.len(), transcripts => run.files },
+        ..base.value()
+    }
+}
+
+fn outcome_name(t: &Transcript) -> &'static str {
+    match &t.outcome {
+        Some(o) if o.success => "success",
+        Some(_) => "failure",
+        None => "incomplete",
+    }
+}
+
+fn sorted_unique(items: impl Iterator<Item = String>) -> Vec<String> {
+    let mut v: Vec<String> = items.collect();
+    v.sort();
+    v.dedup();
+    v
+}
+
+/// The episode list.
+pub fn episodes(run: &Run, base: &Base) -> Value {
+    let rows: Vec<Value> = run
+        .episodes
+        .iter()
+        .map(|e| {
+            let o = e.transcript.outcome.as_ref();
+            context! {
+                href => href(&episode_path(&e.rel)),
+                task => e.task.clone(),
+                family => e.family.clone(),
+                variant => e.variant.clone(),
+                seed => e.seed,
+                outcome => outcome_name(&e.transcript),
+                reason => o.map(|o| o.reason.name()).unwrap_or("incomplete"),
+                steps => o.map(|o| o.steps).unwrap_or(0),
+                planner_calls => o.map(|o| o.planner_calls).unwrap_or(0),
+                wall_ms => format!("{:.1}", o.map(|o| o.wall_ms).unwrap_or(0.0)),
+            }
+        })
+        .collect();
+    let eps = &run.episodes;
+    context! {
+        episodes => rows,
+        tasks => sorted_unique(eps.iter().map(|e| e.task.clone())),
+        variants => sorted_unique(eps.iter().map(|e| e.variant.clone())),
+        reasons => sorted_unique(eps.iter().filter_map(|e| e.transcript.outcome.as_ref()).map(|o| o.reason.name().to_string())),
+        outcomes => sorted_unique(eps.iter().map(|e| outcome_name(&e.transcript).to_string())),
+        problems => problems(run),
+        ..base.value()
+    }
+}
+
+/// The colour class of an event: by the role its kind plays in the
+/// format, else by its name.
+fn css_of(kind: &str, fmt: Option<&Format>) -> &'static str {
+    match kind {
+        INVALID => return "invalid",
+        ACT => return "act",
+        UNPARSED => return "unparsed",
+        _ => {}
+    }
+    if let Some(f) = fmt {
+        let r = &f.roles;
+        if f.is(r.action, kind) {
+            return "action";
+        }
+        if f.is(r.instruction, kind) {
+            return "instruction";
+        }
+        if f.is(r.subgoals, kind) {
+            return "goal";
+        }
+        if f.is(r.question, kind) || f.is(r.answer, kind) || f.is(r.interjection, kind) {
+            return "human";
+        }
+    }
+    match kind {
+        "success" => "success",
+        "scene" => "scene",
+        "objects" => "objects",
+        "human" | "ask" | "answer" | "interjection" => "human",
+        "instruction" => "instruction",
+        "action" => "action",
+        "goal" => "goal",
+        k if k.contains("thought") => "thought",
+        _ => "other",
+    }
+}
+
+fn color_of(css: &str) -> &'static str {
+    match css {
+        "instruction" => "#6a4c93",
+        "action" => "#1f5fa8",
+        "success" => "#2f7d32",
+        "scene" => "#b26a00",
+        "objects" => "#8a6d00",
+        "human" => "#c2185b",
+        "thought" => "#00838f",
+        "goal" => "#5d4037",
+        "invalid" => "#c62828",
+        "act" => "#757575",
+        "unparsed" => "#9e9e9e",
+        _ => "#607d8b",
+    }
+}
+
+fn event_views(events: &[Event], fmt: Option<&Format>) -> Vec<Value> {
+    events
+        .iter()
+        .map(|e| {
+            let css = css_of(&e.kind, fmt);
+            let plan = e.plan.as_ref().map(|p| {
+                context! {
+                    completion => p.completion.clone(),
+                    latency_ms => format!("{:.1}", p.latency_ms),
+                    cached => p.cached,
+                    attempts => p.attempts,
+                }
+            });
+            context! {
+                step => e.step,
+                kind => e.kind.clone(),
+                form => e.form.clone(),
+                text => e.text.clone(),
+                css => css,
+                color => color_of(css),
+                silent => e.silent,
+                plan => plan,
+                data => serde_json::to_string(&e.data).unwrap_or_default(),
+            }
+        })
+        .collect()
+}
+
+/// Requests, latency and invalid lines per step.
+fn steps(events: &[Event], pictures: &HashMap<u32, String>) -> Vec<Value> {
+    let last = events.iter().map(|e| e.step).max().unwrap_or(0);
+    (0..=last)
+        .map(|step| {
+            let at: Vec<&Event> = events.iter().filter(|e| e.step == step).collect();
+            let requests: u32 = at
+                .iter()
+                .filter_map(|e| e.plan.as_ref())
+                .filter(|p| !p.cached)
+                .map(|p| p.attempts.unwrap_or(1))
+                .sum();
+            let latency: f64 = at
+                .iter()
+                .filter_map(|e| e.plan.as_ref())
+                .map(|p| p.latency_ms)
+                .sum();
+            context! {
+                step => step,
+                picture => pictures.get(&step),
+                requests => requests,
+                latency_ms => format!("{:.1}", latency + 0.0),
+                invalid => at.iter().filter(|e| e.kind == INVALID).count(),
+            }
+        })
+        .collect()
+}
+
+/// An episode's page and the pictures it shows (file name, PNG).
+pub fn episode(run: &Run, i: usize, tasks: &Tasks, base: &Base) -> (Value, Vec<(String, Vec<u8>)>) {
+    let ep = &run.episodes[i];
+    let t = &ep.transcript;
+    let task = tasks.of(t);
+    let fmt = task.as_ref().ok().map(|t| &t.format.format);
+    let mut drawn = vec![];
+    let mut picture_of = HashMap::new();
+    let mut notes = vec![];
+    let (prefix, tail, check) = match &task {
+        Ok(task) => last_prompt(task, t),
+        Err(e) => (
+            String::new(),
+            String::new(),
+            Some(format!("differs: the task does not compile now ({e})")),
+        ),
+    };
+    if let Ok(task) = &task {
+        match crate::replay::pictures(task, ep.seed, t) {
+            Ok(pics) => {
+                for (step, png) in pics {
+                    // Beside the page: `seed-0000.html` and `seed-0000/step-1.png`.
+                    let name = format!("step-{step}.png");
+                    let page = episode_path(&ep.rel);
+                    let stem = page
+                        .rsplit('/')
+                        .next()
+                        .unwrap_or("")
+                        .trim_end_matches(".html");
+                    picture_of.insert(step, href(&format!("{stem}/{name}")));
+                    drawn.push((name, png));
+                }
+            }
+            Err(e) => notes.push(format!("no pictures: {e}")),
+        }
+    }
+    let neighbour = |j: Option<usize>| {
+        j.and_then(|j| run.episodes.get(j))
+            .map(|e| format!("{}{}", base.root, href(&episode_path(&e.rel))))
+    };
+    let o = t.outcome.as_ref();
+    let outcome = o.map(|o| {
+        context! {
+            success => o.success,
+            reason => o.reason.name(),
+            detail => o.detail.clone(),
+            steps => o.steps,
+            planner_calls => o.planner_calls,
+            cache_hits => o.cache_hits,
+            wall_ms => format!("{:.1}", o.wall_ms),
+        }
+    });
+    let planner_name = t
+        .header
+        .planner
+        .as_ref()
+        .and_then(|p| p.get("name"))
+        .and_then(Json::as_str)
+        .unwrap_or("?");
+    let ctx = context! {
+        task => ep.task.clone(),
+        family => ep.family.clone(),
+        variant => ep.variant.clone(),
+        seed => ep.seed,
+        planner_name => planner_name,
+        path => ep.rel.clone(),
+        outcome => outcome,
+        prefix_lines => prefix.lines().count(),
+        prefix => prefix,
+        prompt_tail => tail,
+        prompt_check => check,
+        notes => notes,
+        events => event_views(&t.events, fmt),
+        steps => steps(&t.events, &picture_of),
+        prev => neighbour(i.checked_sub(1)),
+        next => neighbour(Some(i + 1)),
+        episodes_href => format!("{}episodes.html", base.root),
+        ..base.value()
+    };
+    (ctx, drawn)
+}
+
+/// The few-shot prefix, the rest of the last prompt the planner saw, and
+/// whether that prompt is the one recorded (by its hash).
+fn last_prompt(task: &CompiledTask, t: &Transcript) -> (String, String, Option<String>) {
+    let prefix = task.format.format.prefix.clone();
+    let recorded = t.events.iter().rev().find_map(|e| e.plan.as_ref());
+    let prompts = match crate::replay::prompts(task, t) {
+        Ok(p) => p,
+        Err(e) => {
+            return (
+                prefix,
+                String::new(),
+                Some(format!("differs: the prompts cannot be made again ({e})")),
+            );
+        }
+    };
+    let Some(last) = prompts.last() else {
+        return (
+            prefix,
+            String::new(),
+            Some("the planner was not asked anything".into()),
+        );
+    };
+    let check = recorded.map(|p| {
+        if p.prompt_hash == prompt_hash(last) {
+            "matches the recorded prompt hash".to_string()
+        } else {
+            "differs from the recorded prompt (the specs changed since the run): shown as the specs make it now".to_string()
+        }
+    });
+    let tail = last
+        .strip_prefix(prefix.as_str())
+        .unwrap_or(last)
+        .to_string();
+    (prefix, tail, check)
+}
+
+/// The change per task and variant, and the flipped episodes.
+pub fn run_diff(run: &Run, other: &Run, d: &RunDiff, base: &Base) -> Value {
+    let count = |r: &Run, task: &str, variant: &str| -> (usize, usize) {
+        let eps: Vec<&Episode> = r
+            .episodes
+            .iter()
+            .filter(|e| e.task == task && e.variant == variant)
+            .collect();
+        let k = eps
+            .iter()
+            .filter(|e| e.transcript.outcome.as_ref().is_some_and(|o| o.success))
+            .count();
+        (k, eps.len())
+    };
+    let rows: Vec<Value> = d
+        .rows
+        .iter()
+        .map(|r| {
+            let (ak, an) = count(run, &r.task, &r.variant);
+            let (bk, bn) = count(other, &r.task, &r.variant);
+            context! {
+                task => r.task.clone(),
+                variant => r.variant.clone(),
+                a_successes => ak, a_episodes => an, a_rate_pct => pct(r.rate_a),
+                b_successes => bk, b_episodes => bn, b_rate_pct => pct(r.rate_b),
+                delta_pct => format!("{:+.1}", (r.rate_b - r.rate_a) * 100.0),
+            }
+        })
+        .collect();
+    let flips: Vec<Value> = d
+        .flipped
+        .iter()
+        .map(|f| {
+            let (variant, task, seed) = split_rel(&f.episode);
+            context! {
+                task => task, variant => variant, seed => seed,
+                from => if f.success_a { "success" } else { "failure" },
+                to => if f.success_b { "success" } else { "failure" },
+                href => href(&diff_path(&f.episode)),
+                first => f.first.clone(),
+            }
+        })
+        .collect();
+    let manifest_note = match (&run.manifest, &other.manifest) {
+        (Some(a), Some(b)) => a
+            .difference(b)
+            .map(|(field, x, y)| format!("{field}: {x} -> {y}")),
+        _ => Some("one of the runs has no manifest.json".into()),
+    };
+    let in_a = |u: &String| run.dir.join(u).exists();
+    context! {
+        run_dir => run.dir.display().to_string(),
+        against_dir => other.dir.display().to_string(),
+        manifest_note => manifest_note,
+        rows => rows,
+        flips => flips,
+        only_a => d.unmatched.iter().filter(|u| in_a(u)).cloned().collect::<Vec<_>>(),
+        only_b => d.unmatched.iter().filter(|u| !in_a(u)).cloned().collect::<Vec<_>>(),
+        ..base.value()
+    }
+}
+
+/// `variant/task/seed-0003.jsonl` -> (variant, task, 3).
+fn split_rel(rel: &str) -> (String, String, u64) {
+    let parts: Vec<&str> = rel.split('/').collect();
+    let seed = parts
+        .last()
+        .and_then(|f| {
+            f.trim_start_matches("seed-")
+                .trim_end_matches(".jsonl")
+                .parse()
+                .ok()
+        })
+        .unwrap_or(0);
+    match parts.as_slice() {
+        [v, t, _] => (v.to_string(), t.to_string(), seed),
+        _ => ("default".into(), rel.to_string(), seed),
+    }
+}
+
+/// First step at which two episodes differ.
+fn first_step(d: &EpisodeDiff) -> u32 {
+    let c = d.changes.iter().map(|c| c.step);
+    let g = d.gaps.iter().map(|g| g.step);
+    c.chain(g).min().unwrap_or(0)
+}
+
+/// A flipped episode's two runs side by side from their first difference.
+pub fn episode_diff(run: &Run, other: &Run, f: &Flip, tasks: &Tasks, base: &Base) -> Result<Value> {
+    let read = |r: &Run| Transcript::read(&r.dir.join(&f.episode));
+    let (a, b) = (read(run)?, read(other)?);
+    let d = diff(&a, &b);
+    let from = first_step(&d);
+    let fmt_a = tasks.of(&a).ok().map(|t| &t.format.format);
+    let since = |t: &Transcript| -> Vec<Event> {
+        t.events
+            .iter()
+            .filter(|e| e.step >= from)
+            .cloned()
+            .collect()
+    };
+    let (variant, task, seed) = split_rel(&f.episode);
+    Ok(context! {
+        task => task, variant => variant, seed => seed,
+        first => f.first.clone(),
+        diff_text => d.text(),
+        a_label => super::display_name(&run.dir),
+        b_label => super::display_name(&other.dir),
+        from_step => from,
+        a_events => event_views(&since(&a), fmt_a),
+        b_events => event_views(&since(&b), fmt_a),
+        ..base.value()
+    })
+}

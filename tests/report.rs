@@ -1,0 +1,375 @@
+//! `monologue report` opened in a real browser: headless Chromium (Debian's
+//! `chromium`; `.ci/run` installs it) loads the pages from disk, runs their
+//! script, and the DOM it dumps is checked against the run's own files: the
+//! summary table equals summary.json, every transcript has its link, a
+//! filter given in the URL hides exactly the other rows, an episode page
+//! shows its feedback events with their kinds and the table after each
+//! step. Screenshots of the index and a tabletop episode go to
+//! target/report-screenshots/ (shown in the README).
+
+mod common;
+
+use common::{monologue, tmp};
+use scraper::{Html, Selector};
+use serde_json::Value as Json;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The Chromium binary: `$MONOLOGUE_CHROMIUM`, else the first on PATH.
+fn chromium() -> PathBuf {
+    if let Ok(p) = std::env::var("MONOLOGUE_CHROMIUM")
+        && !p.is_empty()
+    {
+        return PathBuf::from(p);
+    }
+    for name in [
+        "chromium",
+        "chromium-browser",
+        "google-chrome",
+        "google-chrome-stable",
+    ] {
+        for dir in std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default()) {
+            let p = dir.join(name);
+            if p.is_file() {
+                return p;
+            }
+        }
+    }
+    panic!(
+        "no Chromium on PATH: install Debian's `chromium` (apt-get install chromium; .ci/run does) or set MONOLOGUE_CHROMIUM"
+    );
+}
+
+/// Headless Chromium on a page of the site, no network, a throwaway profile.
+fn browser(profile: &Path) -> Command {
+    let mut c = Command::new(chromium());
+    c.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-background-networking",
+        "--disable-extensions",
+        "--disable-sync",
+        "--no-first-run",
+        "--hide-scrollbars",
+        "--mute-audio",
+    ])
+    .arg(format!("--user-data-dir={}", profile.display()));
+    c
+}
+
+fn url(page: &Path, fragment: &str) -> String {
+    format!(
+        "file://{}{fragment}",
+        page.canonicalize().unwrap().display()
+    )
+}
+
+/// The DOM after the page's scripts ran.
+fn dom(profile: &Path, page: &Path, fragment: &str) -> Html {
+    let out = browser(profile)
+        .arg("--dump-dom")
+        .arg(url(page, fragment))
+        .output()
+        .expect("start chromium");
+    assert!(
+        out.status.success(),
+        "chromium failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let html = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(
+        html.contains("</html>"),
+        "no DOM from chromium: {html:.300}"
+    );
+    Html::parse_document(&html)
+}
+
+fn screenshot(profile: &Path, page: &Path, png: &Path, height: u32) {
+    let out = browser(profile)
+        .arg(format!("--window-size=1200,{height}"))
+        .arg(format!("--screenshot={}", png.display()))
+        .arg(url(page, ""))
+        .output()
+        .expect("start chromium");
+    assert!(
+        out.status.success() && png.is_file(),
+        "no screenshot: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+fn sel(s: &str) -> Selector {
+    Selector::parse(s).unwrap()
+}
+
+fn text(e: scraper::ElementRef) -> String {
+    e.text().collect::<String>().trim().to_string()
+}
+
+fn eval(suite: &str, out: &Path, extra: &[&str]) {
+    let mut args = vec!["eval", suite, "--out", out.to_str().unwrap(), "--jobs", "2"];
+    args.extend(extra);
+    let o = monologue(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+fn report(run: &Path, out: &Path, against: Option<&Path>) {
+    let mut args = vec![
+        "report",
+        run.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    if let Some(a) = against {
+        args.extend(["--against", a.to_str().unwrap()]);
+    }
+    let o = monologue(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+fn transcripts(dir: &Path) -> usize {
+    walkdir::WalkDir::new(dir)
+        .into_iter()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().extension().is_some_and(|x| x == "jsonl"))
+        .count()
+}
+
+#[test]
+fn the_report_shows_the_run_in_a_browser() {
+    let dir = tmp("report");
+    let profile = dir.join("profile");
+    let run = dir.join("sim");
+    eval("specs/suites/sim_paper.yaml", &run, &["--episodes", "2"]);
+    let site = dir.join("site");
+    report(&run, &site, None);
+
+    // The summary table is summary.json's families, number for number.
+    let summary: Json =
+        serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
+    let index = dom(&profile, &site.join("index.html"), "");
+    let rows: Vec<_> = index.select(&sel("#summary tr.summary-row")).collect();
+    let families = summary["families"].as_array().unwrap();
+    assert_eq!(rows.len(), families.len());
+    for (tr, f) in rows.iter().zip(families) {
+        let cell = |c: &str| text(tr.select(&sel(&format!("td.{c}"))).next().unwrap());
+        assert_eq!(cell("family"), f["family"].as_str().unwrap());
+        assert_eq!(cell("variant"), f["variant"].as_str().unwrap());
+        assert_eq!(cell("successes"), f["successes"].to_string());
+        assert_eq!(cell("episodes"), f["episodes"].to_string());
+        assert_eq!(
+            cell("rate"),
+            format!("{:.1}%", f["rate"].as_f64().unwrap() * 100.0)
+        );
+        assert_eq!(
+            cell("ci"),
+            format!(
+                "{:.1}–{:.1}",
+                f["ci_low"].as_f64().unwrap() * 100.0,
+                f["ci_high"].as_f64().unwrap() * 100.0
+            )
+        );
+    }
+    // The chart has a bar and an error bar per row.
+    assert_eq!(
+        index.select(&sel("#chart rect.bar")).count(),
+        families.len()
+    );
+    assert_eq!(index.select(&sel("#chart .err")).count(), families.len());
+    assert!(
+        index.select(&sel(".warning")).next().is_none(),
+        "a warning on a clean run"
+    );
+
+    // One link per transcript.
+    let n = transcripts(&run);
+    let list = dom(&profile, &site.join("episodes.html"), "");
+    assert_eq!(list.select(&sel("a.episode-link")).count(), n);
+    assert_eq!(
+        text(list.select(&sel("#shown-count")).next().unwrap()),
+        n.to_string()
+    );
+
+    // A filter in the URL hides exactly the rows that do not match it.
+    let failures = list
+        .select(&sel("tr.episode"))
+        .filter(|r| r.value().attr("data-outcome") == Some("failure"))
+        .count();
+    assert!(
+        failures > 0 && failures < n,
+        "{failures} of {n} failed: the filter would show nothing"
+    );
+    let filtered = dom(&profile, &site.join("episodes.html"), "#outcome=failure");
+    let (shown, hidden): (Vec<_>, Vec<_>) = filtered
+        .select(&sel("tr.episode"))
+        .partition(|r| r.value().attr("hidden").is_none());
+    assert_eq!(shown.len(), failures);
+    assert!(
+        shown
+            .iter()
+            .all(|r| r.value().attr("data-outcome") == Some("failure"))
+    );
+    assert!(
+        hidden
+            .iter()
+            .all(|r| r.value().attr("data-outcome") != Some("failure"))
+    );
+    assert_eq!(
+        text(filtered.select(&sel("#shown-count")).next().unwrap()),
+        failures.to_string()
+    );
+    let two = dom(
+        &profile,
+        &site.join("episodes.html"),
+        "#outcome=success&task=stack_blocks&variant=object%2Bsuccess",
+    );
+    let shown: Vec<_> = two
+        .select(&sel("tr.episode"))
+        .filter(|r| r.value().attr("hidden").is_none())
+        .collect();
+    assert!(!shown.is_empty());
+    assert!(shown.iter().all(|r| {
+        let a = |k: &str| r.value().attr(k).unwrap_or("");
+        a("data-outcome") == "success"
+            && a("data-task") == "stack_blocks"
+            && a("data-variant") == "object+success"
+    }));
+
+    // An episode page: feedback events with their kinds, the last prompt,
+    // and the table after every step.
+    let page = site.join("episodes/object+success/stack_blocks/seed-0000.html");
+    let ep = dom(&profile, &page, "");
+    let kinds: Vec<String> = ep
+        .select(&sel("#events li.event"))
+        .map(|e| e.value().attr("data-kind").unwrap().to_string())
+        .collect();
+    let t = monologue::Transcript::read(&run.join("object+success/stack_blocks/seed-0000.jsonl"))
+        .unwrap();
+    let recorded: Vec<String> = t.events.iter().map(|e| e.kind.clone()).collect();
+    assert_eq!(kinds, recorded);
+    for feedback in ["success", "objects"] {
+        let li = ep
+            .select(&sel(&format!("#events li.event[data-kind=\"{feedback}\"]")))
+            .next()
+            .unwrap_or_else(|| panic!("no {feedback} event on the page: {kinds:?}"));
+        assert!(
+            li.value()
+                .classes()
+                .any(|c| c == format!("kind-{feedback}")),
+            "{feedback}: {:?}",
+            li.value()
+        );
+    }
+    assert!(text(ep.select(&sel("#last-prompt")).next().unwrap()).ends_with("Robot action:"));
+    let steps = t.events.iter().filter(|e| e.kind == "act").count();
+    assert_eq!(ep.select(&sel("#pictures img")).count(), steps + 1);
+    for img in ep.select(&sel("#pictures img")) {
+        let src = img.value().attr("src").unwrap();
+        assert!(page.parent().unwrap().join(src).is_file(), "{src}");
+    }
+
+    let shots = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/report-screenshots");
+    std::fs::create_dir_all(&shots).unwrap();
+    screenshot(
+        &profile,
+        &site.join("index.html"),
+        &shots.join("index.png"),
+        1500,
+    );
+    screenshot(&profile, &page, &shots.join("episode.png"), 1500);
+}
+
+#[test]
+fn broken_transcripts_are_listed_and_the_rest_reported() {
+    let dir = tmp("report-broken");
+    let profile = dir.join("profile");
+    let run = dir.join("kitchen");
+    eval(
+        "specs/suites/kitchen_paper.yaml",
+        &run,
+        &["--episodes", "1"],
+    );
+    let n = transcripts(&run);
+    let files: Vec<PathBuf> = walkdir::WalkDir::new(&run)
+        .sort_by_file_name()
+        .into_iter()
+        .filter_map(|e| e.ok())
+        .map(|e| e.into_path())
+        .filter(|p| p.extension().is_some_and(|x| x == "jsonl"))
+        .collect();
+    // No outcome, not JSON, and a .partial left by a killed eval.
+    let cut = std::fs::read_to_string(&files[0]).unwrap();
+    let without_outcome: Vec<&str> = cut
+        .lines()
+        .filter(|l| !l.contains("\"type\":\"outcome\""))
+        .collect();
+    std::fs::write(&files[0], without_outcome.join("\n") + "\n").unwrap();
+    std::fs::write(&files[1], "this is not a transcript\n").unwrap();
+    std::fs::write(run.join("stray.jsonl.partial"), "{\"type\":\"header\"").unwrap();
+    let site = dir.join("site");
+    report(&run, &site, None);
+    let index = dom(&profile, &site.join("index.html"), "");
+    let problems: Vec<String> = index
+        .select(&sel("#problems li.problem"))
+        .map(text)
+        .collect();
+    assert_eq!(problems.len(), 3, "{problems:?}");
+    let rel = |p: &Path| p.strip_prefix(&run).unwrap().display().to_string();
+    assert!(
+        problems
+            .iter()
+            .any(|p| p.starts_with(&rel(&files[0])) && p.contains("no outcome")),
+        "{problems:?}"
+    );
+    assert!(
+        problems.iter().any(|p| p.starts_with(&rel(&files[1]))),
+        "{problems:?}"
+    );
+    assert!(
+        problems.iter().any(|p| p.contains("stray.jsonl.partial")),
+        "{problems:?}"
+    );
+    // The summary on disk was written before the damage: the report says
+    // the counts disagree and counts the transcripts.
+    let warning = text(index.select(&sel(".warning")).next().expect("a warning"));
+    assert!(warning.contains("disagrees"), "{warning}");
+    let list = dom(&profile, &site.join("episodes.html"), "");
+    assert_eq!(list.select(&sel("a.episode-link")).count(), n - 2);
+}
+
+#[test]
+fn against_another_run_the_flipped_episodes_are_side_by_side() {
+    let dir = tmp("report-against");
+    let profile = dir.join("profile");
+    let (a, b) = (dir.join("a"), dir.join("b"));
+    eval("specs/suites/kitchen_paper.yaml", &a, &["--episodes", "1"]);
+    eval(
+        "specs/suites/kitchen_paper.yaml",
+        &b,
+        &["--episodes", "1", "--planner", "specs/planners/oracle.yaml"],
+    );
+    let site = dir.join("site");
+    report(&a, &site, Some(&b));
+    let d = monologue::diff_runs(&a, &b).unwrap();
+    assert!(
+        !d.flipped.is_empty(),
+        "the two planners should differ somewhere"
+    );
+    let page = dom(&profile, &site.join("diff.html"), "");
+    let flips: Vec<_> = page.select(&sel("#flips tr.flip")).collect();
+    assert_eq!(flips.len(), d.flipped.len());
+    assert_eq!(
+        page.select(&sel("#diff-summary tr.diff-row")).count(),
+        d.rows.len()
+    );
+    let first = &d.flipped[0];
+    let side = site.join(format!(
+        "diff/{}.html",
+        first.episode.trim_end_matches(".jsonl")
+    ));
+    let side = dom(&profile, &side, "");
+    assert!(side.select(&sel("#side-a li.event")).next().is_some());
+    assert!(side.select(&sel("#side-b li.event")).next().is_some());
+    assert!(text(side.select(&sel("#diff-text")).next().unwrap()).len() > 10);
+}
