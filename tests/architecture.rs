@@ -387,3 +387,75 @@ fn a_back_import_is_caught() {
         1
     );
 }
+
+/// The names docs/language.md gives an entry (a `### \`name...\`` heading),
+/// or a bullet of its operator list (`- \`op\`: ...`).
+fn documented(doc: &str) -> (Vec<String>, Vec<String>) {
+    let mut headings = vec![];
+    let mut bullets = vec![];
+    for line in doc.lines() {
+        if let Some(rest) = line.strip_prefix("### `") {
+            let name: String = rest
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            headings.push(name);
+            // `sample(list, n)` or `sample(list, min, max)`: one entry.
+        } else if let Some(rest) = line.strip_prefix("- `") {
+            if let Some((op, _)) = rest.split_once("`:") {
+                bullets.push(op.to_string());
+            }
+        }
+    }
+    (headings, bullets)
+}
+
+#[test]
+fn the_language_reference_has_every_builtin() {
+    use monologue::internals::env::{FACT_FUNCTIONS, SAMPLER_FUNCTIONS, WORLD_FUNCTIONS};
+    use monologue::internals::lang::evaluator::BUILTINS;
+    use monologue::internals::lang::flow::STATEMENT_WORDS;
+    use monologue::internals::lang::pattern::TYPE_NAMES;
+    let doc = std::fs::read_to_string("docs/language.md").unwrap();
+    let (headings, bullets) = documented(&doc);
+    let mut missing = vec![];
+    let names = STATEMENT_WORDS
+        .iter()
+        .copied()
+        .chain(WORLD_FUNCTIONS.iter().map(|f| f.name))
+        .chain(SAMPLER_FUNCTIONS.iter().map(|f| f.name))
+        .chain(FACT_FUNCTIONS.iter().map(|f| f.name))
+        .chain(BUILTINS.iter().map(|(n, _)| *n))
+        .chain(TYPE_NAMES.iter().copied());
+    for n in names {
+        if !headings.iter().any(|h| h == n) {
+            missing.push(format!("`{n}` (a ### heading)"));
+        }
+    }
+    // Every operator of the expression grammar: its comparison and sum
+    // operators and its keywords.
+    let grammar = std::fs::read_to_string("grammar/expr.pest").unwrap();
+    let mut ops: Vec<String> = vec![];
+    for line in grammar.lines() {
+        let line = line.trim();
+        if line.starts_with("cmp_op") || line.starts_with("add_op") {
+            ops.extend(line.split('"').skip(1).step_by(2).map(str::to_string));
+        }
+    }
+    ops.extend(["and", "or", "not", "in", "not in"].map(String::from));
+    for op in ops {
+        if !bullets.contains(&op) {
+            missing.push(format!("operator `{op}` (a `- \\`{op}\\`:` bullet)"));
+        }
+    }
+    for q in ["all", "any"] {
+        if !bullets.iter().any(|b| b.starts_with(&format!("{q} "))) {
+            missing.push(format!("quantifier `{q}`"));
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "docs/language.md has no entry for: {}",
+        missing.join(", ")
+    );
+}

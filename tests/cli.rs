@@ -59,7 +59,12 @@ fn check_reports_position_caret_and_hint_and_exits_2() {
             .unwrap()
             .contains("did you mean `instruction`?")
     );
-    assert!(err.trim_end().ends_with("3 specs ok, 1 error"), "{err}");
+    let envs = std::fs::read_dir("specs/envs").unwrap().count();
+    assert!(
+        err.trim_end()
+            .ends_with(&format!("{envs} specs ok, 1 error")),
+        "{err}"
+    );
 }
 
 #[test]

@@ -50,3 +50,12 @@ perception:
   # higher than it; no height rule when the target is a location.
   success: {xy_threshold: 0.04, require_higher: true}
   objects: {mode: ground_truth}
+# Relations goals may use besides the built-in ones (see docs/language.md).
+predicates:
+  clear:
+    params: {x: place}
+    def: "not any o in objects: on(o, x)"
+    doc: nothing rests on or in x
+  sorted_by_color:
+    def: "all b in blocks: on(b, bowl(color(b)))"
+    doc: every block is in the bowl of its color

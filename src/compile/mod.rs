@@ -5,6 +5,7 @@ mod action;
 mod flow;
 mod format;
 pub mod names;
+mod predicates;
 mod ranges;
 mod task;
 pub mod types;
@@ -108,7 +109,8 @@ impl Compiler {
         let mut spec = loaded.spec;
         spec.source_dir = normalize(path).parent().map(Path::to_path_buf);
         self.check_process(&spec, &loaded.node, &mut diags);
-        let vocab = Vocab::new(&spec);
+        let mut vocab = Vocab::new(&spec);
+        vocab.predicates = self.predicates(&spec, &loaded.node, &vocab, &mut diags);
         for (kname, kind) in &spec.vocabulary.kinds {
             if kind.colored && spec.vocabulary.colors.is_empty() {
                 let span = node_at(&loaded.node, &["vocabulary", "kinds", kname])

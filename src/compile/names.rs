@@ -3,7 +3,7 @@
 //! vocabulary things (objects, categories, locations, ...) name real ones,
 //! and comparisons of an event's `form` use forms the kind has.
 
-use crate::env::{Param, Signature, Vocab};
+use crate::env::{Param, Predicate, Signature, Vocab};
 use crate::error::names_hint;
 use crate::lang::LangError;
 use crate::lang::evaluator::BUILTINS;
@@ -28,6 +28,8 @@ pub struct NameScope<'a> {
     /// Words that start flow statements: a bare one in a condition means the
     /// condition ran into the next statement.
     pub statement_words: &'a [&'a str],
+    /// The env's own predicates.
+    pub predicates: Vec<Predicate>,
 }
 
 /// Checks an expression; returns every problem found.
@@ -56,7 +58,11 @@ fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<La
                 || scope
                     .funcs
                     .iter()
-                    .any(|f| f.name == n && f.params.len() == f.optional);
+                    .any(|f| f.name == n && f.params.len() == f.optional)
+                || scope
+                    .predicates
+                    .iter()
+                    .any(|p| &p.name == n && p.params.is_empty());
             if !known {
                 let mut valid: Vec<&str> = scope.vars.iter().map(String::as_str).collect();
                 valid.extend(locals.iter().map(String::as_str));
@@ -104,13 +110,18 @@ fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<La
                 } else if scope.kind_funcs.contains(name) {
                     Some((1, 1, vec![Param::Color]))
                 } else {
-                    None
+                    scope
+                        .predicates
+                        .iter()
+                        .find(|p| &p.name == name)
+                        .map(|p| (p.params.len(), p.params.len(), p.param_kinds()))
                 };
             match sig {
                 None => {
                     let mut valid: Vec<&str> = scope.funcs.iter().map(|f| f.name).collect();
                     valid.extend(BUILTINS.iter().map(|(b, _)| *b));
                     valid.extend(scope.kind_funcs.iter().map(String::as_str));
+                    valid.extend(scope.predicates.iter().map(|p| p.name.as_str()));
                     errs.push(
                         LangError::new(format!("unknown function `{name}`"), e.span)
                             .hint(names_hint(name, "functions", &valid)),

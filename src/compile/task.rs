@@ -644,6 +644,7 @@ fn world_scope<'a>(vocab: &'a Vocab, task_names: &[String]) -> NameScope<'a> {
         funcs: WORLD_FUNCTIONS.to_vec(),
         kind_funcs: kind_functions(vocab),
         vocab: Some(vocab),
+        predicates: vocab.predicates.clone(),
         ..NameScope::default()
     };
     scope.vars.extend(task_names.iter().cloned());

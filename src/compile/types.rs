@@ -94,6 +94,8 @@ pub struct Types<'a> {
     pub vocab: &'a Vocab,
     /// The env's skills, for `skill` literals.
     pub skills: Vec<String>,
+    /// Predicates being checked (before the vocabulary has them).
+    pub predicates: Vec<String>,
 }
 
 impl<'a> Types<'a> {
@@ -126,7 +128,14 @@ impl<'a> Types<'a> {
             vars,
             vocab,
             skills,
+            predicates: vec![],
         }
+    }
+
+    /// An env-defined predicate.
+    fn is_predicate(&self, name: &str) -> bool {
+        self.predicates.iter().any(|p| p == name)
+            || self.vocab.predicates.iter().any(|p| p.name == name)
     }
 
     /// The names a scene sampler sees.
@@ -190,7 +199,11 @@ impl<'a> Types<'a> {
             }
             ExprKind::Call(name, args) => {
                 let tys: Vec<Ty> = args.iter().map(|a| self.ty(a, locals, errs)).collect();
-                call_ty(name, &tys, self.vocab)
+                if self.is_predicate(name) {
+                    Ty::Bool
+                } else {
+                    call_ty(name, &tys, self.vocab)
+                }
             }
             ExprKind::List(items) => {
                 let tys: Vec<Ty> = items.iter().map(|a| self.ty(a, locals, errs)).collect();

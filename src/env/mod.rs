@@ -44,6 +44,36 @@ pub struct Vocab {
     pub tags: Vec<String>,
     /// Feedback channels and the fields their events carry.
     pub channels: IndexMap<String, Vec<String>>,
+    /// The env's own predicates (checked by the compiler, which fills this in).
+    pub predicates: Vec<Predicate>,
+}
+
+/// A predicate an env file defines: a named condition with parameters.
+#[derive(Clone, Debug)]
+pub struct Predicate {
+    pub name: String,
+    /// Parameters, in call order.
+    pub params: Vec<(String, crate::spec::types::ArgType)>,
+    /// The definition, over the parameters and the world.
+    pub body: crate::lang::expr::Expr,
+}
+
+impl Predicate {
+    /// The parameters as a signature's parameter kinds.
+    pub fn param_kinds(&self) -> Vec<Param> {
+        use crate::spec::types::ArgType;
+        self.params
+            .iter()
+            .map(|(_, t)| match t {
+                ArgType::Object => Param::Object,
+                ArgType::Location => Param::Location,
+                ArgType::Place => Param::Place,
+                ArgType::Drawer => Param::Drawer,
+                ArgType::Color => Param::Color,
+                ArgType::Str | ArgType::Int | ArgType::Action => Param::Any,
+            })
+            .collect()
+    }
 }
 
 impl Vocab {
@@ -110,6 +140,7 @@ impl Vocab {
         let channels = backend_channels(env, &v.kinds);
         Vocab {
             channels,
+            predicates: vec![],
             backend: env.backend,
             objects,
             kinds: v.kinds.clone(),

@@ -361,8 +361,29 @@ impl World {
                     Value::None
                 }
             }
-            _ => return None,
+            _ => return self.predicate(name, args),
         }))
+    }
+
+    /// An env-defined predicate, evaluated on this world with its
+    /// parameters bound (`None`: no predicate of that name and arity).
+    fn predicate(&self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
+        let p = self
+            .vocab
+            .predicates
+            .iter()
+            .find(|p| p.name == name && p.params.len() == args.len())?;
+        let locals: Vec<(String, Value)> = p
+            .params
+            .iter()
+            .map(|(n, _)| n.clone())
+            .zip(args.iter().cloned())
+            .collect();
+        Some(
+            crate::lang::evaluator::eval_with(&p.body, &mut Reading(self), &locals)
+                .map(|v| Value::Bool(v.truthy()))
+                .map_err(|e| format!("in predicate `{name}`: {}", e.message)),
+        )
     }
 }
 

@@ -61,6 +61,8 @@ impl Planner for RecordedPlanner {
 /// Feedback and action results from a recording.
 pub struct RecordedEnv {
     world: World,
+    /// What the env reported at the start (a process env's task text).
+    start: Map<String, Json>,
     feedback: HashMap<String, VecDeque<Map<String, Json>>>,
     acts: VecDeque<ActResult>,
 }
@@ -88,6 +90,7 @@ impl RecordedEnv {
         }
         RecordedEnv {
             world,
+            start: t.header.facts.clone().unwrap_or_default(),
             feedback,
             acts,
         }
@@ -131,6 +134,9 @@ impl Environment for RecordedEnv {
     }
     fn affordance(&self, _a: &Action) -> f64 {
         1.0
+    }
+    fn start_facts(&self) -> Map<String, Json> {
+        self.start.clone()
     }
 }
 

@@ -172,6 +172,8 @@ impl SnapReport {
             ));
         }
         for (p, why) in &self.problems {
+            // Messages about a file often start with its path already.
+            let why = why.strip_prefix(&format!("{p}: ")).unwrap_or(why);
             s.push_str(&format!("error: {p}: {why}\n"));
         }
         let changed = self.different.iter().filter(|d| !d.new).count();
@@ -247,15 +249,7 @@ fn targets(
             .map(PathBuf::as_path)
             .unwrap_or(Path::new("specs")),
     );
-    let key_of = |p: &Path| {
-        let abs =
-            crate::spec::normalize(&std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
-        let rel = abs.strip_prefix(&root).unwrap_or(&abs).with_extension("");
-        rel.components()
-            .map(|c| c.as_os_str().to_string_lossy().to_string())
-            .collect::<Vec<_>>()
-            .join("__")
-    };
+    let key_of = |p: &Path| snapshot_key(&root, p);
     let mut out = vec![];
     for f in spec_files(paths)? {
         let kind = c
@@ -429,6 +423,17 @@ fn unified(a: &str, b: &str) -> String {
         .to_string()
 }
 
+/// The file-name stem of a task's snapshots: its path under the specs
+/// root, `/` as `__`, without the extension.
+fn snapshot_key(root: &Path, p: &Path) -> String {
+    let abs = crate::spec::normalize(&std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
+    let rel = abs.strip_prefix(root).unwrap_or(&abs).with_extension("");
+    rel.components()
+        .map(|c| c.as_os_str().to_string_lossy().to_string())
+        .collect::<Vec<_>>()
+        .join("__")
+}
+
 /// Makes the snapshots of every task under `paths` and compares them with
 /// the accepted ones, then writes, accepts, asks or prunes per `opts`.
 /// `review` answers a pending snapshot in review mode: `'a'`ccept,
@@ -456,10 +461,20 @@ pub fn run(
     for (name, path) in existing(&dir)? {
         match SnapFile::read(&path) {
             Ok(Some(f)) if !made_names.contains(&name) && in_scope(&f.input_file) => {
-                let failing = report
-                    .problems
-                    .iter()
-                    .any(|(p, _)| absolute(Path::new(p)) == absolute(&base.join(&f.input_file)));
+                // A task that failed now is not gone: its snapshots (also
+                // those made under a suite's variants) are not orphans.
+                let root = specs_root(
+                    paths
+                        .first()
+                        .map(PathBuf::as_path)
+                        .unwrap_or(Path::new("specs")),
+                );
+                let failing = report.problems.iter().any(|(p, _)| {
+                    let key = snapshot_key(&root, Path::new(p));
+                    absolute(Path::new(p)) == absolute(&base.join(&f.input_file))
+                        || name.starts_with(&format!("{key}~"))
+                        || name.starts_with(&format!("{key}@"))
+                });
                 if !failing {
                     report.orphaned.push(path.display().to_string());
                 }

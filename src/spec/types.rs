@@ -81,6 +81,11 @@ pub struct EnvSpec {
     pub workspace: Option<Workspace>,
     /// Skills: name -> typed arguments.
     pub skills: IndexMap<String, IndexMap<String, ArgType>>,
+    /// Predicates of this env, usable wherever world functions are (goals,
+    /// flow conditions, a symbolic env's preconditions): name -> typed
+    /// parameters and a definition over the world.
+    #[serde(default)]
+    pub predicates: IndexMap<String, PredicateSpec>,
     /// How actions go wrong.
     #[serde(default)]
     pub policy: Policy,
@@ -95,6 +100,20 @@ pub struct EnvSpec {
     /// The directory of the file this env was loaded from (relative program paths).
     #[serde(skip)]
     pub source_dir: Option<std::path::PathBuf>,
+}
+
+/// A predicate defined in an env file.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PredicateSpec {
+    /// Parameters, in call order: name -> type.
+    #[serde(default)]
+    pub params: IndexMap<String, ArgType>,
+    /// What it means: a condition in the expression language, over the
+    /// parameters and the world (`not any o in objects: on(o, x)`).
+    pub def: Spanned<String>,
+    /// What it says, for docs and hints.
+    pub doc: Option<String>,
 }
 
 /// An external simulator run as a child process (see docs/process-env.md).

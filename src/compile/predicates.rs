@@ -1,0 +1,210 @@
+//! An env's own predicates: each name is new (no built-in is hidden), each
+//! definition parses, names only what the world, its parameters and the
+//! other predicates offer, is a condition, and no predicate calls itself,
+//! directly or through others (so evaluating one always ends).
+
+use super::names::{self, NameScope};
+use super::types::{Names, Ty, Types};
+use super::{Compiler, node_at};
+use crate::env::{Predicate, Vocab, WORLD_FUNCTIONS, kind_functions, world_vars};
+use crate::error::Diagnostic;
+use crate::lang::evaluator::BUILTINS;
+use crate::lang::expr::{self, Expr, ExprKind};
+use crate::spec::types::{ArgType, EnvSpec};
+use crate::spec::yaml::{Node, NodeValue};
+
+/// Words the expression language reserves.
+const RESERVED: &[&str] = &[
+    "and", "or", "not", "in", "all", "any", "true", "false", "none",
+];
+
+impl Compiler {
+    /// The env's predicates, checked; problems go to `diags`.
+    pub(super) fn predicates(
+        &self,
+        spec: &EnvSpec,
+        node: &Node,
+        vocab: &Vocab,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Vec<Predicate> {
+        let mut out = vec![];
+        // The key's own span (`clear:`), else the map's.
+        let key_span = |name: &str| {
+            let keys = node_at(node, &["predicates"]).and_then(|n| match &n.value {
+                NodeValue::Map(entries) => entries
+                    .iter()
+                    .find(|(k, _)| matches!(&k.value, NodeValue::Scalar(s) if s == name))
+                    .map(|(k, _)| k.span),
+                _ => None,
+            });
+            keys.unwrap_or(node.span)
+        };
+        let mut scope = NameScope {
+            vars: world_vars(vocab),
+            funcs: WORLD_FUNCTIONS.to_vec(),
+            kind_funcs: kind_functions(vocab),
+            vocab: Some(vocab),
+            ..NameScope::default()
+        };
+        // Every predicate may call every other (cycles are refused below).
+        let declared: Vec<Predicate> = spec
+            .predicates
+            .iter()
+            .map(|(name, p)| Predicate {
+                name: name.clone(),
+                params: p.params.iter().map(|(n, t)| (n.clone(), *t)).collect(),
+                body: Expr {
+                    kind: ExprKind::Lit(expr::Lit::Bool(true)),
+                    span: (0, 0),
+                },
+            })
+            .collect();
+        scope.predicates = declared.clone();
+        for (name, p) in &spec.predicates {
+            if let Some(why) = bad_name(name, vocab) {
+                diags.push(
+                    self.diag(key_span(name), format!("predicate `{name}` {why}"))
+                        .with_hint(
+                            "name it with letters, digits and `_`, unlike any built-in function",
+                        ),
+                );
+                continue;
+            }
+            let mut scope = scope.clone();
+            let mut types = Types::world(vocab, spec.skills.keys().cloned().collect());
+            types.predicates = scope.predicates.iter().map(|p| p.name.clone()).collect();
+            for (param, ty) in &p.params {
+                if scope.vars.contains(param) {
+                    diags.push(self.diag(
+                        key_span(name),
+                        format!(
+                            "parameter `{param}` of `{name}` hides the world's `{param}`: rename it"
+                        ),
+                    ));
+                }
+                scope.vars.push(param.clone());
+                types.vars.insert(param.clone(), ty_of(*ty));
+            }
+            let body = match expr::parse(&p.def.value) {
+                Ok(e) => e,
+                Err(e) => {
+                    diags.push(self.lang_diag_s(&p.def, e));
+                    continue;
+                }
+            };
+            let mut errs = names::check(&body, &scope);
+            if errs.is_empty() {
+                types.condition(&body, "a predicate's definition", &mut errs);
+            }
+            for e in errs {
+                diags.push(self.lang_diag_s(&p.def, e));
+            }
+            out.push(Predicate {
+                name: name.clone(),
+                params: p.params.iter().map(|(n, t)| (n.clone(), *t)).collect(),
+                body,
+            });
+        }
+        for p in &out {
+            if let Some(path) = cycle(p, &out) {
+                let def = &spec.predicates[&p.name].def;
+                diags.push(
+                    self.diag(
+                        def.span,
+                        format!("predicate `{}` calls itself ({}): predicates cannot recurse", p.name, path.join(" -> ")),
+                    )
+                    .with_hint("say it with `all` / `any` over a list, or define the bounded cases one by one"),
+                );
+            }
+        }
+        out
+    }
+}
+
+/// Why a predicate name cannot be used, if it cannot.
+fn bad_name(name: &str, vocab: &Vocab) -> Option<String> {
+    let ident = name
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !ident {
+        return Some("is not a name the expression language can call".into());
+    }
+    if RESERVED.contains(&name) {
+        return Some("is a word of the expression language".into());
+    }
+    if WORLD_FUNCTIONS.iter().any(|f| f.name == name) || BUILTINS.iter().any(|(b, _)| *b == name) {
+        return Some(format!("would hide the built-in function `{name}`"));
+    }
+    if kind_functions(vocab).iter().any(|k| k == name)
+        || world_vars(vocab).iter().any(|v| v == name)
+    {
+        return Some(format!("would hide the world's `{name}`"));
+    }
+    None
+}
+
+/// The type a parameter's values have.
+fn ty_of(t: ArgType) -> Ty {
+    match t {
+        ArgType::Object => Ty::Text(Some(Names::Object)),
+        ArgType::Location => Ty::Text(Some(Names::Location)),
+        ArgType::Place => Ty::Text(Some(Names::Place)),
+        ArgType::Drawer => Ty::Text(Some(Names::Drawer)),
+        ArgType::Color => Ty::Text(Some(Names::Color)),
+        ArgType::Int => Ty::Int,
+        ArgType::Str | ArgType::Action => Ty::Text(None),
+    }
+}
+
+/// The predicates an expression calls.
+fn calls<'a>(e: &'a Expr, out: &mut Vec<&'a str>) {
+    match &e.kind {
+        ExprKind::Call(n, args) => {
+            out.push(n);
+            args.iter().for_each(|a| calls(a, out));
+        }
+        ExprKind::Var(n) => out.push(n),
+        ExprKind::Lit(_) => {}
+        ExprKind::Field(b, _) | ExprKind::Not(b) => calls(b, out),
+        ExprKind::Index(a, b) | ExprKind::Cmp(_, a, b) | ExprKind::Arith(_, a, b) => {
+            calls(a, out);
+            calls(b, out);
+        }
+        ExprKind::List(items) | ExprKind::And(items) | ExprKind::Or(items) => {
+            items.iter().for_each(|i| calls(i, out))
+        }
+        ExprKind::Quant { domain, body, .. } => {
+            calls(domain, out);
+            calls(body, out);
+        }
+    }
+}
+
+/// A chain of calls from `p` back to itself, if there is one.
+fn cycle(p: &Predicate, all: &[Predicate]) -> Option<Vec<String>> {
+    let mut stack = vec![(p.name.as_str(), vec![p.name.clone()])];
+    let mut seen: Vec<&str> = vec![];
+    while let Some((at, path)) = stack.pop() {
+        let Some(q) = all.iter().find(|q| q.name == at) else {
+            continue;
+        };
+        let mut next = vec![];
+        calls(&q.body, &mut next);
+        for n in next {
+            if n == p.name {
+                let mut path = path.clone();
+                path.push(n.to_string());
+                return Some(path);
+            }
+            if all.iter().any(|q| q.name == n) && !seen.contains(&n) {
+                seen.push(n);
+                let mut path = path.clone();
+                path.push(n.to_string());
+                stack.push((n, path));
+            }
+        }
+    }
+    None
+}
