@@ -400,11 +400,8 @@ fn documented(doc: &str) -> (Vec<String>, Vec<String>) {
                 .take_while(|c| c.is_alphanumeric() || *c == '_')
                 .collect();
             headings.push(name);
-            // `sample(list, n)` or `sample(list, min, max)`: one entry.
-        } else if let Some(rest) = line.strip_prefix("- `") {
-            if let Some((op, _)) = rest.split_once("`:") {
-                bullets.push(op.to_string());
-            }
+        } else if let Some((op, _)) = line.strip_prefix("- `").and_then(|r| r.split_once("`:")) {
+            bullets.push(op.to_string());
         }
     }
     (headings, bullets)
