@@ -410,6 +410,7 @@ fn documented(doc: &str) -> (Vec<String>, Vec<String>) {
 #[test]
 fn the_language_reference_has_every_builtin() {
     use monologue::internals::env::{FACT_FUNCTIONS, SAMPLER_FUNCTIONS, WORLD_FUNCTIONS};
+    use monologue::internals::lang::effect::EFFECT_WORDS;
     use monologue::internals::lang::evaluator::BUILTINS;
     use monologue::internals::lang::flow::STATEMENT_WORDS;
     use monologue::internals::lang::pattern::TYPE_NAMES;
@@ -423,7 +424,13 @@ fn the_language_reference_has_every_builtin() {
         .chain(SAMPLER_FUNCTIONS.iter().map(|f| f.name))
         .chain(FACT_FUNCTIONS.iter().map(|f| f.name))
         .chain(BUILTINS.iter().map(|(n, _)| *n))
-        .chain(TYPE_NAMES.iter().copied());
+        .chain(TYPE_NAMES.iter().copied())
+        .chain(
+            EFFECT_WORDS
+                .iter()
+                .copied()
+                .filter(|w| *w != "close" && *w != "del"),
+        );
     for n in names {
         if !headings.iter().any(|h| h == n) {
             missing.push(format!("`{n}` (a ### heading)"));

@@ -7,6 +7,7 @@ mod format;
 pub mod names;
 mod predicates;
 mod ranges;
+mod symbolic;
 mod task;
 pub mod types;
 
@@ -111,6 +112,9 @@ impl Compiler {
         self.check_process(&spec, &loaded.node, &mut diags);
         let mut vocab = Vocab::new(&spec);
         vocab.predicates = self.predicates(&spec, &loaded.node, &vocab, &mut diags);
+        vocab.symbolic = self
+            .symbolic_model(&spec, &loaded.node, &vocab, &mut diags)
+            .map(Arc::new);
         for (kname, kind) in &spec.vocabulary.kinds {
             if kind.colored && spec.vocabulary.colors.is_empty() {
                 let span = node_at(&loaded.node, &["vocabulary", "kinds", kname])
@@ -261,7 +265,10 @@ impl Compiler {
     /// Every skill the env declares is one its backend implements, with the
     /// arguments the backend reads.
     fn check_skills_implemented(&self, spec: &EnvSpec, node: &Node, diags: &mut Vec<Diagnostic>) {
-        if spec.backend == crate::spec::types::Backend::Process {
+        if matches!(
+            spec.backend,
+            crate::spec::types::Backend::Process | crate::spec::types::Backend::Symbolic
+        ) {
             return;
         }
         let implemented = crate::env::implemented_skills(spec.backend);

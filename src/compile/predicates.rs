@@ -60,6 +60,9 @@ impl Compiler {
             })
             .collect();
         scope.predicates = declared.clone();
+        scope
+            .predicates
+            .extend(super::symbolic::fact_signatures(vocab));
         for (name, p) in &spec.predicates {
             if let Some(why) = bad_name(name, vocab) {
                 diags.push(
@@ -72,7 +75,7 @@ impl Compiler {
             }
             let mut scope = scope.clone();
             let mut types = Types::world(vocab, spec.skills.keys().cloned().collect());
-            types.predicates = scope.predicates.iter().map(|p| p.name.clone()).collect();
+            types.predicates = declared.iter().map(|p| p.name.clone()).collect();
             for (param, ty) in &p.params {
                 if scope.vars.contains(param) {
                     diags.push(self.diag(
@@ -136,6 +139,9 @@ fn bad_name(name: &str, vocab: &Vocab) -> Option<String> {
     }
     if WORLD_FUNCTIONS.iter().any(|f| f.name == name) || BUILTINS.iter().any(|(b, _)| *b == name) {
         return Some(format!("would hide the built-in function `{name}`"));
+    }
+    if vocab.facts.contains_key(name) {
+        return Some(format!("has the name of the declared fact `{name}`"));
     }
     if kind_functions(vocab).iter().any(|k| k == name)
         || world_vars(vocab).iter().any(|v| v == name)

@@ -303,9 +303,12 @@ impl Compiler {
         }
         let mut facts = scope.clone();
         facts.funcs.extend(FACT_FUNCTIONS.iter().copied());
+        facts
+            .predicates
+            .extend(super::symbolic::fact_signatures(vocab));
         for s in &spec.scene.start {
             if let Some(e) = self.checked_expr(s, &facts, &types, None, diags) {
-                if fact_shape_ok(&e) {
+                if fact_shape_ok(&e, vocab) {
                     sampler.start.push(e);
                 } else {
                     diags.push(self.lang_diag_s(s, LangError::new("not a start fact", e.span).hint("a start fact is on(a, b), in(a, b), at(a, location), `and` of facts, or `all x in s: fact`")));
@@ -376,8 +379,9 @@ impl Compiler {
         Ok(env)
     }
 
-    /// Forms' `when` guards see the form's slots and the flow scope, and
-    /// are conditions.
+    /// Forms' `when` guards see the fields of their kind's events (every
+    /// form's slots: a constant form's guard reads the same event data) and
+    /// the flow scope, and are conditions.
     fn check_guards(
         &self,
         format: &CompiledFormat,
@@ -389,11 +393,17 @@ impl Compiler {
             for (fi, f) in k.forms.iter().enumerate() {
                 if let (Some(w), Some(src)) = (&f.when, &format.when_sources[ki][fi]) {
                     let mut s = scope.clone();
-                    s.vars.extend(f.pattern.slots().map(|x| x.name.clone()));
+                    let fields = || {
+                        let own = f.pattern.slots();
+                        own.chain(k.forms.iter().flat_map(|g| g.pattern.slots()))
+                    };
+                    s.vars.extend(fields().map(|x| x.name.clone()));
                     let mut errs = names::check(w, &s);
                     if errs.is_empty() {
                         let mut t = types.clone();
-                        for slot in f.pattern.slots() {
+                        // The form's own slots last: their types win.
+                        let others = k.forms.iter().flat_map(|g| g.pattern.slots());
+                        for slot in others.chain(f.pattern.slots()) {
                             t.vars.insert(slot.name.clone(), slot_ty(&slot.ty));
                         }
                         t.condition(w, "`when`", &mut errs);
@@ -644,7 +654,12 @@ fn world_scope<'a>(vocab: &'a Vocab, task_names: &[String]) -> NameScope<'a> {
         funcs: WORLD_FUNCTIONS.to_vec(),
         kind_funcs: kind_functions(vocab),
         vocab: Some(vocab),
-        predicates: vocab.predicates.clone(),
+        predicates: vocab
+            .predicates
+            .iter()
+            .cloned()
+            .chain(super::symbolic::fact_signatures(vocab))
+            .collect(),
         ..NameScope::default()
     };
     scope.vars.extend(task_names.iter().cloned());

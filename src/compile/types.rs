@@ -136,6 +136,7 @@ impl<'a> Types<'a> {
     fn is_predicate(&self, name: &str) -> bool {
         self.predicates.iter().any(|p| p == name)
             || self.vocab.predicates.iter().any(|p| p.name == name)
+            || self.vocab.facts.contains_key(name)
     }
 
     /// The names a scene sampler sees.

@@ -7,6 +7,7 @@ pub mod physics;
 pub mod picture;
 pub mod process;
 pub mod scene;
+pub mod symbolic;
 pub mod tabletop;
 pub mod world;
 
@@ -46,6 +47,11 @@ pub struct Vocab {
     pub channels: IndexMap<String, Vec<String>>,
     /// The env's own predicates (checked by the compiler, which fills this in).
     pub predicates: Vec<Predicate>,
+    /// A symbolic env's declared facts: name -> typed parameters.
+    pub facts: IndexMap<String, Vec<(String, crate::spec::types::ArgType)>>,
+    /// A symbolic env's compiled skills, start, rules and channels (the
+    /// compiler fills this in).
+    pub symbolic: Option<std::sync::Arc<symbolic::Model>>,
 }
 
 /// A predicate an env file defines: a named condition with parameters.
@@ -141,6 +147,12 @@ impl Vocab {
         Vocab {
             channels,
             predicates: vec![],
+            facts: env
+                .facts
+                .iter()
+                .map(|(n, p)| (n.clone(), p.iter().map(|(k, t)| (k.clone(), *t)).collect()))
+                .collect(),
+            symbolic: None,
             backend: env.backend,
             objects,
             kinds: v.kinds.clone(),
@@ -365,6 +377,13 @@ fn backend_channels(
         }
         Backend::Kitchen => fixed(&[("success", &["ok"]), ("scene", &["seen"])]),
         Backend::Process => env.channels.clone(),
+        Backend::Symbolic => {
+            let mut c = fixed(&[("success", &["ok"]), ("scene", &["seen"])]);
+            for (name, fields) in &env.perception.channels {
+                c.insert(name.clone(), fields.keys().cloned().collect());
+            }
+            c
+        }
     }
 }
 
@@ -400,8 +419,9 @@ pub fn implemented_skills(
             ("done", &[]),
             ("stop", &[]),
         ],
-        // A process env implements the skills its file declares.
-        Backend::Process => &[],
+        // A process env implements the skills its file declares, a
+        // symbolic env those its `actions:` define.
+        Backend::Process | Backend::Symbolic => &[],
     }
 }
 
@@ -566,6 +586,7 @@ pub fn open(
         Backend::Kitchen => Box::new(kitchen::KitchenEnv::new(env, vocab, scene, seed)),
         Backend::Tabletop => Box::new(tabletop::PhysicsTabletop::new(env, vocab, scene, seed)),
         Backend::Process => Box::new(process::ProcessEnv::open(env, vocab, scene, seed, params)),
+        Backend::Symbolic => Box::new(symbolic::SymbolicEnv::new(env, vocab, scene, seed)),
     }
 }
 

@@ -39,6 +39,8 @@ pub enum Fact {
     In(String, String),
     /// `at(a, loc)`: a is at a location.
     At(String, String),
+    /// A symbolic env's declared fact: name and arguments.
+    Holds(String, Vec<String>),
 }
 
 /// A sampled scene.
@@ -322,13 +324,16 @@ pub fn sample(sampler: &Sampler, vocab: &Vocab, seed: u64) -> Result<Scene, Samp
 }
 
 /// Is this expression a valid start fact? (checked at compile time)
-pub fn fact_shape_ok(e: &Expr) -> bool {
+pub fn fact_shape_ok(e: &Expr, vocab: &Vocab) -> bool {
     match &e.kind {
-        ExprKind::Call(f, args) => matches!(f.as_str(), "on" | "in" | "at") && args.len() == 2,
-        ExprKind::And(items) => items.iter().all(fact_shape_ok),
+        ExprKind::Call(f, args) => {
+            (matches!(f.as_str(), "on" | "in" | "at") && args.len() == 2)
+                || vocab.facts.get(f).is_some_and(|p| p.len() == args.len())
+        }
+        ExprKind::And(items) => items.iter().all(|i| fact_shape_ok(i, vocab)),
         ExprKind::Quant {
             all: true, body, ..
-        } => fact_shape_ok(body),
+        } => fact_shape_ok(body, vocab),
         _ => false,
     }
 }
@@ -340,6 +345,21 @@ fn apply_fact(
     out: &mut Vec<Fact>,
 ) -> Result<(), LangError> {
     match &e.kind {
+        ExprKind::Call(f, args) if scope.vocab.facts.contains_key(f) => {
+            let mut names = vec![];
+            for a in args {
+                let v = evaluator::eval_with(a, scope, locals)?;
+                let Some(n) = v.as_name() else {
+                    return Err(LangError::new(
+                        "a fact's arguments are named things",
+                        a.span,
+                    ));
+                };
+                names.push(n.to_string());
+            }
+            out.push(Fact::Holds(f.clone(), names));
+            Ok(())
+        }
         ExprKind::Call(f, args) if args.len() == 2 => {
             let a = evaluator::eval_with(&args[0], scope, locals)?;
             let b = evaluator::eval_with(&args[1], scope, locals)?;
@@ -385,8 +405,19 @@ fn apply_fact(
 impl Scene {
     /// The world this scene starts in.
     pub fn world(&self, vocab: Arc<Vocab>) -> World {
+        self.world_after(vocab, |_| {})
+    }
+
+    /// The world this scene starts in, `first` applied before its start
+    /// facts (a symbolic env's own start).
+    pub fn world_after(&self, vocab: Arc<Vocab>, first: impl FnOnce(&mut World)) -> World {
         let mut w = World::new(vocab, &self.objects);
+        first(&mut w);
         for f in &self.facts {
+            if let Fact::Holds(name, args) = f {
+                w.set_fact(name, args.clone(), true);
+                continue;
+            }
             let (a, support) = match f {
                 Fact::On(a, b) | Fact::At(a, b) if w.is_location(b) => {
                     (a, Support::Location(b.clone()))
@@ -394,6 +425,7 @@ impl Scene {
                 Fact::On(a, b) | Fact::At(a, b) => (a, Support::Object(b.clone())),
                 Fact::In(a, b) if w.is_location(b) => (a, Support::Location(b.clone())),
                 Fact::In(a, b) => (a, Support::Inside(b.clone())),
+                Fact::Holds(..) => continue,
             };
             if let Some(o) = w.object_mut(a) {
                 o.support = support;

@@ -705,9 +705,11 @@ impl Environment for PhysicsTabletop {
             }
             if matches!(
                 d.event,
-                DisturbanceKind::KnockObject
-                    | DisturbanceKind::MoveObject
-                    | DisturbanceKind::DropHeld
+                Some(
+                    DisturbanceKind::KnockObject
+                        | DisturbanceKind::MoveObject
+                        | DisturbanceKind::DropHeld
+                )
             ) {
                 let spot = self.free_spot(pick);
                 self.table.teleport(pick, spot[0], spot[1], 0.001);

@@ -48,6 +48,8 @@ pub struct World {
     pub open: Vec<String>,
     /// Task names: drawn sets and instruction slots.
     pub names: IndexMap<String, Value>,
+    /// A symbolic env's declared facts that hold, sorted: (name, arguments).
+    pub facts: Vec<(String, Vec<String>)>,
 }
 
 impl World {
@@ -68,6 +70,30 @@ impl World {
             robot: None,
             open: vec![],
             names: IndexMap::new(),
+            facts: vec![],
+        }
+    }
+
+    /// Whether a declared fact holds (names compared without case).
+    pub fn fact(&self, name: &str, args: &[&str]) -> bool {
+        self.facts.iter().any(|(n, a)| {
+            n == name
+                && a.len() == args.len()
+                && a.iter().zip(args).all(|(x, y)| x.eq_ignore_ascii_case(y))
+        })
+    }
+
+    /// Makes a declared fact hold or not.
+    pub fn set_fact(&mut self, name: &str, args: Vec<String>, holds: bool) {
+        let same = |(n, a): &(String, Vec<String>)| {
+            n == name
+                && a.len() == args.len()
+                && a.iter().zip(&args).all(|(x, y)| x.eq_ignore_ascii_case(y))
+        };
+        self.facts.retain(|f| !same(f));
+        if holds {
+            self.facts.push((name.to_string(), args));
+            self.facts.sort();
         }
     }
 
@@ -360,6 +386,10 @@ impl World {
                 } else {
                     Value::None
                 }
+            }
+            (f, n) if self.vocab.facts.get(f).is_some_and(|p| p.len() == n) => {
+                let names: Vec<&str> = args.iter().map(|a| a.as_name().unwrap_or("")).collect();
+                Value::Bool(self.fact(f, &names))
             }
             _ => return self.predicate(name, args),
         }))

@@ -145,6 +145,32 @@ pub fn parse(src: &str) -> Result<Expr, LangError> {
     build(inner)
 }
 
+/// Parses an expression that starts `start` bytes into a larger text;
+/// spans (of errors too) are in that text.
+pub fn parse_at(src: &str, start: usize) -> Result<Expr, LangError> {
+    let mut e = parse(src).map_err(|e| e.shifted(start))?;
+    shift(&mut e, start);
+    Ok(e)
+}
+
+fn shift(e: &mut Expr, by: usize) {
+    use ExprKind::*;
+    e.span = (e.span.0 + by, e.span.1 + by);
+    match &mut e.kind {
+        Lit(_) | Var(_) => {}
+        Field(a, _) | Not(a) => shift(a, by),
+        Index(a, b) | Cmp(_, a, b) | Arith(_, a, b) => {
+            shift(a, by);
+            shift(b, by);
+        }
+        Call(_, xs) | List(xs) | And(xs) | Or(xs) => xs.iter_mut().for_each(|x| shift(x, by)),
+        Quant { domain, body, .. } => {
+            shift(domain, by);
+            shift(body, by);
+        }
+    }
+}
+
 fn span(p: &Pair<Rule>) -> (usize, usize) {
     (p.as_span().start(), p.as_span().end())
 }

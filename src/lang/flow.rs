@@ -152,28 +152,7 @@ fn name(p: Pair<Rule>) -> Name {
 }
 
 fn cond(p: Pair<Rule>) -> Result<Expr, LangError> {
-    let start = p.as_span().start();
-    let mut e = expr::parse(p.as_str()).map_err(|e| e.shifted(start))?;
-    shift(&mut e, start);
-    Ok(e)
-}
-
-fn shift(e: &mut Expr, by: usize) {
-    use expr::ExprKind::*;
-    e.span = (e.span.0 + by, e.span.1 + by);
-    match &mut e.kind {
-        Lit(_) | Var(_) => {}
-        Field(a, _) | Not(a) => shift(a, by),
-        Index(a, b) | Cmp(_, a, b) | Arith(_, a, b) => {
-            shift(a, by);
-            shift(b, by);
-        }
-        Call(_, xs) | List(xs) | And(xs) | Or(xs) => xs.iter_mut().for_each(|x| shift(x, by)),
-        Quant { domain, body, .. } => {
-            shift(domain, by);
-            shift(body, by);
-        }
-    }
+    expr::parse_at(p.as_str(), p.as_span().start())
 }
 
 fn bound(p: Pair<Rule>) -> Result<Bound, LangError> {

@@ -1,8 +1,9 @@
-//! The three embedded languages, each a pest grammar in grammar/ parsed into
+//! The embedded languages, each a pest grammar in grammar/ parsed into
 //! a typed AST: [`flow`] (episode control flow), [`pattern`] (line formats that
-//! render and parse), [`expr`] (predicates and values), plus [`evaluator`], the
-//! expression evaluator. Pest types stay inside this module.
+//! render and parse), [`expr`] (predicates and values), [`effect`] (what a
+//! symbolic env's skill changes), plus [`evaluator`], the expression evaluator. Pest types stay inside this module.
 
+pub mod effect;
 pub mod evaluator;
 pub mod expr;
 pub mod flow;

@@ -2,7 +2,7 @@
 //! search, the sub-goal list of the planned end state, and the thought of
 //! what is still to do, each rendered in the task's format.
 
-use super::search::{holds, plan};
+use super::search::{PlanCache, holds, plan};
 use crate::compile::CompiledTask;
 use crate::env::world::{Support, World};
 use crate::env::{Action, Environment};
@@ -79,24 +79,23 @@ pub fn other_text(
     String::new()
 }
 
-/// The next line a planner believing in `belief` writes for `kind`.
+/// The next line a planner believing in `belief` writes for the kind
+/// `req` asks for (`start`: the world it believed in at the start).
 pub fn next_text(
-    task: &CompiledTask,
-    kind: usize,
-    suffixes: &[(Vec<usize>, bool)],
-    model: &dyn Environment,
+    req: &super::PlanRequest,
     belief: &World,
-    goal: &Expr,
     start: &World,
+    cache: &mut PlanCache,
 ) -> String {
+    let (task, kind, model, goal) = (req.task, req.kind, req.env, req.goal);
     if task.format.format.roles.action != Some(kind) {
         return other_text(task, kind, belief, goal, start, model);
     }
-    let next = plan(model, belief, goal).and_then(|(p, _)| p.into_iter().next());
+    let next = cache.next(model, belief, goal);
     let action = match next {
         Some(a) => a,
         None => Action::new(task.terminal_skill().unwrap_or("done"), &[]),
     };
-    task.action_text(kind, suffixes, &action)
+    task.action_text(kind, req.suffixes, &action)
         .unwrap_or_default()
 }

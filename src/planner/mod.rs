@@ -230,7 +230,7 @@ impl PlannerConfig {
     /// Opens a planner for one worker (each holds its own HTTP client and cache connection).
     pub fn open(&self) -> Result<Box<dyn Planner>> {
         Ok(match self.spec.planner {
-            PlannerType::Oracle => Box::new(oracle::Oracle),
+            PlannerType::Oracle => Box::new(oracle::Oracle::default()),
             PlannerType::TextFeedback => Box::new(text_feedback::TextFeedback::default()),
             PlannerType::Scripted => {
                 Box::new(scripted::Scripted::new(&self.spec, self.path.as_deref())?)

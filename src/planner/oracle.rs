@@ -4,12 +4,16 @@
 //! env that knows a solution (a process env's expert) is followed instead.
 
 use super::lines::next_text;
+use super::search::PlanCache;
 use super::{Completion, PlanRequest, Planner, PlannerError};
 use crate::env::Action;
 use crate::spec::types::ArgType;
 
-/// The oracle planner.
-pub struct Oracle;
+/// The oracle planner (it follows its last plan while the world goes as planned).
+#[derive(Default)]
+pub struct Oracle {
+    cache: PlanCache,
+}
 
 impl Planner for Oracle {
     fn complete(&mut self, req: &PlanRequest) -> Result<Completion, PlannerError> {
@@ -17,15 +21,7 @@ impl Planner for Oracle {
             Some(t) => t,
             None => {
                 let world = req.env.world();
-                next_text(
-                    req.task,
-                    req.kind,
-                    req.suffixes,
-                    req.env,
-                    world,
-                    req.goal,
-                    world,
-                )
+                next_text(req, world, world, &mut self.cache)
             }
         };
         Ok(Completion {

@@ -11,7 +11,7 @@ use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashSet};
 
 /// Most actions a plan may take.
-pub const MAX_DEPTH: usize = 12;
+pub const MAX_DEPTH: usize = 30;
 /// Most world states a search may visit.
 pub const MAX_STATES: usize = 50_000;
 
@@ -23,7 +23,8 @@ pub fn holds(goal: &Expr, world: &World) -> bool {
 }
 
 /// A canonical key of a world state: a hash of what rests on what, where
-/// the robot is, what it holds and which drawers are open (64 bits: among
+/// the robot is, what it holds, which drawers are open and which declared
+/// facts hold (64 bits: among
 /// the at most 50,000 states of a search, a collision is about 1 in 10^10).
 fn key(w: &World) -> u64 {
     use std::hash::{Hash, Hasher};
@@ -36,7 +37,7 @@ fn key(w: &World) -> u64 {
     let mut open: Vec<&String> = w.open.iter().collect();
     open.sort();
     let mut h = std::collections::hash_map::DefaultHasher::new();
-    (&w.robot, &w.held, parts, open).hash(&mut h);
+    (&w.robot, &w.held, parts, open, &w.facts).hash(&mut h);
     h.finish()
 }
 
@@ -120,6 +121,42 @@ fn tower_height(w: &World, name: &str, set: &[String]) -> usize {
         }
     }
     h
+}
+
+/// The rest of the last plan found, to follow while the world comes out as
+/// planned: each step is the world key it starts from and its action. A
+/// failed action, a disturbance or a new goal leaves a world or goal the
+/// plan did not foresee, and the next search starts afresh.
+#[derive(Clone, Debug, Default)]
+pub struct PlanCache {
+    goal: String,
+    steps: Vec<(u64, Action)>,
+}
+
+impl PlanCache {
+    /// The next action towards `goal` from `world`: the cached plan's, if
+    /// the world is where it expected to be, else a new plan's.
+    pub fn next(&mut self, model: &dyn Environment, world: &World, goal: &Expr) -> Option<Action> {
+        let goal_key = format!("{goal:?}");
+        let here = key(world);
+        if self.goal == goal_key
+            && let Some(i) = self.steps.iter().position(|(k, _)| *k == here)
+        {
+            self.steps.drain(..i);
+            return self.steps.first().map(|(_, a)| a.clone());
+        }
+        self.goal = goal_key;
+        self.steps.clear();
+        let (actions, _) = plan(model, world, goal)?;
+        let mut w = world.clone();
+        for a in actions {
+            let k = key(&w);
+            let Ok(next) = model.model(&w, &a) else { break };
+            self.steps.push((k, a));
+            w = next;
+        }
+        self.steps.first().map(|(_, a)| a.clone())
+    }
 }
 
 /// A short action sequence from `start` to a world where `goal` holds, and

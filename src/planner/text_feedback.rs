@@ -11,6 +11,7 @@
 //! only through the actions it chose and the feedback it was shown.
 
 use super::lines::next_text;
+use super::search::PlanCache;
 use super::{Completion, PlanRequest, Planner, PlannerError};
 use crate::env::world::{Support, World};
 use crate::record::ACT;
@@ -19,6 +20,7 @@ use crate::record::Event;
 /// The text-feedback planner.
 #[derive(Default)]
 pub struct TextFeedback {
+    cache: PlanCache,
     belief: Option<World>,
     start: Option<World>,
     seen: usize,
@@ -167,7 +169,13 @@ fn relocate(belief: &mut World, seen: &[String]) {
     let names: Vec<String> = belief.objects.iter().map(|o| o.info.name.clone()).collect();
     for name in names {
         let is_seen = seen.contains(&name.to_lowercase());
+        // Inside a closed container it could not be seen anyway.
+        let shut_away = matches!(
+            belief.object(&name).map(|o| &o.support),
+            Some(Support::Inside(c)) if !belief.open.iter().any(|d| d.eq_ignore_ascii_case(c))
+        );
         let believed_here = belief.held.as_deref() != Some(name.as_str())
+            && !shut_away
             && belief.base_location(&name).as_deref() == Some(here.as_str());
         let Some(o) = belief.object_mut(&name) else {
             continue;
@@ -190,15 +198,8 @@ impl Planner for TextFeedback {
         let (Some(belief), Some(start)) = (&self.belief, &self.start) else {
             return Err(PlannerError::Unsupported("no belief".into()));
         };
-        let text = next_text(
-            req.task,
-            req.kind,
-            req.suffixes,
-            req.env,
-            belief,
-            req.goal,
-            start,
-        );
+        // Its plan holds while what it believes comes out as planned.
+        let text = next_text(req, belief, start, &mut self.cache);
         Ok(Completion {
             text,
             attempts: 1,

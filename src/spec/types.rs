@@ -86,6 +86,18 @@ pub struct EnvSpec {
     /// parameters and a definition over the world.
     #[serde(default)]
     pub predicates: IndexMap<String, PredicateSpec>,
+    /// A symbolic env's facts beyond the built-in world (what rests on or
+    /// in what, `held`, `robot`): name -> typed parameters. True or false
+    /// for each combination of arguments; readable as functions.
+    #[serde(default)]
+    pub facts: IndexMap<String, IndexMap<String, ArgType>>,
+    /// A symbolic env's start of every episode, as effects (`robot at hall`,
+    /// `add locked(front door)`), before the task's start facts.
+    #[serde(default)]
+    pub start: Vec<Spanned<String>>,
+    /// What each skill of a symbolic env does: its precondition and effects.
+    #[serde(default)]
+    pub actions: IndexMap<String, ActionSpec>,
     /// How actions go wrong.
     #[serde(default)]
     pub policy: Policy,
@@ -100,6 +112,20 @@ pub struct EnvSpec {
     /// The directory of the file this env was loaded from (relative program paths).
     #[serde(skip)]
     pub source_dir: Option<std::path::PathBuf>,
+}
+
+/// What a skill of a symbolic env does.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ActionSpec {
+    /// When it can run: a condition over the world and the skill's
+    /// arguments (always, when absent). Also its SayCan affordance.
+    pub pre: Option<Spanned<String>>,
+    /// What it changes, in order (the effect language).
+    #[serde(default)]
+    pub effects: Vec<Spanned<String>>,
+    /// Why it fails when `pre` does not hold (the act's detail).
+    pub fails: Option<String>,
 }
 
 /// A predicate defined in an env file.
@@ -145,6 +171,9 @@ pub enum Backend {
     Kitchen,
     /// An external program speaking the process protocol.
     Process,
+    /// Declared in the env file: facts, skills with preconditions and
+    /// effects, disturbance rules, perception channels as expressions.
+    Symbolic,
 }
 
 impl Backend {
@@ -154,6 +183,7 @@ impl Backend {
             Backend::Tabletop => "tabletop",
             Backend::Kitchen => "kitchen",
             Backend::Process => "process",
+            Backend::Symbolic => "symbolic",
         }
     }
 }
@@ -340,8 +370,16 @@ fn default_cap() -> f64 {
 #[derive(Clone, Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Disturbance {
-    /// What happens.
-    pub event: DisturbanceKind,
+    /// What happens: a built-in disturbance, or (absent) the rule's `effects`.
+    pub event: Option<DisturbanceKind>,
+    /// A rule's condition, over the world and the triggering skill's
+    /// arguments (symbolic envs).
+    pub when: Option<Spanned<String>>,
+    /// A rule's effects (symbolic envs).
+    #[serde(default)]
+    pub effects: Vec<Spanned<String>>,
+    /// What the act's detail says when the rule fires.
+    pub says: Option<String>,
     /// Probability per eligible action.
     pub rate: f64,
     /// Only after these skills (all skills when empty).
@@ -369,6 +407,10 @@ pub struct Perception {
     pub success: Option<SuccessDetector>,
     /// The object detector.
     pub objects: Option<ObjectDetector>,
+    /// A symbolic env's own feedback channels: channel -> field -> an
+    /// expression over the world (what each feedback event reports).
+    #[serde(default)]
+    pub channels: IndexMap<String, IndexMap<String, Spanned<String>>>,
 }
 
 /// Success detector.

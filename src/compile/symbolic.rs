@@ -1,0 +1,427 @@
+//! A symbolic env's declarations, checked against its declared state:
+//! every skill has an `actions:` entry and every entry a skill; each
+//! precondition is a condition over the world and the skill's typed
+//! arguments; each effect names things that exist and `add`/`del` only
+//! declared facts, with their arity; the start and the disturbance rules
+//! likewise; each channel field is an expression over the world. Other
+//! backends may not use these sections.
+
+use super::names::{self, NameScope};
+use super::types::{Names, Ty, Types};
+use super::{Compiler, key_at, node_at};
+use crate::env::symbolic::{ActionModel, Model};
+use crate::env::{Predicate, Vocab, WORLD_FUNCTIONS, kind_functions, world_vars};
+use crate::error::{Diagnostic, names_hint};
+use crate::lang::LangError;
+use crate::lang::effect::{self, Effect};
+use crate::lang::expr::{self, Expr, ExprKind, Lit};
+use crate::spec::Spanned;
+use crate::spec::types::{ArgType, Backend, EnvSpec};
+use crate::spec::yaml::Node;
+
+/// The declared facts as signatures the name checker knows (boolean
+/// functions of their parameters).
+pub fn fact_signatures(vocab: &Vocab) -> Vec<Predicate> {
+    vocab
+        .facts
+        .iter()
+        .map(|(name, params)| Predicate {
+            name: name.clone(),
+            params: params.clone(),
+            body: Expr {
+                kind: ExprKind::Lit(Lit::Bool(false)),
+                span: (0, 0),
+            },
+        })
+        .collect()
+}
+
+/// The type an argument's values have.
+fn ty_of(t: ArgType) -> Ty {
+    match t {
+        ArgType::Object => Ty::Text(Some(Names::Object)),
+        ArgType::Location => Ty::Text(Some(Names::Location)),
+        ArgType::Place => Ty::Text(Some(Names::Place)),
+        ArgType::Drawer => Ty::Text(Some(Names::Drawer)),
+        ArgType::Color => Ty::Text(Some(Names::Color)),
+        ArgType::Int => Ty::Int,
+        ArgType::Str | ArgType::Action => Ty::Text(None),
+    }
+}
+
+/// What a symbolic env's expressions see: the world, its predicates and
+/// facts, and `params`.
+struct Scope<'v> {
+    names: NameScope<'v>,
+    types: Types<'v>,
+}
+
+impl<'v> Scope<'v> {
+    fn new(vocab: &'v Vocab, spec: &EnvSpec, params: &[(String, ArgType)]) -> Scope<'v> {
+        let mut names = NameScope {
+            vars: world_vars(vocab),
+            funcs: WORLD_FUNCTIONS.to_vec(),
+            kind_funcs: kind_functions(vocab),
+            vocab: Some(vocab),
+            predicates: vocab
+                .predicates
+                .iter()
+                .cloned()
+                .chain(fact_signatures(vocab))
+                .collect(),
+            ..NameScope::default()
+        };
+        let mut types = Types::world(vocab, spec.skills.keys().cloned().collect());
+        for (p, t) in params {
+            names.vars.push(p.clone());
+            types.vars.insert(p.clone(), ty_of(*t));
+        }
+        Scope { names, types }
+    }
+}
+
+impl Compiler {
+    /// A symbolic env's compiled model; for other backends, errors for any
+    /// symbolic section they use.
+    pub(super) fn symbolic_model(
+        &self,
+        spec: &EnvSpec,
+        node: &Node,
+        vocab: &Vocab,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<Model> {
+        if spec.backend != Backend::Symbolic {
+            self.refuse_symbolic_sections(spec, node, diags);
+            return None;
+        }
+        let mut model = Model::default();
+        self.check_fact_names(spec, node, vocab, diags);
+        let skill_names: Vec<&str> = spec.skills.keys().map(String::as_str).collect();
+        for (skill, args) in &spec.skills {
+            if !spec.actions.contains_key(skill) && !matches!(skill.as_str(), "done" | "stop") {
+                let span = key_at(node, &["skills", skill])
+                    .map(|n| n.span)
+                    .unwrap_or(node.span);
+                diags.push(
+                    self.diag(span, format!("skill `{skill}` has no declaration: a symbolic env says what each skill does"))
+                        .with_hint(format!("add `actions: {{{skill}: {{pre: \"...\", effects: [\"...\"]}}}}`")),
+                );
+            }
+            let _ = args;
+        }
+        for (skill, a) in &spec.actions {
+            let Some(args) = spec.skills.get(skill) else {
+                let span = key_at(node, &["actions", skill])
+                    .map(|n| n.span)
+                    .unwrap_or(node.span);
+                diags.push(
+                    self.diag(
+                        span,
+                        format!("`actions` declares `{skill}`, which is not a skill of this env"),
+                    )
+                    .with_hint(names_hint(skill, "skills", &skill_names)),
+                );
+                continue;
+            };
+            let params: Vec<(String, ArgType)> =
+                args.iter().map(|(k, t)| (k.clone(), *t)).collect();
+            let scope = Scope::new(vocab, spec, &params);
+            let pre = a
+                .pre
+                .as_ref()
+                .and_then(|p| self.condition(p, &scope, "a precondition", diags));
+            let effects = a
+                .effects
+                .iter()
+                .filter_map(|e| self.effect(e, &scope, vocab, diags))
+                .collect();
+            model.actions.insert(
+                skill.clone(),
+                ActionModel {
+                    params,
+                    pre,
+                    effects,
+                    fails: a.fails.clone(),
+                },
+            );
+        }
+        let world = Scope::new(vocab, spec, &[]);
+        model.start = spec
+            .start
+            .iter()
+            .filter_map(|e| self.effect(e, &world, vocab, diags))
+            .collect();
+        for (i, d) in spec.policy.disturbances.iter().enumerate() {
+            if d.event.is_some() {
+                continue;
+            }
+            // A rule sees the arguments every skill it follows has.
+            let after: Vec<&String> = if d.after.is_empty() {
+                spec.skills.keys().collect()
+            } else {
+                d.after.iter().collect()
+            };
+            let mut common: Vec<(String, ArgType)> = vec![];
+            if let Some(first) = after.first().and_then(|s| spec.skills.get(*s)) {
+                for (k, t) in first {
+                    if after
+                        .iter()
+                        .all(|s| spec.skills.get(*s).is_some_and(|a| a.get(k) == Some(t)))
+                    {
+                        common.push((k.clone(), *t));
+                    }
+                }
+            }
+            let scope = Scope::new(vocab, spec, &common);
+            let when = d
+                .when
+                .as_ref()
+                .and_then(|w| self.condition(w, &scope, "a rule's `when`", diags));
+            let effects: Vec<Effect> = d
+                .effects
+                .iter()
+                .filter_map(|e| self.effect(e, &scope, vocab, diags))
+                .collect();
+            if d.effects.is_empty() {
+                let span = node_at(node, &["policy", "disturbances"])
+                    .map(|n| n.span)
+                    .unwrap_or(node.span);
+                diags.push(
+                    self.diag(span, "a disturbance needs an `event` (drop_held, move_object, knock_object) or `effects`")
+                        .with_hint("a rule: `{after: [go_to], rate: 0.1, when: \"...\", effects: [\"...\"], says: \"...\"}`"),
+                );
+            }
+            model.rules.push((i, when, effects));
+        }
+        for (channel, fields) in &spec.perception.channels {
+            if matches!(channel.as_str(), "success" | "scene" | "human") {
+                let span = key_at(node, &["perception", "channels", channel])
+                    .map(|n| n.span)
+                    .unwrap_or(node.span);
+                diags.push(self.diag(
+                    span,
+                    format!("channel `{channel}` is built in: name yours differently"),
+                ));
+                continue;
+            }
+            let mut out = vec![];
+            for (field, e) in fields {
+                if let Some(x) = self.value(e, &world, diags) {
+                    out.push((field.clone(), x));
+                }
+            }
+            model.channels.insert(channel.clone(), out);
+        }
+        Some(model)
+    }
+
+    /// Facts have new names and parameters of known types.
+    fn check_fact_names(
+        &self,
+        spec: &EnvSpec,
+        node: &Node,
+        vocab: &Vocab,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        for name in spec.facts.keys() {
+            let clash = WORLD_FUNCTIONS.iter().any(|f| f.name == name)
+                || vocab.predicates.iter().any(|p| &p.name == name)
+                || kind_functions(vocab).contains(name)
+                || world_vars(vocab).contains(name);
+            let ident = name
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+                && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+            if clash || !ident {
+                let span = key_at(node, &["facts", name])
+                    .map(|n| n.span)
+                    .unwrap_or(node.span);
+                diags.push(
+                    self.diag(
+                        span,
+                        if clash {
+                            format!("fact `{name}` has the name of a built-in function, a predicate or a world name")
+                        } else {
+                            format!("fact `{name}` is not a name the expression language can call")
+                        },
+                    )
+                    .with_hint("name facts with letters, digits and `_`, unlike anything built in"),
+                );
+            }
+        }
+    }
+
+    /// Symbolic sections in an env of another backend.
+    fn refuse_symbolic_sections(&self, spec: &EnvSpec, node: &Node, diags: &mut Vec<Diagnostic>) {
+        let used = [
+            ("facts", !spec.facts.is_empty()),
+            ("actions", !spec.actions.is_empty()),
+            ("start", !spec.start.is_empty()),
+        ];
+        for (key, is_used) in used {
+            if is_used {
+                let span = key_at(node, &[key]).map(|n| n.span).unwrap_or(node.span);
+                diags.push(
+                    self.diag(
+                        span,
+                        format!(
+                            "`{key}` is for symbolic envs; this one's backend is {}",
+                            spec.backend.name()
+                        ),
+                    )
+                    .with_hint("set `backend: symbolic` to declare the env's state and skills"),
+                );
+            }
+        }
+        if !spec.perception.channels.is_empty() {
+            let span = key_at(node, &["perception", "channels"])
+                .map(|n| n.span)
+                .unwrap_or(node.span);
+            diags.push(self.diag(
+                span,
+                format!(
+                    "declared channels are for symbolic envs; the {} backend has its own",
+                    spec.backend.name()
+                ),
+            ));
+        }
+        for d in &spec.policy.disturbances {
+            if d.event.is_none() || d.when.is_some() || !d.effects.is_empty() {
+                let span = node_at(node, &["policy", "disturbances"])
+                    .map(|n| n.span)
+                    .unwrap_or(node.span);
+                diags.push(
+                    self.diag(span, format!("disturbance rules (`when`, `effects`) are for symbolic envs; the {} backend takes an `event`", spec.backend.name()))
+                        .with_hint("use `event: drop_held`, `move_object` or `knock_object`"),
+                );
+            }
+        }
+    }
+
+    fn parse_checked(
+        &self,
+        s: &Spanned<String>,
+        scope: &Scope,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<(Expr, Vec<LangError>)> {
+        match expr::parse(&s.value) {
+            Ok(e) => {
+                let errs = names::check(&e, &scope.names);
+                Some((e, errs))
+            }
+            Err(e) => {
+                diags.push(self.lang_diag_s(s, e));
+                None
+            }
+        }
+    }
+
+    fn condition(
+        &self,
+        s: &Spanned<String>,
+        scope: &Scope,
+        what: &str,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<Expr> {
+        let (e, mut errs) = self.parse_checked(s, scope, diags)?;
+        if errs.is_empty() {
+            scope.types.condition(&e, what, &mut errs);
+        }
+        let ok = errs.is_empty();
+        diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
+        ok.then_some(e)
+    }
+
+    fn value(
+        &self,
+        s: &Spanned<String>,
+        scope: &Scope,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<Expr> {
+        let (e, mut errs) = self.parse_checked(s, scope, diags)?;
+        if errs.is_empty() {
+            scope.types.infer(&e, &mut errs);
+        }
+        let ok = errs.is_empty();
+        diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
+        ok.then_some(e)
+    }
+
+    /// An effect, parsed and checked.
+    fn effect(
+        &self,
+        s: &Spanned<String>,
+        scope: &Scope,
+        vocab: &Vocab,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<Effect> {
+        let e = match effect::parse(&s.value) {
+            Ok(e) => e,
+            Err(e) => {
+                diags.push(self.lang_diag_s(s, e.hint("an effect is `hold X`, `put X on|in|at P`, `robot at L`, `add fact(...)`, `del fact(...)` or `when COND: EFFECT`")));
+                return None;
+            }
+        };
+        let mut errs = vec![];
+        check_effect(&e, scope, vocab, &mut errs);
+        let ok = errs.is_empty();
+        diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
+        ok.then_some(e)
+    }
+}
+
+fn check_effect(e: &Effect, scope: &Scope, vocab: &Vocab, errs: &mut Vec<LangError>) {
+    match e {
+        Effect::Add(f) | Effect::Del(f) => {
+            match vocab.facts.get(&f.name) {
+                None => {
+                    let valid: Vec<&str> = vocab.facts.keys().map(String::as_str).collect();
+                    let what = if matches!(e, Effect::Add(_)) {
+                        "add"
+                    } else {
+                        "del"
+                    };
+                    errs.push(
+                        LangError::new(
+                            format!("`{what}` names `{}`, which is not a declared fact", f.name),
+                            f.span,
+                        )
+                        .hint(if valid.is_empty() {
+                            "declare it under `facts:` (name -> typed parameters)".to_string()
+                        } else {
+                            names_hint(&f.name, "facts", &valid)
+                        }),
+                    );
+                }
+                Some(params) if params.len() != f.args.len() => errs.push(LangError::new(
+                    format!(
+                        "fact `{}` takes {} argument{}, found {}",
+                        f.name,
+                        params.len(),
+                        if params.len() == 1 { "" } else { "s" },
+                        f.args.len()
+                    ),
+                    f.span,
+                )),
+                Some(_) => {}
+            }
+            for a in &f.args {
+                errs.extend(names::check(a, &scope.names));
+            }
+        }
+        Effect::When(c, then) => {
+            let mut more = names::check(c, &scope.names);
+            if more.is_empty() {
+                scope.types.condition(c, "an effect's `when`", &mut more);
+            }
+            errs.extend(more);
+            check_effect(then, scope, vocab, errs);
+        }
+        other => {
+            for x in effect::operands(other) {
+                errs.extend(names::check(x, &scope.names));
+            }
+        }
+    }
+}

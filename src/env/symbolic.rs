@@ -1,0 +1,460 @@
+//! The symbolic backend: an env declared in its file. Skills have typed
+//! arguments, a precondition (an expression) and effects (the effect
+//! language) on the shared world — what rests on or in what, what the
+//! robot holds, where it is — and on the env's declared facts. Skills fail
+//! at the env's rates; disturbances are the built-in ones or rules (after
+//! which skills, how often, when, what changes); feedback channels are the
+//! success detector, the objects where the robot is, and the env's own
+//! channels, each field an expression over the world.
+
+use super::kitchen::{disturb, scene_feedback, success_feedback};
+use super::world::{Reading, Support, World};
+use super::{
+    ActResult, Action, EnvError, Environment, ObserveContext, Vocab, resolve_name, stream_rng,
+};
+use crate::lang::effect::{Effect, Rel};
+use crate::lang::evaluator::{self, Value};
+use crate::lang::expr::Expr;
+use crate::spec::types::{ArgType, EnvSpec};
+use indexmap::IndexMap;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use serde_json::{Map, Value as Json};
+use std::sync::Arc;
+
+/// Most groundings of one skill a planner's search considers per state.
+pub const MAX_GROUNDINGS: usize = 20_000;
+
+/// A symbolic env's compiled declarations.
+#[derive(Clone, Debug, Default)]
+pub struct Model {
+    /// Skill -> what it does.
+    pub actions: IndexMap<String, ActionModel>,
+    /// The env's start, applied before the task's start facts.
+    pub start: Vec<Effect>,
+    /// Disturbance rules: index into the env's `disturbances`, condition, effects.
+    pub rules: Vec<(usize, Option<Expr>, Vec<Effect>)>,
+    /// Channel -> field -> expression.
+    pub channels: IndexMap<String, Vec<(String, Expr)>>,
+}
+
+/// One skill of a symbolic env.
+#[derive(Clone, Debug)]
+pub struct ActionModel {
+    /// Typed arguments, in order.
+    pub params: Vec<(String, ArgType)>,
+    /// When it can run.
+    pub pre: Option<Expr>,
+    pub effects: Vec<Effect>,
+    /// Why it cannot run, when `pre` does not hold.
+    pub fails: Option<String>,
+}
+
+/// The symbolic env of one episode.
+pub struct SymbolicEnv {
+    world: World,
+    spec: Arc<EnvSpec>,
+    model: Arc<Model>,
+    rng: ChaCha8Rng,
+    perception_rng: ChaCha8Rng,
+    /// Why the env cannot run (its start could not be applied).
+    broken: Option<String>,
+}
+
+impl SymbolicEnv {
+    /// The env's start, then the scene's facts; objects placed nowhere go
+    /// to the first location tagged `surface` (else the first location).
+    pub fn new(
+        spec: &Arc<EnvSpec>,
+        vocab: Arc<Vocab>,
+        scene: &super::scene::Scene,
+        seed: u64,
+    ) -> SymbolicEnv {
+        let model = vocab.symbolic.clone().unwrap_or_default();
+        let mut broken = None;
+        let mut world = scene.world_after(vocab.clone(), |w| {
+            for e in &model.start {
+                match apply(w, e, &[]) {
+                    Ok(()) => {}
+                    Err(why) => {
+                        broken.get_or_insert(why.to_string());
+                    }
+                }
+            }
+        });
+        let surface = vocab
+            .locations
+            .iter()
+            .find(|(_, l)| l.tags.iter().any(|t| t == "surface"))
+            .or_else(|| vocab.locations.first())
+            .map(|(n, _)| n.clone());
+        for o in &mut world.objects {
+            if o.support == Support::Table
+                && let Some(s) = &surface
+            {
+                o.support = Support::Location(s.clone());
+            }
+        }
+        SymbolicEnv {
+            world,
+            spec: spec.clone(),
+            model,
+            rng: stream_rng(seed, 1),
+            perception_rng: stream_rng(seed, 2),
+            broken,
+        }
+    }
+
+    fn failure_rate(&self, skill: &str) -> f64 {
+        let r = &self.spec.policy.failure_rate;
+        r.get(skill)
+            .or_else(|| r.get("all"))
+            .copied()
+            .unwrap_or(0.0)
+    }
+}
+
+/// A skill's arguments as the planner wrote them, resolved to the world's
+/// names and bound by parameter name; or what does not name anything.
+fn bind(w: &World, m: &ActionModel, a: &Action) -> Result<Vec<(String, Value)>, EnvError> {
+    let mut out = vec![];
+    for (name, ty) in &m.params {
+        let given = a.arg(name);
+        let objects = || w.objects.iter().map(|o| o.info.name.as_str());
+        let locations = || w.vocab.locations.keys().map(String::as_str);
+        let value = match ty {
+            ArgType::Object => resolve_name(given, objects()).map(|n| Value::Obj(n.to_string())),
+            ArgType::Location => {
+                resolve_name(given, locations()).map(|n| Value::Loc(n.to_string()))
+            }
+            ArgType::Place => resolve_name(given, objects())
+                .map(|n| Value::Obj(n.to_string()))
+                .or_else(|| resolve_name(given, locations()).map(|n| Value::Loc(n.to_string()))),
+            ArgType::Drawer => resolve_name(given, w.vocab.drawers.iter().map(String::as_str))
+                .map(|n| Value::Str(n.to_string())),
+            ArgType::Color => resolve_name(given, w.vocab.colors.keys().map(String::as_str))
+                .map(|n| Value::Str(n.to_string())),
+            ArgType::Int => given.trim().parse().ok().map(Value::Int),
+            ArgType::Str | ArgType::Action => Some(Value::Str(given.to_string())),
+        };
+        let Some(v) = value else {
+            return Err(EnvError::Inapplicable(format!("there is no {given} here")));
+        };
+        out.push((name.clone(), v));
+    }
+    Ok(out)
+}
+
+fn truthy(e: &Expr, w: &World, locals: &[(String, Value)]) -> Result<bool, EnvError> {
+    evaluator::eval_with(e, &mut Reading(w), locals)
+        .map(|v| v.truthy())
+        .map_err(|e| EnvError::Inapplicable(format!("evaluating a condition: {}", e.message)))
+}
+
+fn name_of(e: &Expr, w: &World, locals: &[(String, Value)]) -> Result<String, EnvError> {
+    let v = evaluator::eval_with(e, &mut Reading(w), locals)
+        .map_err(|e| EnvError::Inapplicable(format!("evaluating an effect: {}", e.message)))?;
+    v.as_name().map(str::to_string).ok_or_else(|| {
+        EnvError::Inapplicable(format!(
+            "an effect needs a name here, found {}",
+            v.type_name()
+        ))
+    })
+}
+
+/// Applies one effect to the world.
+fn apply(w: &mut World, e: &Effect, locals: &[(String, Value)]) -> Result<(), EnvError> {
+    match e {
+        Effect::Hold(x) => {
+            let o = name_of(x, w, locals)?;
+            if let Some(h) = &w.held
+                && !h.eq_ignore_ascii_case(&o)
+            {
+                return Err(EnvError::Inapplicable(format!(
+                    "the gripper already holds the {h}"
+                )));
+            }
+            let Some(obj) = w.object_mut(&o) else {
+                return Err(EnvError::Inapplicable(format!("there is no {o} here")));
+            };
+            obj.support = Support::Held;
+            let name = obj.info.name.clone();
+            w.held = Some(name);
+        }
+        Effect::Put { what, rel, place } => {
+            let o = name_of(what, w, locals)?;
+            let p = name_of(place, w, locals)?;
+            let at_location = w.is_location(&p);
+            let support = match rel {
+                _ if at_location => Support::Location(p.clone()),
+                Rel::At => return Err(EnvError::Inapplicable(format!("{p} is not a location"))),
+                Rel::On => Support::Object(p.clone()),
+                Rel::In => Support::Inside(p.clone()),
+            };
+            if w.held
+                .as_deref()
+                .is_some_and(|h| h.eq_ignore_ascii_case(&o))
+            {
+                w.held = None;
+            }
+            let Some(obj) = w.object_mut(&o) else {
+                return Err(EnvError::Inapplicable(format!("there is no {o} here")));
+            };
+            obj.support = support;
+        }
+        Effect::RobotAt(l) => {
+            let l = name_of(l, w, locals)?;
+            if !w.is_location(&l) {
+                return Err(EnvError::Inapplicable(format!("{l} is not a location")));
+            }
+            w.robot = Some(l);
+        }
+        Effect::Open(x, open) => {
+            let x = name_of(x, w, locals)?;
+            w.open.retain(|d| !d.eq_ignore_ascii_case(&x));
+            if *open {
+                w.open.push(x);
+                w.open.sort();
+            }
+        }
+        Effect::Add(f) | Effect::Del(f) => {
+            let args = f
+                .args
+                .iter()
+                .map(|a| name_of(a, w, locals))
+                .collect::<Result<Vec<_>, _>>()?;
+            w.set_fact(&f.name, args, matches!(e, Effect::Add(_)));
+        }
+        Effect::When(c, then) => {
+            if truthy(c, w, locals)? {
+                apply(w, then, locals)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The world after a skill with these arguments, if its precondition holds.
+fn step(w: &World, m: &ActionModel, locals: &[(String, Value)]) -> Result<World, EnvError> {
+    if let Some(pre) = &m.pre
+        && !truthy(pre, w, locals)?
+    {
+        return Err(EnvError::Inapplicable(
+            m.fails
+                .clone()
+                .unwrap_or_else(|| "its precondition does not hold now".into()),
+        ));
+    }
+    let mut n = w.clone();
+    for e in &m.effects {
+        apply(&mut n, e, locals)?;
+    }
+    Ok(n)
+}
+
+/// The terminal skills, which change nothing.
+fn terminal(skill: &str) -> bool {
+    matches!(skill, "done" | "stop")
+}
+
+impl SymbolicEnv {
+    /// The noise-free effect of an action.
+    fn model_step(&self, w: &World, a: &Action) -> Result<World, EnvError> {
+        let Some(m) = self.model.actions.get(&a.skill) else {
+            return if terminal(&a.skill) {
+                Ok(w.clone())
+            } else {
+                Err(EnvError::UnknownSkill(a.skill.clone()))
+            };
+        };
+        let locals = bind(w, m, a)?;
+        step(w, m, &locals)
+    }
+
+    /// Every value an argument of type `t` can take in `w`.
+    fn values(w: &World, t: ArgType) -> Vec<Value> {
+        let objects = || w.objects.iter().map(|o| Value::Obj(o.info.name.clone()));
+        let locations = || w.vocab.locations.keys().map(|l| Value::Loc(l.clone()));
+        match t {
+            ArgType::Object => objects().collect(),
+            ArgType::Location => locations().collect(),
+            ArgType::Place => objects().chain(locations()).collect(),
+            ArgType::Drawer => w
+                .vocab
+                .drawers
+                .iter()
+                .map(|d| Value::Str(d.clone()))
+                .collect(),
+            ArgType::Color => w
+                .vocab
+                .colors
+                .keys()
+                .map(|c| Value::Str(c.clone()))
+                .collect(),
+            ArgType::Str | ArgType::Int | ArgType::Action => vec![],
+        }
+    }
+}
+
+impl Environment for SymbolicEnv {
+    fn world(&self) -> &World {
+        &self.world
+    }
+
+    fn world_mut(&mut self) -> &mut World {
+        &mut self.world
+    }
+
+    fn execute(&mut self, a: &Action) -> Result<ActResult, EnvError> {
+        let failed = |why: String| ActResult {
+            ok: false,
+            detail: Some(why),
+            disturbance: None,
+            facts: Default::default(),
+        };
+        let next = match self.model_step(&self.world, a) {
+            Ok(n) => n,
+            Err(EnvError::UnknownSkill(s)) => return Err(EnvError::UnknownSkill(s)),
+            Err(why) => return Ok(failed(why.to_string())),
+        };
+        if self.rng.random::<f64>() < self.failure_rate(&a.skill) {
+            return Ok(failed(format!("the {} skill failed", a.skill)));
+        }
+        self.world = next;
+        let mut result = ActResult {
+            ok: true,
+            detail: None,
+            disturbance: None,
+            facts: Default::default(),
+        };
+        let locals = self
+            .model
+            .actions
+            .get(&a.skill)
+            .and_then(|m| bind(&self.world, m, a).ok())
+            .unwrap_or_default();
+        for (i, d) in self.spec.policy.disturbances.clone().iter().enumerate() {
+            if !(d.after.is_empty() || d.after.contains(&a.skill))
+                || self.rng.random::<f64>() >= d.rate
+            {
+                continue;
+            }
+            if let Some(kind) = d.event {
+                if let Some(what) = disturb(&mut self.world, kind, a, &mut self.rng) {
+                    result.ok = false;
+                    result.disturbance = Some(what);
+                }
+                continue;
+            }
+            let Some((_, when, effects)) = self.model.rules.iter().find(|(j, _, _)| *j == i) else {
+                continue;
+            };
+            if let Some(c) = when
+                && !truthy(c, &self.world, &locals).unwrap_or(false)
+            {
+                continue;
+            }
+            let mut n = self.world.clone();
+            if effects.iter().all(|e| apply(&mut n, e, &locals).is_ok()) {
+                self.world = n;
+                result.disturbance =
+                    Some(d.says.clone().unwrap_or_else(|| "something changed".into()));
+            }
+        }
+        Ok(result)
+    }
+
+    fn observe(
+        &mut self,
+        channel: &str,
+        ctx: &ObserveContext,
+    ) -> Result<Map<String, Json>, EnvError> {
+        match channel {
+            "success" => Ok(success_feedback(&self.spec, ctx, &mut self.perception_rng)),
+            "scene" => Ok(scene_feedback(
+                &self.spec,
+                &self.world,
+                &mut self.perception_rng,
+            )),
+            other => {
+                let fields = self
+                    .model
+                    .channels
+                    .get(other)
+                    .ok_or_else(|| EnvError::UnknownChannel(other.to_string()))?;
+                let mut data = Map::new();
+                for (field, e) in fields {
+                    let v = evaluator::eval(e, &mut Reading(&self.world)).map_err(|e| {
+                        EnvError::Backend(format!(
+                            "channel `{other}`, field `{field}`: {}",
+                            e.message
+                        ))
+                    })?;
+                    data.insert(field.clone(), v.to_json());
+                }
+                Ok(data)
+            }
+        }
+    }
+
+    fn successors(&self, w: &World) -> Vec<(Action, World)> {
+        let mut out = vec![];
+        for (skill, m) in &self.model.actions {
+            if !self.spec.skills.contains_key(skill) {
+                continue;
+            }
+            let mut combos: Vec<Vec<(String, Value)>> = vec![vec![]];
+            for (name, t) in &m.params {
+                let values = Self::values(w, *t);
+                combos = combos
+                    .into_iter()
+                    .flat_map(|c| {
+                        values.iter().map(move |v| {
+                            let mut c = c.clone();
+                            c.push((name.clone(), v.clone()));
+                            c
+                        })
+                    })
+                    .take(MAX_GROUNDINGS)
+                    .collect();
+            }
+            for locals in combos {
+                if let Ok(n) = step(w, m, &locals) {
+                    let args: IndexMap<String, String> = locals
+                        .iter()
+                        .map(|(k, v)| (k.clone(), v.as_name().unwrap_or("").to_string()))
+                        .collect();
+                    out.push((
+                        Action {
+                            skill: skill.clone(),
+                            args,
+                        },
+                        n,
+                    ));
+                }
+            }
+        }
+        out
+    }
+
+    fn model(&self, w: &World, a: &Action) -> Result<World, EnvError> {
+        self.model_step(w, a)
+    }
+
+    fn affordance(&self, a: &Action) -> f64 {
+        if terminal(&a.skill) {
+            return 0.2;
+        }
+        if self.model_step(&self.world, a).is_ok() {
+            1.0
+        } else {
+            0.0
+        }
+    }
+
+    fn failure(&self) -> Option<EnvError> {
+        self.broken
+            .as_ref()
+            .map(|why| EnvError::Backend(format!("the env's start cannot be applied: {why}")))
+    }
+}
