@@ -137,12 +137,7 @@ impl Compiler {
                 .collect();
             model.actions.insert(
                 skill.clone(),
-                ActionModel {
-                    params,
-                    pre,
-                    effects,
-                    fails: a.fails.clone(),
-                },
+                ActionModel::new(params, pre, effects, a.fails.clone()),
             );
         }
         let world = Scope::new(vocab, spec, &[]);

@@ -14,7 +14,7 @@ use super::{
 };
 use crate::lang::effect::{Effect, Rel};
 use crate::lang::evaluator::{self, Value};
-use crate::lang::expr::Expr;
+use crate::lang::expr::{Expr, ExprKind};
 use crate::spec::types::{ArgType, EnvSpec};
 use indexmap::IndexMap;
 use rand::Rng;
@@ -48,6 +48,68 @@ pub struct ActionModel {
     pub effects: Vec<Effect>,
     /// Why it cannot run, when `pre` does not hold.
     pub fails: Option<String>,
+    /// The precondition's conjuncts, each with how many arguments must be
+    /// bound before it can be tested (planners prune groundings early).
+    parts: Vec<(usize, Expr)>,
+}
+
+impl ActionModel {
+    /// A skill's model; its precondition is split for grounding.
+    pub fn new(
+        params: Vec<(String, ArgType)>,
+        pre: Option<Expr>,
+        effects: Vec<Effect>,
+        fails: Option<String>,
+    ) -> ActionModel {
+        let conjuncts: Vec<Expr> = match pre.as_ref().map(|p| &p.kind) {
+            Some(ExprKind::And(items)) => items.clone(),
+            Some(_) => pre.iter().cloned().collect(),
+            None => vec![],
+        };
+        let parts = conjuncts
+            .into_iter()
+            .map(|c| {
+                let mut names = vec![];
+                free_names(&c, &mut vec![], &mut names);
+                let ready = params
+                    .iter()
+                    .rposition(|(p, _)| names.contains(p))
+                    .map_or(0, |i| i + 1);
+                (ready, c)
+            })
+            .collect();
+        ActionModel {
+            params,
+            pre,
+            effects,
+            fails,
+            parts,
+        }
+    }
+}
+
+/// The names an expression reads that no quantifier inside it binds.
+fn free_names(e: &Expr, bound: &mut Vec<String>, out: &mut Vec<String>) {
+    match &e.kind {
+        ExprKind::Var(n) if !bound.contains(n) => out.push(n.clone()),
+        ExprKind::Var(_) | ExprKind::Lit(_) => {}
+        ExprKind::Field(a, _) | ExprKind::Not(a) => free_names(a, bound, out),
+        ExprKind::Index(a, b) | ExprKind::Cmp(_, a, b) | ExprKind::Arith(_, a, b) => {
+            free_names(a, bound, out);
+            free_names(b, bound, out);
+        }
+        ExprKind::Call(_, xs) | ExprKind::List(xs) | ExprKind::And(xs) | ExprKind::Or(xs) => {
+            xs.iter().for_each(|x| free_names(x, bound, out))
+        }
+        ExprKind::Quant {
+            var, domain, body, ..
+        } => {
+            free_names(domain, bound, out);
+            bound.push(var.clone());
+            free_names(body, bound, out);
+            bound.pop();
+        }
+    }
 }
 
 /// The symbolic env of one episode.
@@ -252,6 +314,34 @@ fn step(w: &World, m: &ActionModel, locals: &[(String, Value)]) -> Result<World,
     Ok(n)
 }
 
+/// Every binding of a skill's arguments whose precondition holds in `w`,
+/// each conjunct tested as soon as the arguments it reads are bound.
+fn ground(
+    w: &World,
+    m: &ActionModel,
+    bound: &mut Vec<(String, Value)>,
+    out: &mut Vec<Vec<(String, Value)>>,
+) {
+    let ready = |n: usize| m.parts.iter().filter(move |(r, _)| *r == n);
+    if bound.is_empty() && !ready(0).all(|(_, c)| truthy(c, w, bound).unwrap_or(false)) {
+        return;
+    }
+    let Some((name, t)) = m.params.get(bound.len()) else {
+        out.push(bound.clone());
+        return;
+    };
+    for v in SymbolicEnv::values(w, *t) {
+        if out.len() >= MAX_GROUNDINGS {
+            return;
+        }
+        bound.push((name.clone(), v));
+        if ready(bound.len()).all(|(_, c)| truthy(c, w, bound).unwrap_or(false)) {
+            ground(w, m, bound, out);
+        }
+        bound.pop();
+    }
+}
+
 /// The terminal skills, which change nothing.
 fn terminal(skill: &str) -> bool {
     matches!(skill, "done" | "stop")
@@ -403,23 +493,11 @@ impl Environment for SymbolicEnv {
             if !self.spec.skills.contains_key(skill) {
                 continue;
             }
-            let mut combos: Vec<Vec<(String, Value)>> = vec![vec![]];
-            for (name, t) in &m.params {
-                let values = Self::values(w, *t);
-                combos = combos
-                    .into_iter()
-                    .flat_map(|c| {
-                        values.iter().map(move |v| {
-                            let mut c = c.clone();
-                            c.push((name.clone(), v.clone()));
-                            c
-                        })
-                    })
-                    .take(MAX_GROUNDINGS)
-                    .collect();
-            }
-            for locals in combos {
-                if let Ok(n) = step(w, m, &locals) {
+            let mut groundings = vec![];
+            ground(w, m, &mut vec![], &mut groundings);
+            for locals in groundings {
+                let mut n = w.clone();
+                if m.effects.iter().all(|e| apply(&mut n, e, &locals).is_ok()) {
                     let args: IndexMap<String, String> = locals
                         .iter()
                         .map(|(k, v)| (k.clone(), v.as_name().unwrap_or("").to_string()))

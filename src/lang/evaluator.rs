@@ -174,6 +174,7 @@ pub trait Scope {
 pub fn eval(e: &Expr, scope: &mut dyn Scope) -> Result<Value, LangError> {
     Evaluator {
         scope,
+        outer: &[],
         locals: vec![],
     }
     .eval(e)
@@ -187,14 +188,30 @@ pub fn eval_with(
 ) -> Result<Value, LangError> {
     Evaluator {
         scope,
-        locals: locals.to_vec(),
+        outer: locals,
+        locals: vec![],
     }
     .eval(e)
 }
 
 struct Evaluator<'a> {
     scope: &'a mut dyn Scope,
+    /// Names bound by the caller (innermost last), borrowed.
+    outer: &'a [(String, Value)],
+    /// Names bound by quantifiers inside the expression (innermost last).
     locals: Vec<(String, Value)>,
+}
+
+impl Evaluator<'_> {
+    /// A bound name's value: quantifiers' first, then the caller's.
+    fn local(&self, name: &str) -> Option<&Value> {
+        self.locals
+            .iter()
+            .rev()
+            .chain(self.outer.iter().rev())
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| v)
+    }
 }
 
 impl Evaluator<'_> {
@@ -209,7 +226,7 @@ impl Evaluator<'_> {
                 Lit::Str(s) => Value::Str(s.clone()),
             },
             ExprKind::Var(name) => {
-                if let Some((_, v)) = self.locals.iter().rev().find(|(n, _)| n == name) {
+                if let Some(v) = self.local(name) {
                     v.clone()
                 } else if let Some(v) = self.scope.var(name) {
                     v
@@ -221,9 +238,7 @@ impl Evaluator<'_> {
             }
             ExprKind::Field(base, field) => {
                 let shortcut = match &base.kind {
-                    ExprKind::Var(n) if !self.locals.iter().any(|(l, _)| l == n) => {
-                        self.scope.field(n, field)
-                    }
+                    ExprKind::Var(n) if self.local(n).is_none() => self.scope.field(n, field),
                     _ => None,
                 };
                 match shortcut {
