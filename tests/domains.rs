@@ -68,3 +68,86 @@ fn blocksworld_checks_solves_and_replays() {
 fn household_checks_solves_and_replays() {
     domain("household");
 }
+
+/// A ReAct-style format with its own kind names (`plan` carries the
+/// sub-goals, `think` is the thought, `do` the action) and relations that
+/// say "sits on top of": declared roles and text conventions make the
+/// built-in planners write its style and the scene channel track its
+/// sub-goals.
+#[test]
+fn a_format_with_its_own_roles_and_phrasing() {
+    let path = Path::new("tests/fixtures/react/stack.yaml");
+    let report = monologue::check_paths(&[path.to_path_buf()]).unwrap();
+    assert!(report.errors.is_empty(), "{:?}", report.errors);
+    let dir = tmp("react");
+    let mut c = Compiler::new();
+    let task = c.compile_task(path).unwrap();
+    let mut articles = 0;
+    for kind in [PlannerType::Oracle, PlannerType::TextFeedback] {
+        let cfg = planner(kind);
+        for seed in 0..10 {
+            let out = dir.join(format!("{kind:?}-{seed}.jsonl"));
+            let t = record(&task, seed, &cfg, &out);
+            assert!(t.outcome.as_ref().unwrap().success, "{kind:?} {seed}");
+            let of = |k: &'static str| t.events.iter().filter(move |e| e.kind == k);
+            let steps = of("plan").next().unwrap().data["steps"]
+                .as_array()
+                .unwrap()
+                .len();
+            assert_eq!(steps, 2, "{kind:?} {seed}: {:?}", t.events);
+            // Every thought before the end names what is not done yet, negated.
+            for e in of("think").filter(|e| e.form.as_deref() == Some("todo")) {
+                let left = e.data["left"].as_str().unwrap();
+                assert!(left.contains("does not sit on top of"), "{left}");
+                assert!(!left.contains(" sits on top of"), "{left}");
+            }
+            // The scene line reports the sub-goals done: never empty after a
+            // placement that succeeded, complete at the end.
+            let scenes: Vec<usize> = of("scene")
+                .map(|e| e.data["done"].as_array().unwrap().len())
+                .collect();
+            assert!(scenes.iter().all(|n| *n > 0), "{kind:?} {seed}: {scenes:?}");
+            assert_eq!(scenes.last(), Some(&2), "{kind:?} {seed}");
+            // "a" or "an" as the picked object's name begins.
+            for e in of("do").filter(|e| e.form.as_deref() == Some("pick_place")) {
+                let pick = e.data["pick"].as_str().unwrap();
+                let want = if pick.starts_with(['a', 'e', 'i', 'o', 'u']) {
+                    "an"
+                } else {
+                    "a"
+                };
+                assert!(
+                    e.text.contains(&format!("move {want} {pick} ")),
+                    "{}",
+                    e.text
+                );
+                articles += usize::from(want == "an");
+            }
+        }
+    }
+    assert!(articles > 0, "no object starting with a vowel was moved");
+}
+
+/// `KEY: !remove` in a file that extends another takes the key out of the
+/// base: an env narrowed to four colors and no corners.
+#[test]
+fn extends_removes_keys_marked_remove() {
+    let path = Path::new("tests/fixtures/extends/four_colors.yaml");
+    let report = monologue::check_paths(&[path.to_path_buf()]).unwrap();
+    assert!(report.errors.is_empty(), "{:?}", report.errors);
+    let env = Compiler::new().compile_env(path, None, None).unwrap();
+    let colors: Vec<&str> = env.vocab.colors.keys().map(String::as_str).collect();
+    assert_eq!(colors, ["blue", "red", "green", "gray"]);
+    assert_eq!(env.vocab.locations.len(), 5);
+    assert!(env.vocab.locations.keys().all(|l| !l.contains("corner")));
+    let predicates: Vec<&str> = env
+        .vocab
+        .predicates
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
+    assert_eq!(predicates, ["clear"]);
+    // Objects are made from the colors left: no yellow block.
+    assert!(env.vocab.objects.contains_key("red block"));
+    assert!(!env.vocab.objects.contains_key("yellow block"));
+}

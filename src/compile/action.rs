@@ -11,8 +11,13 @@ use crate::prompt::pattern::{Data, render};
 use crate::record::Event;
 
 impl CompiledTask {
-    /// The skill that ends an episode: an argument-less `done` or `stop`.
+    /// The skill that ends an episode: that of the format's done form
+    /// (`roles: {done: FORM}`), else the env's argument-less `done` or `stop`.
     pub fn terminal_skill(&self) -> Option<&str> {
+        let fmt = &self.format.format;
+        if let (Some(a), Some(d)) = (fmt.roles.action, fmt.roles.done) {
+            return Some(fmt.kinds[a].forms[d].skill.as_str());
+        }
         self.env
             .spec
             .skills

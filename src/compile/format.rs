@@ -5,9 +5,11 @@
 use super::{Compiler, key_at, node_at};
 use crate::error::{Diagnostic, Error, Result, names_hint};
 use crate::lang::LangError;
-use crate::lang::pattern::Pattern;
+use crate::lang::pattern::{Part, Pattern, SlotType};
 use crate::lang::{expr, flow, pattern};
-use crate::prompt::format::{DEFAULT_PROMPT, Form, Format, FormatParts, Kind, Layout, Roles};
+use crate::prompt::format::{
+    DEFAULT_PROMPT, Form, Format, FormatParts, Kind, Layout, Relation, Roles, TextStyle,
+};
 use crate::prompt::parse::parse_text;
 use crate::record::RESERVED_KINDS;
 use crate::source::{FileId, Span};
@@ -104,6 +106,9 @@ impl Compiler {
             diags.push(self.lang_diag_s(f, e));
         }
         let relations = self.relations(spec, &mut diags);
+        let kind_list: Vec<Kind> = kinds.iter().map(|k| k.kind.clone()).collect();
+        let roles = self.roles(spec, &kind_list, &relations, &mut diags);
+        let text = self.text_style(spec, &mut diags);
         let prefix_file = self.prefix_file(spec, &mut diags);
         if !diags.is_empty() {
             return Err(Error::spec(diags));
@@ -111,10 +116,10 @@ impl Compiler {
         let prefix = prefix_file
             .map(|id| self.loader.sources.file(id).text.clone())
             .unwrap_or_default();
-        let kind_list: Vec<Kind> = kinds.iter().map(|k| k.kind.clone()).collect();
         let parts = FormatParts {
             name: spec.name.clone(),
-            roles: Roles::by_name(&kind_list),
+            roles,
+            text,
             kinds: kind_list,
             prologue: spec.prologue.as_ref().map(|p| p.value.clone()),
             separator: spec.separator.as_ref().map(|s| s.value.clone()),
@@ -414,7 +419,7 @@ impl Compiler {
     }
 
     /// Sub-goal sentence patterns: a predicate and slots `a` and `b`.
-    fn relations(&self, spec: &FormatSpec, diags: &mut Vec<Diagnostic>) -> Vec<(String, Pattern)> {
+    fn relations(&self, spec: &FormatSpec, diags: &mut Vec<Diagnostic>) -> Vec<Relation> {
         let mut relations = vec![];
         for r in &spec.relations {
             let preds = ["on", "in", "at"];
@@ -426,24 +431,158 @@ impl Compiler {
                     &preds,
                 ));
             }
-            match pattern::parse(&r.pattern.value) {
-                Ok(p) => {
-                    let names: Vec<&str> = p.slots().map(|s| s.name.as_str()).collect();
-                    if names != ["a", "b"] {
-                        diags.push(
-                            self.diag(
-                                r.pattern.span,
-                                "a relation pattern has the slots `a` and `b`, in that order",
-                            )
-                            .with_hint("e.g. '{a:object} is in the {b:object}.'"),
-                        );
-                    }
-                    relations.push((r.predicate.value.clone(), p));
-                }
-                Err(e) => diags.push(self.lang_diag_s(&r.pattern, e)),
+            let pattern = self.relation_pattern(&r.pattern, diags);
+            let negated = r
+                .negated
+                .as_ref()
+                .and_then(|n| self.relation_pattern(n, diags));
+            if let Some(pattern) = pattern {
+                relations.push(Relation {
+                    predicate: r.predicate.value.clone(),
+                    pattern,
+                    negated,
+                });
             }
         }
         relations
+    }
+
+    /// A relation's sentence pattern: slots `a` and `b`, in that order.
+    fn relation_pattern(
+        &self,
+        s: &Spanned<String>,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<Pattern> {
+        match pattern::parse(&s.value) {
+            Ok(p) => {
+                let names: Vec<&str> = p.slots().map(|s| s.name.as_str()).collect();
+                if names != ["a", "b"] {
+                    diags.push(
+                        self.diag(
+                            s.span,
+                            "a relation pattern has the slots `a` and `b`, in that order",
+                        )
+                        .with_hint("e.g. '{a:object} is in the {b:object}.'"),
+                    );
+                }
+                Some(p)
+            }
+            Err(e) => {
+                diags.push(self.lang_diag_s(s, e));
+                None
+            }
+        }
+    }
+
+    /// The kinds playing each role: those `roles:` names, else the kinds of
+    /// the conventional names; checked against what each role needs.
+    fn roles(
+        &self,
+        spec: &FormatSpec,
+        kinds: &[Kind],
+        relations: &[Relation],
+        diags: &mut Vec<Diagnostic>,
+    ) -> Roles {
+        let mut roles = Roles::by_name(kinds);
+        let r = &spec.roles;
+        let declared = [
+            (&r.action, &mut roles.action),
+            (&r.instruction, &mut roles.instruction),
+            (&r.subgoals, &mut roles.subgoals),
+            (&r.thought, &mut roles.thought),
+            (&r.question, &mut roles.question),
+            (&r.answer, &mut roles.answer),
+            (&r.interjection, &mut roles.interjection),
+        ];
+        for (name, slot) in declared {
+            if let Some(n) = name {
+                *slot = self.kind_named(spec, n, diags);
+            }
+        }
+        let has_slot = |k: usize, list: bool| {
+            kinds[k].forms.iter().any(|f| {
+                let slots: Vec<_> = f.pattern.slots().collect();
+                matches!(slots.as_slice(), [s] if matches!(s.ty, SlotType::List { .. }) == list
+                    && (list || matches!(s.ty, SlotType::Str)))
+            })
+        };
+        let span_of = |n: &Option<Spanned<String>>, fallback: &str| {
+            n.as_ref()
+                .map(|n| n.span)
+                .or_else(|| spec.kinds.get(fallback).map(|k| k.span))
+        };
+        if let Some(k) = roles.subgoals
+            && !has_slot(k, true)
+            && let Some(span) = span_of(&r.subgoals, "goal")
+        {
+            diags.push(
+                self.diag(
+                    span,
+                    format!(
+                        "the sub-goal kind `{}` has no form with one list slot",
+                        kinds[k].name
+                    ),
+                )
+                .with_hint("e.g. `pattern: 'Goal state is [{goals:list(\", \")}]'`"),
+            );
+        }
+        if roles.subgoals.is_none() && r.subgoals.is_none() && !relations.is_empty() {
+            let span = spec.relations[0].pattern.span;
+            diags.push(
+                self.diag(span, "relations state sub-goals, but no kind carries them")
+                    .with_hint("name the kind in `roles: {subgoals: KIND}` (by default the kind named `goal`)"),
+            );
+        }
+        if let Some(k) = roles.thought
+            && has_slot(k, false)
+        {
+            for (rel, rs) in relations.iter().zip(&spec.relations) {
+                let says_is = rel
+                    .pattern
+                    .parts
+                    .iter()
+                    .any(|p| matches!(p, Part::Lit(l) if l.contains(" is ")));
+                if rel.negated.is_none() && !says_is {
+                    diags.push(
+                        self.diag(rs.pattern.span, format!("the thought `{}` says which sub-goals do not hold yet, but this relation has no ` is ` to negate", kinds[k].name))
+                            .with_hint("add `negated:` with the sentence that it does not hold yet, e.g. '{a:object} is not yet on top of {b:object}.'"),
+                    );
+                }
+            }
+        }
+        roles.done = r.done.as_ref().and_then(|d| {
+            let action = roles.action?;
+            let names: Vec<&str> = kinds[action].forms.iter().map(|f| f.name.as_str()).collect();
+            let found = names.iter().position(|n| *n == d.value);
+            if found.is_none() {
+                diags.push(self.loader.unknown_name(d.span, "action form", &d.value, &names));
+            } else if let Some(i) = found && kinds[action].forms[i].pattern.slots().next().is_some() {
+                diags.push(self.diag(d.span, format!("the done form `{}` has slots; the form that ends an episode is constant text", d.value)).with_hint("e.g. `done: 'done.'`"));
+            }
+            found
+        });
+        roles
+    }
+
+    /// The text conventions of planner-written sentences.
+    fn text_style(&self, spec: &FormatSpec, diags: &mut Vec<Diagnostic>) -> TextStyle {
+        let mut t = TextStyle::default();
+        if let Some(j) = &spec.text.join {
+            t.join = j.clone();
+        }
+        if let Some(p) = &spec.text.pending {
+            if p.value.trim().is_empty() || p.value.contains('\n') {
+                diags.push(
+                    self.diag(p.span, "`pending` is one non-empty line")
+                        .with_hint("e.g. `pending: The goal is not reached yet.`"),
+                );
+            }
+            t.pending = p.value.clone();
+        }
+        if let Some(c) = spec.text.capitalize {
+            t.capitalize = c;
+        }
+        t
     }
 
     /// The few-shot prefix file, read.

@@ -10,17 +10,26 @@ use crate::lang::expr::Expr;
 use crate::lang::pattern::SlotType;
 use crate::prompt::pattern::{Data, render};
 
-/// Sub-goal sentences for the supports that changed between two worlds.
-pub fn goal_sentences(task: &CompiledTask, start: &World, end: &World) -> Vec<String> {
+/// Sub-goal sentences for the supports that changed between two worlds
+/// (with `negated`, each saying it does not hold yet).
+pub fn goal_sentences(
+    task: &CompiledTask,
+    start: &World,
+    end: &World,
+    negated: bool,
+) -> Vec<String> {
     let fmt = &task.format.format;
     end.objects
         .iter()
         .filter(|o| start.object(&o.info.name).map(|s| &s.support) != Some(&o.support))
-        .filter_map(|o| match &o.support {
-            Support::Object(b) => fmt.relation_sentence("on", &o.info.name, b, true),
-            Support::Inside(b) => fmt.relation_sentence("in", &o.info.name, b, true),
-            Support::Location(l) => fmt.relation_sentence("on", &o.info.name, l, false),
-            _ => None,
+        .filter_map(|o| {
+            let a = o.info.name.as_str();
+            match &o.support {
+                Support::Object(b) => fmt.relation_sentence("on", (a, b), true, negated),
+                Support::Inside(b) => fmt.relation_sentence("in", (a, b), true, negated),
+                Support::Location(l) => fmt.relation_sentence("on", (a, l), false, negated),
+                _ => None,
+            }
         })
         .collect()
 }
@@ -45,7 +54,10 @@ pub fn other_text(
             [s] if matches!(s.ty, SlotType::List { .. }) => {
                 let end = planned.clone().unwrap_or_else(|| belief.clone());
                 let mut data = Data::new();
-                data.insert(s.name.clone(), goal_sentences(task, start, &end).into());
+                data.insert(
+                    s.name.clone(),
+                    goal_sentences(task, start, &end, false).into(),
+                );
                 render(&f.pattern, &data).ok()
             }
             // A constant form (`None.`): when the goal holds.
@@ -54,17 +66,14 @@ pub fn other_text(
             // Free text: what is still to do.
             [s] if !holds(goal, belief) => {
                 let end = planned.clone().unwrap_or_else(|| belief.clone());
-                let todo: Vec<String> = goal_sentences(task, belief, &end)
-                    .iter()
-                    .map(|g| g.replacen(" is ", " is not ", 1))
-                    .collect();
+                let todo = goal_sentences(task, belief, &end, true);
                 let mut data = Data::new();
                 data.insert(
                     s.name.clone(),
                     if todo.is_empty() {
-                        "The goal is not reached yet.".to_string()
+                        fmt.text.pending.clone()
                     } else {
-                        todo.join(" ")
+                        todo.join(&fmt.text.join)
                     }
                     .into(),
                 );

@@ -7,15 +7,21 @@
 //! feedback it assumes every action worked. It stops when it believes the
 //! goal holds.
 //!
-//! After the first call it never reads the true world: the belief changes
-//! only through the actions it chose and the feedback it was shown.
+//! Its first belief is the true world less the objects the prompt's opening
+//! scene line does not name (a block hidden under another is unknown until
+//! a scene line shows it; it then rests where the block moved off it was
+//! thought to rest). After the first call it never reads the true world: the
+//! belief changes only through the actions it chose and the feedback it was
+//! shown.
 
 use super::lines::next_text;
 use super::search::PlanCache;
 use super::{Completion, PlanRequest, Planner, PlannerError};
-use crate::env::world::{Support, World};
+use crate::env::world::{Placed, Support, World};
+use crate::lang::evaluator::Value;
 use crate::record::ACT;
 use crate::record::Event;
+use indexmap::IndexMap;
 
 /// The text-feedback planner.
 #[derive(Default)]
@@ -24,6 +30,42 @@ pub struct TextFeedback {
     belief: Option<World>,
     start: Option<World>,
     seen: usize,
+    /// Objects of the scene the prompt has not shown yet (hidden under
+    /// others when it opened), with the task's names as the goal meant them.
+    unseen: Vec<Placed>,
+    names: IndexMap<String, Value>,
+}
+
+/// The objects the prompt's opening scene lines name (the tabletop's
+/// `objects` line: visible and occluded), if it opens with one.
+fn opening_objects(events: &[Event]) -> Option<Vec<String>> {
+    let opening = events.iter().take_while(|e| e.kind != ACT);
+    let line = opening
+        .filter(|e| is_visible(e))
+        .find(|e| e.data.contains_key("visible"))?;
+    let mut seen = names(line.data.get("visible"));
+    seen.extend(names(line.data.get("occluded")));
+    Some(seen)
+}
+
+/// The world without the objects the planner has not seen: what rested on
+/// one rests where it did; the task's lists name only the objects seen.
+fn forget(world: &mut World, unseen: &[Placed]) {
+    for gone in unseen {
+        let name = &gone.info.name;
+        world.objects.retain(|o| &o.info.name != name);
+        for o in &mut world.objects {
+            if matches!(&o.support, Support::Object(b) | Support::Inside(b) if b == name) {
+                o.support = gone.support.clone();
+            }
+        }
+    }
+    let hidden = |v: &Value| matches!(v, Value::Obj(n) if unseen.iter().any(|u| &u.info.name == n));
+    for v in world.names.values_mut() {
+        if let Value::List(items) = v {
+            items.retain(|x| !hidden(x));
+        }
+    }
 }
 
 fn is_visible(e: &Event) -> bool {
@@ -59,7 +101,12 @@ impl TextFeedback {
             .iter()
             .rev()
             .find(|e| fmt.is(fmt.roles.subgoals, &e.kind))
-            .map(|e| names(e.data.get("goals")))
+            .map(|e| {
+                e.data
+                    .values()
+                    .flat_map(|v| names(Some(v)))
+                    .collect::<Vec<_>>()
+            })
             .unwrap_or_default()
             .into_iter()
             .filter_map(|s| {
@@ -87,6 +134,7 @@ impl TextFeedback {
             };
             let mut ok = true;
             let mut scene_says: Option<bool> = None;
+            let told_success = feedback.iter().any(|f| f.kind == "success");
             for f in &feedback {
                 match f.kind.as_str() {
                     "success" => ok &= f.data.get("ok").and_then(|v| v.as_bool()).unwrap_or(true),
@@ -100,8 +148,14 @@ impl TextFeedback {
                             _ => {}
                         }
                     }
-                    // Visible objects: what the action should have covered must not be seen.
-                    "objects" if f.data.contains_key("visible") && action.skill == "pick_place" => {
+                    // Visible objects: what the action should have covered must
+                    // not be seen (unless a success line said how it went: a
+                    // block set down off-centre leaves the one below in view).
+                    "objects"
+                        if f.data.contains_key("visible")
+                            && action.skill == "pick_place"
+                            && !told_success =>
+                    {
                         let visible = names(f.data.get("visible"));
                         let place = action.arg("place").to_lowercase();
                         let covers = belief.object(&place).is_some()
@@ -139,8 +193,19 @@ impl TextFeedback {
             if let Some(s) = scene_says {
                 ok = s;
             }
+            let moved_from = ["pick", "object"]
+                .iter()
+                .find_map(|a| belief.object(action.arg(a)))
+                .map(|o| o.support.clone());
             if ok && let Ok(after) = req.env.model(&belief, &action) {
                 belief = after;
+            }
+            // An object the scene line shows for the first time was under
+            // what was just moved: it rests where that was thought to rest.
+            if let Some(f) = feedback.iter().find(|f| f.data.contains_key("visible")) {
+                let mut shown = names(f.data.get("visible"));
+                shown.extend(names(f.data.get("occluded")));
+                self.reveal(&mut belief, &shown, moved_from.unwrap_or(Support::Table));
             }
             // Scene feedback says what is at the robot's location now.
             if let Some(seen) = feedback
@@ -152,6 +217,25 @@ impl TextFeedback {
             }
         }
         self.belief = Some(belief);
+    }
+}
+
+impl TextFeedback {
+    /// Adds the unseen objects now `shown` to the belief, resting on `on`.
+    fn reveal(&mut self, belief: &mut World, shown: &[String], on: Support) {
+        let (now, still): (Vec<Placed>, Vec<Placed>) = std::mem::take(&mut self.unseen)
+            .into_iter()
+            .partition(|u| shown.contains(&u.info.name.to_lowercase()));
+        self.unseen = still;
+        if now.is_empty() {
+            return;
+        }
+        for mut o in now {
+            o.support = on.clone();
+            belief.objects.push(o);
+        }
+        belief.names = self.names.clone();
+        forget(belief, &self.unseen);
     }
 }
 
@@ -189,8 +273,19 @@ fn relocate(belief: &mut World, seen: &[String]) {
 impl Planner for TextFeedback {
     fn complete(&mut self, req: &PlanRequest) -> Result<Completion, PlannerError> {
         if self.belief.is_none() {
-            self.belief = Some(req.env.world().clone());
-            self.start = Some(req.env.world().clone());
+            let mut belief = req.env.world().clone();
+            if let Some(seen) = opening_objects(req.events) {
+                self.unseen = belief
+                    .objects
+                    .iter()
+                    .filter(|o| !seen.contains(&o.info.name.to_lowercase()))
+                    .cloned()
+                    .collect();
+                self.names = belief.names.clone();
+                forget(&mut belief, &self.unseen);
+            }
+            self.start = Some(belief.clone());
+            self.belief = Some(belief);
             self.seen = req.events.len();
         } else {
             self.update(req);

@@ -23,6 +23,11 @@ pub struct Roles {
     /// The kind whose list slot holds the planner's sub-goal sentences
     /// (`goal`); scene feedback reports which of them hold.
     pub subgoals: Option<usize>,
+    /// The kind whose free-text form says what is still to do (`thought`).
+    pub thought: Option<usize>,
+    /// The action kind's form that ends the episode (default: none named;
+    /// the env's `done` or `stop` skill).
+    pub done: Option<usize>,
     /// The kind whose `question` slot `ask human` answers (`ask`).
     pub question: Option<usize>,
     /// The kind `ask human` writes its answer as (`answer`).
@@ -33,10 +38,11 @@ pub struct Roles {
 
 impl Roles {
     /// The conventional kind name of each role.
-    pub const DEFAULT_NAMES: [(&'static str, &'static str); 6] = [
+    pub const DEFAULT_NAMES: [(&'static str, &'static str); 7] = [
         ("action", ACTION_KIND),
         ("instruction", "instruction"),
         ("subgoals", "goal"),
+        ("thought", "thought"),
         ("question", "ask"),
         ("answer", "answer"),
         ("interjection", "interjection"),
@@ -49,11 +55,21 @@ impl Roles {
             action: find(ACTION_KIND),
             instruction: find("instruction"),
             subgoals: find("goal"),
+            thought: find("thought"),
+            done: None,
             question: find("ask"),
             answer: find("answer"),
             interjection: find("interjection"),
         }
     }
+}
+
+/// A sentence with its first ` is ` made ` is not ` (the negation of a
+/// relation that declares none), or `None` when it has no ` is `.
+pub fn negate_is(sentence: &str) -> Option<String> {
+    sentence
+        .contains(" is ")
+        .then(|| sentence.replacen(" is ", " is not ", 1))
 }
 
 /// One form (alternative pattern) of a kind.
@@ -196,10 +212,12 @@ pub struct Format {
     pub invalid_retries: u32,
     /// Kind fed back after an invalid completion.
     pub invalid_feedback: Option<usize>,
-    /// Sub-goal sentence patterns: (predicate, pattern).
-    pub relations: Vec<(String, Pattern)>,
+    /// Sub-goal sentence patterns, tried in order.
+    pub relations: Vec<Relation>,
     /// Which kinds play the parts the interpreter and planners rely on.
     pub roles: Roles,
+    /// How the built-in planners write their sentences.
+    pub text: TextStyle,
     relation_matchers: Vec<Matcher>,
     line: Vec<(usize, Matcher)>,
     inline: Vec<(usize, Matcher)>,
@@ -234,9 +252,43 @@ pub struct FormatParts {
     /// See [`Format::invalid_feedback`].
     pub invalid_feedback: Option<usize>,
     /// See [`Format::relations`].
-    pub relations: Vec<(String, Pattern)>,
+    pub relations: Vec<Relation>,
     /// See [`Format::roles`].
     pub roles: Roles,
+    /// See [`Format::text`].
+    pub text: TextStyle,
+}
+
+/// A sub-goal sentence pattern and the world predicate it states.
+#[derive(Clone, Debug)]
+pub struct Relation {
+    /// `on`, `in` or `at`.
+    pub predicate: String,
+    /// The sentence, slots `a` and `b`.
+    pub pattern: Pattern,
+    /// The sentence saying it does not hold yet (same slots), if declared.
+    pub negated: Option<Pattern>,
+}
+
+/// The conventions of the sentences the built-in planners write.
+#[derive(Clone, Debug)]
+pub struct TextStyle {
+    /// Between the remaining sub-goals of a thought.
+    pub join: String,
+    /// The thought when the goal is not reached and no sub-goal can be named.
+    pub pending: String,
+    /// Capitalise the first letter of a sub-goal sentence.
+    pub capitalize: bool,
+}
+
+impl Default for TextStyle {
+    fn default() -> TextStyle {
+        TextStyle {
+            join: " ".into(),
+            pending: "The goal is not reached yet.".into(),
+            capitalize: true,
+        }
+    }
 }
 
 impl Format {
@@ -262,12 +314,13 @@ impl Format {
             relation_matchers: vec![],
             relations: p.relations,
             roles: p.roles,
+            text: p.text,
             line: vec![],
             inline: vec![],
         };
-        for (_, pat) in &f.relations {
+        for r in &f.relations {
             let mut b = RegexBuilder::new();
-            let re = format!("^(?:{})$", b.fragment(pat, Some(0)));
+            let re = format!("^(?:{})$", b.fragment(&r.pattern, Some(0)));
             f.relation_matchers.push(Matcher::new(&re, b, vec![])?);
         }
         let mut probe = RegexBuilder::new();
@@ -315,7 +368,7 @@ impl Format {
 
     /// Parses a sub-goal sentence: (predicate, a, b).
     pub fn parse_relation(&self, sentence: &str) -> Option<(String, String, String)> {
-        for ((pred, _), m) in self.relations.iter().zip(&self.relation_matchers) {
+        for (r, m) in self.relations.iter().zip(&self.relation_matchers) {
             if let Some(caps) = m.regex.captures(sentence.trim()) {
                 let data = m.builder.extract(&caps, 0);
                 let get = |k: &str| {
@@ -324,20 +377,21 @@ impl Format {
                         .unwrap_or("")
                         .to_string()
                 };
-                return Some((pred.clone(), get("a"), get("b")));
+                return Some((r.predicate.clone(), get("a"), get("b")));
             }
         }
         None
     }
 
-    /// Writes a sub-goal sentence for `predicate(a, b)`; `b_is_object` picks
-    /// between patterns whose `b` is an object or a place.
+    /// Writes a sub-goal sentence for `predicate(a, b)`, or with `negated`
+    /// the sentence that it does not hold yet; `b_is_object` picks between
+    /// patterns whose `b` is an object or a place.
     pub fn relation_sentence(
         &self,
         predicate: &str,
-        a: &str,
-        b: &str,
+        (a, b): (&str, &str),
         b_is_object: bool,
+        negated: bool,
     ) -> Option<String> {
         use crate::lang::pattern::SlotType;
         use crate::spec::types::ArgType;
@@ -348,18 +402,24 @@ impl Format {
                 _ => true,
             })
         };
-        let (_, pat) = self
+        let r = self
             .relations
             .iter()
-            .find(|(pr, p)| pr == predicate && fits(p))?;
+            .find(|r| r.predicate == predicate && fits(&r.pattern))?;
         let mut data = Data::new();
-        let mut cap = a.to_string();
-        if let Some(first) = cap.get(0..1) {
-            cap = format!("{}{}", first.to_uppercase(), &cap[1..]);
-        }
-        data.insert("a".into(), cap.into());
+        let a = match a.chars().next() {
+            Some(first) if self.text.capitalize => {
+                format!("{}{}", first.to_uppercase(), &a[first.len_utf8()..])
+            }
+            _ => a.to_string(),
+        };
+        data.insert("a".into(), a.into());
         data.insert("b".into(), b.to_string().into());
-        render(pat, &data).ok()
+        match (&r.negated, negated) {
+            (_, false) => render(&r.pattern, &data).ok(),
+            (Some(n), true) => render(n, &data).ok(),
+            (None, true) => negate_is(&render(&r.pattern, &data).ok()?),
+        }
     }
 
     /// Renders the prompt template.

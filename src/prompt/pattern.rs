@@ -142,14 +142,15 @@ pub fn split_list(s: &str, sep: &str, quote: Option<&str>) -> Vec<String> {
 /// Renders a pattern from slot values. Choices default to their first text.
 pub fn render(p: &Pattern, data: &Data) -> Result<String, String> {
     let mut out = String::new();
-    for part in &p.parts {
+    for (i, part) in p.parts.iter().enumerate() {
         match part {
             Part::Lit(l) => out.push_str(l),
             Part::Slot(s) => {
                 let v = data.get(&s.name);
                 match (&s.ty, v) {
                     (SlotType::Choice(alts), None | Some(Json::Null)) => {
-                        out.push_str(alts.first().map(String::as_str).unwrap_or(""))
+                        let agreed = article(alts, &p.parts[i + 1..], data);
+                        out.push_str(agreed.or(alts.first().map(String::as_str)).unwrap_or(""))
                     }
                     (_, None | Some(Json::Null)) => {
                         return Err(format!("slot `{}` has no value", s.name));
@@ -162,6 +163,33 @@ pub fn render(p: &Pattern, data: &Data) -> Result<String, String> {
         }
     }
     Ok(out)
+}
+
+/// For an unfilled choice between `a` and `an` (`{art:"a"|"an"}`), the
+/// article that agrees with the word after it: `an` before a vowel letter
+/// ("an apple"), `a` otherwise ("a banana"). `None` for other choices, or
+/// when what follows is not known.
+fn article<'a>(alts: &'a [String], rest: &[Part], data: &Data) -> Option<&'a str> {
+    let pick = |w: &str| alts.iter().find(|a| a.as_str() == w).map(String::as_str);
+    let (a, an) = (pick("a")?, pick("an")?);
+    if alts.len() != 2 {
+        return None;
+    }
+    let mut next = String::new();
+    for part in rest {
+        match part {
+            Part::Lit(l) => next.push_str(l),
+            Part::Slot(s) => match data.get(&s.name) {
+                Some(Json::String(v)) => next.push_str(v),
+                _ => return None,
+            },
+        }
+        if !next.trim_start().is_empty() {
+            break;
+        }
+    }
+    let first = next.trim_start().chars().next()?;
+    Some(if "aeiouAEIOU".contains(first) { an } else { a })
 }
 
 fn render_slot(ty: &SlotType, v: &Json) -> Result<String, String> {

@@ -206,6 +206,7 @@ impl<'a> NodeDe<'a> {
             NodeValue::Scalar(s) => de::Unexpected::Str(s),
             NodeValue::Seq(_) => de::Unexpected::Seq,
             NodeValue::Map(_) => de::Unexpected::Map,
+            NodeValue::Remove => de::Unexpected::Other("`!remove`"),
         }
     }
 
@@ -259,6 +260,7 @@ impl<'de> Deserializer<'de> for NodeDe<'de> {
                     value: None,
                 })
                 .at(span),
+            NodeValue::Remove => Err(de::Error::invalid_type(self.unexpected(), &visitor)).at(span),
         }
     }
 

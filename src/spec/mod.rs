@@ -11,7 +11,7 @@ use yaml::{Node, NodeValue};
 
 use crate::error::{Diagnostic, Error, Result, names_hint};
 use crate::source::{FileId, MAX_SPEC_BYTES, ReadError, Sources, Span, read_text};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::path::{Component, Path, PathBuf};
 
 /// Loads spec files and keeps their sources for diagnostics.
@@ -140,7 +140,17 @@ impl Loader {
     /// Parses a YAML file and resolves its `extends:` chain into one tree.
     pub fn node(&mut self, path: &Path, from: Option<Span>) -> Result<(FileId, Node)> {
         let mut chain = vec![];
-        self.node_chain(path, from, &mut chain)
+        let (id, node) = self.node_chain(path, from, &mut chain)?;
+        if let Some((key, span)) = unmatched_removal(&node) {
+            return Err(Error::spec(vec![
+                self.diag(
+                    span,
+                    format!("`{key}: !remove` removes nothing: no file this one extends has `{key}` here"),
+                )
+                .with_hint("`!remove` takes a key out of the file named by `extends:`; check the key's name and nesting"),
+            ]));
+        }
+        Ok((id, node))
     }
 
     fn node_chain(
@@ -282,6 +292,12 @@ impl Loader {
             Some(o) => merge(node, o.clone()),
             None => node,
         };
+        if let Some((key, span)) = unmatched_removal(&node) {
+            return Err(Error::spec(vec![self.diag(
+                span,
+                format!("`{key}: !remove` removes nothing: the env has no `{key}` here"),
+            )]));
+        }
         let spec = de::from_node::<EnvSpec>(&node)
             .map_err(|e| Error::spec(vec![self.de_diag(e, node.span)]))?;
         Ok(Loaded { spec, file, node })
@@ -313,6 +329,7 @@ fn remove_key(node: Node, key: &str) -> Node {
 pub fn merge(base: Node, child: Node) -> Node {
     match (base.value, child.value) {
         (NodeValue::Map(mut b), NodeValue::Map(c)) => {
+            let mut removed: HashSet<usize> = HashSet::new();
             let mut at: HashMap<String, usize> = b
                 .iter()
                 .enumerate()
@@ -320,6 +337,13 @@ pub fn merge(base: Node, child: Node) -> Node {
                 .collect();
             for (k, v) in c {
                 match k.as_str().and_then(|s| at.get(s)).copied() {
+                    Some(i) if matches!(v.value, NodeValue::Remove) => {
+                        // Keep the slot (indices stay valid); dropped below.
+                        b[i].1 = v;
+                        b[i].1.value = NodeValue::Remove;
+                        b[i].0.span = k.span;
+                        removed.insert(i);
+                    }
                     Some(i) => {
                         let old = std::mem::replace(&mut b[i].1, placeholder(v.span));
                         b[i] = (k, merge(old, v));
@@ -332,6 +356,14 @@ pub fn merge(base: Node, child: Node) -> Node {
                     }
                 }
             }
+            if !removed.is_empty() {
+                b = b
+                    .into_iter()
+                    .enumerate()
+                    .filter(|(i, _)| !removed.contains(i))
+                    .map(|(_, e)| e)
+                    .collect();
+            }
             Node {
                 value: NodeValue::Map(b),
                 span: child.span,
@@ -341,6 +373,21 @@ pub fn merge(base: Node, child: Node) -> Node {
             value,
             span: child.span,
         },
+    }
+}
+
+/// The first `KEY: !remove` left after merging (its key had nothing to remove).
+fn unmatched_removal(node: &Node) -> Option<(String, Span)> {
+    match &node.value {
+        NodeValue::Map(entries) => entries.iter().find_map(|(k, v)| match v.value {
+            NodeValue::Remove => Some((k.as_str().unwrap_or("?").to_string(), v.span)),
+            _ => unmatched_removal(v),
+        }),
+        NodeValue::Seq(items) => items.iter().find_map(|v| match v.value {
+            NodeValue::Remove => Some(("-".to_string(), v.span)),
+            _ => unmatched_removal(v),
+        }),
+        _ => None,
     }
 }
 

@@ -497,6 +497,50 @@ pub struct FormatSpec {
     /// Sentence patterns for sub-goals ("Red block is in the blue bowl."), tried in order.
     #[serde(default)]
     pub relations: Vec<RelationSpec>,
+    /// Which kinds play the parts the interpreter, the scene channel and the
+    /// built-in planners rely on (default: the kind of the conventional name).
+    #[serde(default)]
+    pub roles: RolesSpec,
+    /// How the built-in planners write their sentences.
+    #[serde(default)]
+    pub text: TextSpec,
+}
+
+/// The kind (or form) playing each role, when not the conventional name.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RolesSpec {
+    /// The kind `act` executes and whose lines count steps (default `action`).
+    pub action: Option<Spanned<String>>,
+    /// The kind `say` fills with the instruction (default `instruction`).
+    pub instruction: Option<Spanned<String>>,
+    /// The kind whose list slot holds the planner's sub-goal sentences; the
+    /// scene channel reports which of them hold (default `goal`).
+    pub subgoals: Option<Spanned<String>>,
+    /// The kind whose free-text form says what is still to do (default `thought`).
+    pub thought: Option<Spanned<String>>,
+    /// The action form that ends the episode (default: the form of the env's
+    /// `done` or `stop` skill).
+    pub done: Option<Spanned<String>>,
+    /// The kind whose `question` slot `ask human` answers (default `ask`).
+    pub question: Option<Spanned<String>>,
+    /// The kind `ask human` writes its answer as (default `answer`).
+    pub answer: Option<Spanned<String>>,
+    /// The kind `listen human` writes a remark as (default `interjection`).
+    pub interjection: Option<Spanned<String>>,
+}
+
+/// The conventions of the sentences the built-in planners write.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TextSpec {
+    /// Between the remaining sub-goals of a thought (default one space).
+    pub join: Option<String>,
+    /// The thought when the goal is not reached and no sub-goal can be
+    /// named (default "The goal is not reached yet.").
+    pub pending: Option<Spanned<String>>,
+    /// Capitalise the first letter of a sub-goal sentence (default true).
+    pub capitalize: Option<bool>,
 }
 
 /// A sub-goal sentence pattern and the world predicate it states.
@@ -507,6 +551,9 @@ pub struct RelationSpec {
     pub predicate: Spanned<String>,
     /// The sentence pattern, with slots `a` and `b`.
     pub pattern: Spanned<String>,
+    /// The sentence stating that the relation does not hold yet, with the
+    /// same slots (default: the pattern with ` is ` made ` is not `).
+    pub negated: Option<Spanned<String>>,
 }
 
 /// Handling of unparseable completions.

@@ -32,6 +32,9 @@ pub enum NodeValue {
     Seq(Vec<Node>),
     /// A mapping, in source order.
     Map(Vec<(Node, Node)>),
+    /// `!remove`: in a file that extends another, takes the key it is the
+    /// value of out of the base.
+    Remove,
 }
 
 impl Node {
@@ -66,6 +69,7 @@ impl Node {
             NodeValue::Scalar(_) => "a scalar",
             NodeValue::Seq(_) => "a list",
             NodeValue::Map(_) => "a map",
+            NodeValue::Remove => "`!remove`",
         }
     }
 }
@@ -136,7 +140,7 @@ struct Builder<'a> {
 /// How many values a node holds, itself included.
 fn size(n: &Node) -> usize {
     match &n.value {
-        NodeValue::Scalar(_) => 1,
+        NodeValue::Scalar(_) | NodeValue::Remove => 1,
         NodeValue::Seq(items) => 1 + items.iter().map(size).sum::<usize>(),
         NodeValue::Map(entries) => {
             1 + entries
@@ -161,7 +165,7 @@ impl Builder<'_> {
                     .with_hint("remove the second `---` or split the file"));
                 }
             }
-            Event::Scalar(value, style, anchor, _tag) => {
+            Event::Scalar(value, style, anchor, tag) => {
                 let mut span = span;
                 span.style = match style {
                     YamlStyle::Plain => ScalarStyle::Plain,
@@ -171,8 +175,23 @@ impl Builder<'_> {
                     YamlStyle::Folded => ScalarStyle::Folded,
                 };
                 self.count(1, span)?;
+                let removes = tag
+                    .as_ref()
+                    .is_some_and(|t| t.handle == "!" && t.suffix == "remove");
+                if removes && !value.is_empty() {
+                    return Err(Diagnostic::at(
+                        self.sources,
+                        span,
+                        "`!remove` stands alone: it takes the key out of the base file",
+                    )
+                    .with_hint("write `KEY: !remove`"));
+                }
                 let node = Node {
-                    value: NodeValue::Scalar(value.into_owned()),
+                    value: if removes {
+                        NodeValue::Remove
+                    } else {
+                        NodeValue::Scalar(value.into_owned())
+                    },
                     span,
                 };
                 self.push(node, anchor)?;
