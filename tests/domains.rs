@@ -151,3 +151,67 @@ fn extends_removes_keys_marked_remove() {
     assert!(env.vocab.objects.contains_key("red block"));
     assert!(!env.vocab.objects.contains_key("yellow block"));
 }
+
+/// The declared kitchen (`specs/envs/kitchen.yaml`, on the symbolic backend)
+/// keeps the hand-written kitchen's rules: reach, a full gripper, drawers
+/// at the near counter, put-down into an open drawer, and failure details
+/// that name the objects.
+#[test]
+fn the_declared_kitchen_keeps_the_kitchen_rules() {
+    use monologue::internals::env::scene::{Fact, Scene};
+    use monologue::internals::env::{Action, open};
+    let env = Compiler::new()
+        .compile_env(Path::new("specs/envs/kitchen.yaml"), None, None)
+        .unwrap();
+    let mut spec = (*env.spec).clone();
+    spec.policy.failure_rate.clear();
+    spec.policy.disturbances.clear();
+    let scene = Scene {
+        objects: vec!["coke".into(), "sponge".into()],
+        facts: vec![
+            Fact::At("coke".into(), "table".into()),
+            Fact::At("sponge".into(), "far counter".into()),
+        ],
+        names: Default::default(),
+        attempts: 1,
+    };
+    let mut k = open(
+        &std::sync::Arc::new(spec),
+        env.vocab.clone(),
+        &scene,
+        0,
+        &Default::default(),
+    );
+    let mut act =
+        |skill: &str, args: &[(&str, &str)]| k.execute(&Action::new(skill, args)).unwrap();
+    let r = act("pick_up", &[("object", "coke")]);
+    assert_eq!(r.detail.as_deref(), Some("the coke is not within reach"));
+    assert!(act("find", &[("object", "coke")]).ok);
+    assert!(act("pick_up", &[("object", "the coke")]).ok);
+    let r = act("pick_up", &[("object", "sponge")]);
+    assert_eq!(
+        r.detail.as_deref(),
+        Some("the gripper already holds the coke")
+    );
+    assert!(act("go_to", &[("location", "near counter")]).ok);
+    let r = act("open", &[("drawer", "top drawer")]);
+    assert_eq!(r.detail.as_deref(), Some("the gripper is full"));
+    assert!(act("put_down", &[("object", "coke")]).ok);
+    assert!(act("open", &[("drawer", "top drawer")]).ok);
+    assert!(act("pick_up", &[("object", "coke")]).ok);
+    assert!(act("put_down", &[("object", "coke")]).ok);
+    assert!(act("close", &[("drawer", "top drawer")]).ok);
+    let r = act("find", &[("object", "coke")]);
+    assert_eq!(r.detail.as_deref(), Some("the coke is in a closed drawer"));
+    let r = act("go_to", &[("location", "counter")]);
+    assert_eq!(
+        r.detail.as_deref(),
+        Some("there is no place called counter")
+    );
+    assert!(act("go_to", &[("location", "trash")]).ok);
+    assert!(
+        k.world().on("coke", "top drawer"),
+        "put down at an open drawer goes in it"
+    );
+    assert_eq!(k.world().robot.as_deref(), Some("trash can"));
+}

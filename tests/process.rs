@@ -138,7 +138,7 @@ fn process_env_files_are_checked() {
     let chans = dir.join("chans.yaml");
     std::fs::write(
         &chans,
-        "kind: env\nname: c\nbackend: kitchen\nchannels: {x: [y]}\nskills: {done: {}}\n",
+        "kind: env\nname: c\nbackend: tabletop\nchannels: {x: [y]}\nskills: {done: {}}\n",
     )
     .unwrap();
     let o = monologue(&["check", chans.to_str().unwrap()]);

@@ -376,7 +376,7 @@ fn large_inputs_stay_linear() {
     let dir = tmp("large");
     // 40k YAML keys.
     let env = dir.join("keys.yaml");
-    let mut s = String::from("kind: env\nname: k\nbackend: kitchen\nvocabulary:\n  objects:\n");
+    let mut s = String::from("kind: env\nname: k\nbackend: symbolic\nvocabulary:\n  objects:\n");
     for i in 0..40_000 {
         s.push_str(&format!("    o{i}: {{}}\n"));
     }

@@ -1,10 +1,12 @@
 # The paper's kitchen mobile-manipulation setting (appendix A.3/B.3),
-# simulated symbolically: 5 locations, household objects with categories,
-# drawers, learned-skill failures and a noisy success detector.
+# declared on the symbolic backend: 5 locations, household objects with
+# categories, three drawers at the near counter, SayCan's skills with their
+# preconditions, learned-skill failures, adversarial disturbances and a
+# noisy success detector.
 kind: env
 name: kitchen
 description: Office kitchen, symbolic; SayCan skills with failures and disturbances.
-backend: kitchen
+backend: symbolic
 vocabulary:
   locations:
     far counter: {tags: [counter, surface]}
@@ -28,6 +30,19 @@ vocabulary:
     energy bar: {categories: [snack]}
     apple: {categories: [fruit]}
     sponge: {categories: [cleaning]}
+predicates:
+  shut_away:
+    params: {o: object}
+    def: >-
+      (in(o, 'top drawer') and not open('top drawer'))
+      or (in(o, 'middle drawer') and not open('middle drawer'))
+      or (in(o, 'bottom drawer') and not open('bottom drawer'))
+    doc: the object is in a closed drawer
+  drawer_open_here:
+    def: >-
+      robot == 'near counter'
+      and (open('top drawer') or open('middle drawer') or open('bottom drawer'))
+    doc: the robot is at an open drawer
 skills:
   find: {object: object}
   pick_up: {object: object}
@@ -37,7 +52,50 @@ skills:
   open: {drawer: drawer}
   close: {drawer: drawer}
   done: {}
+actions:
+  find:
+    pre: "held == object or not shut_away(object)"
+    effects: ["when held != object: robot at location_of(object)"]
+    fails: "the {object} is in a closed drawer"
+  pick_up:
+    pre: "held == object or (held == none and location_of(object) == robot and not shut_away(object))"
+    effects: ["hold object"]
+    fails:
+      - {when: "held != none", says: "the gripper already holds the {held}"}
+      - {says: "the {object} is not within reach"}
+  go_to:
+    effects: ["robot at location"]
+  put_down:
+    # At an open drawer, into it (the first open one, top to bottom).
+    pre: "held == object"
+    effects:
+      - "when drawer_open_here and open('top drawer'): put object in 'top drawer'"
+      - "when drawer_open_here and open('middle drawer') and not open('top drawer'): put object in 'middle drawer'"
+      - "when drawer_open_here and open('bottom drawer') and not open('top drawer') and not open('middle drawer'): put object in 'bottom drawer'"
+      - "when not drawer_open_here: put object at robot"
+    fails:
+      - {when: "held == none", says: the gripper is empty}
+      - {says: "the gripper holds the {held}, not the {object}"}
+  bring:
+    pre: "held != none"
+    effects: ["robot at 'user'"]
+    fails: the gripper is empty
+  open:
+    pre: "held == none and robot == 'near counter'"
+    effects: ["open drawer"]
+    fails: &not_at_drawer
+      - {when: "robot != 'near counter'", says: "the {drawer} is not within reach"}
+      - {says: the gripper is full}
+  close:
+    pre: "held == none and robot == 'near counter'"
+    effects: ["close drawer"]
+    fails: *not_at_drawer
+start:
+  - "robot at 'user'"
 policy:
+  # SayCan's affordance as in the paper: 1 when the action's objects are
+  # in the scene (`preconditions` would score what can run now).
+  affordance: objects
   failure_rate: {pick_up: 0.15, find: 0.05, put_down: 0.05}
   # Adversarial disturbances of the paper's table 3 (used by the suites'
   # "disturbed" variants): the object is knocked out of the gripper, or moved

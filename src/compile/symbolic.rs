@@ -9,14 +9,14 @@
 use super::names::{self, NameScope};
 use super::types::{Names, Ty, Types};
 use super::{Compiler, key_at, node_at};
-use crate::env::symbolic::{ActionModel, Model};
+use crate::env::symbolic::{ActionModel, Model, holes};
 use crate::env::{Predicate, Vocab, WORLD_FUNCTIONS, kind_functions, world_vars};
 use crate::error::{Diagnostic, names_hint};
 use crate::lang::LangError;
 use crate::lang::effect::{self, Effect};
 use crate::lang::expr::{self, Expr, ExprKind, Lit};
 use crate::spec::Spanned;
-use crate::spec::types::{ArgType, Backend, EnvSpec};
+use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec};
 use crate::spec::yaml::Node;
 
 /// The declared facts as signatures the name checker knows (boolean
@@ -81,6 +81,45 @@ impl<'v> Scope<'v> {
 }
 
 impl Compiler {
+    /// A skill's `fails` reasons: conditions checked as preconditions are,
+    /// and every `{name}` hole an argument, `held` or `robot`.
+    fn fail_cases(
+        &self,
+        skill: &str,
+        a: &ActionSpec,
+        node: &Node,
+        params: &[(String, ArgType)],
+        scope: &Scope<'_>,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Vec<(Option<Expr>, String)> {
+        let written = node_at(node, &["actions", skill, "fails"])
+            .map(|n| n.span)
+            .unwrap_or(node.span);
+        let mut names: Vec<&str> = params.iter().map(|(p, _)| p.as_str()).collect();
+        names.extend(["held", "robot"]);
+        let mut out = vec![];
+        for case in &a.fails.0 {
+            let when = case
+                .when
+                .as_ref()
+                .and_then(|c| self.condition(c, scope, "a `fails` condition", diags));
+            let span = if case.whole { written } else { case.says.span };
+            for hole in holes(&case.says.value) {
+                if !names.contains(&hole) {
+                    diags.push(
+                        self.diag(
+                            span,
+                            format!("`{{{hole}}}` in `fails` names nothing this skill knows"),
+                        )
+                        .with_hint(names_hint(hole, "names", &names)),
+                    );
+                }
+            }
+            out.push((when, case.says.value.clone()));
+        }
+        out
+    }
+
     /// A symbolic env's compiled model; for other backends, errors for any
     /// symbolic section they use.
     pub(super) fn symbolic_model(
@@ -135,10 +174,10 @@ impl Compiler {
                 .iter()
                 .filter_map(|e| self.effect(e, &scope, vocab, diags))
                 .collect();
-            model.actions.insert(
-                skill.clone(),
-                ActionModel::new(params, pre, effects, a.fails.clone()),
-            );
+            let fails = self.fail_cases(skill, a, node, &params, &scope, diags);
+            model
+                .actions
+                .insert(skill.clone(), ActionModel::new(params, pre, effects, fails));
         }
         let world = Scope::new(vocab, spec, &[]);
         model.start = spec

@@ -2,7 +2,7 @@
 //! scene sampling, and what each backend offers to specs (feedback channels
 //! and their fields, functions usable in expressions).
 
-pub mod kitchen;
+pub mod noise;
 pub mod physics;
 pub mod picture;
 pub mod process;
@@ -375,7 +375,6 @@ fn backend_channels(
             }
             c
         }
-        Backend::Kitchen => fixed(&[("success", &["ok"]), ("scene", &["seen"])]),
         Backend::Process => env.channels.clone(),
         Backend::Symbolic => {
             let mut c = fixed(&[("success", &["ok"]), ("scene", &["seen"])]);
@@ -403,17 +402,6 @@ pub fn implemented_skills(
 ) -> &'static [(&'static str, &'static [(&'static str, ArgType)])] {
     use ArgType::*;
     match backend {
-        Backend::Kitchen => &[
-            ("find", &[("object", Object)]),
-            ("pick_up", &[("object", Object)]),
-            ("go_to", &[("location", Location)]),
-            ("put_down", &[("object", Object)]),
-            ("bring", &[]),
-            ("open", &[("drawer", Drawer)]),
-            ("close", &[("drawer", Drawer)]),
-            ("done", &[]),
-            ("stop", &[]),
-        ],
         Backend::Tabletop => &[
             ("pick_place", &[("pick", Object), ("place", Place)]),
             ("done", &[]),
@@ -583,7 +571,6 @@ pub fn open(
     params: &serde_json::Map<String, serde_json::Value>,
 ) -> Box<dyn Environment> {
     match env.backend {
-        Backend::Kitchen => Box::new(kitchen::KitchenEnv::new(env, vocab, scene, seed)),
         Backend::Tabletop => Box::new(tabletop::PhysicsTabletop::new(env, vocab, scene, seed)),
         Backend::Process => Box::new(process::ProcessEnv::open(env, vocab, scene, seed, params)),
         Backend::Symbolic => Box::new(symbolic::SymbolicEnv::new(env, vocab, scene, seed)),

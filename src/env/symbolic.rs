@@ -7,7 +7,7 @@
 //! success detector, the objects where the robot is, and the env's own
 //! channels, each field an expression over the world.
 
-use super::kitchen::{disturb, scene_feedback, success_feedback};
+use super::noise::{disturb, scene_feedback, success_feedback};
 use super::world::{Reading, Support, World};
 use super::{
     ActResult, Action, EnvError, Environment, ObserveContext, Vocab, resolve_name, stream_rng,
@@ -15,7 +15,7 @@ use super::{
 use crate::lang::effect::{Effect, Rel};
 use crate::lang::evaluator::{self, Value};
 use crate::lang::expr::{Expr, ExprKind};
-use crate::spec::types::{ArgType, EnvSpec};
+use crate::spec::types::{Affordance, ArgType, EnvSpec};
 use indexmap::IndexMap;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -46,8 +46,9 @@ pub struct ActionModel {
     /// When it can run.
     pub pre: Option<Expr>,
     pub effects: Vec<Effect>,
-    /// Why it cannot run, when `pre` does not hold.
-    pub fails: Option<String>,
+    /// Why it cannot run, when `pre` does not hold: the first reason whose
+    /// condition holds (a text with `{name}` holes).
+    pub fails: Vec<(Option<Expr>, String)>,
     /// The precondition's conjuncts, each with how many arguments must be
     /// bound before it can be tested (planners prune groundings early).
     parts: Vec<(usize, Expr)>,
@@ -59,7 +60,7 @@ impl ActionModel {
         params: Vec<(String, ArgType)>,
         pre: Option<Expr>,
         effects: Vec<Effect>,
-        fails: Option<String>,
+        fails: Vec<(Option<Expr>, String)>,
     ) -> ActionModel {
         let conjuncts: Vec<Expr> = match pre.as_ref().map(|p| &p.kind) {
             Some(ExprKind::And(items)) => items.clone(),
@@ -200,7 +201,11 @@ fn bind(w: &World, m: &ActionModel, a: &Action) -> Result<Vec<(String, Value)>, 
             ArgType::Str | ArgType::Action => Some(Value::Str(given.to_string())),
         };
         let Some(v) = value else {
-            return Err(EnvError::Inapplicable(format!("there is no {given} here")));
+            return Err(EnvError::Inapplicable(match ty {
+                ArgType::Location => format!("there is no place called {given}"),
+                ArgType::Drawer => format!("there is no {given}"),
+                _ => format!("there is no {given} here"),
+            }));
         };
         out.push((name.clone(), v));
     }
@@ -301,17 +306,73 @@ fn step(w: &World, m: &ActionModel, locals: &[(String, Value)]) -> Result<World,
     if let Some(pre) = &m.pre
         && !truthy(pre, w, locals)?
     {
-        return Err(EnvError::Inapplicable(
-            m.fails
-                .clone()
-                .unwrap_or_else(|| "its precondition does not hold now".into()),
-        ));
+        return Err(EnvError::Inapplicable(why_not(w, m, locals)));
     }
     let mut n = w.clone();
     for e in &m.effects {
         apply(&mut n, e, locals)?;
     }
     Ok(n)
+}
+
+/// The reason a skill gives when its precondition does not hold: its first
+/// `fails` case whose condition holds, with `{name}` holes filled by the
+/// arguments, `held` and `robot`.
+fn why_not(w: &World, m: &ActionModel, locals: &[(String, Value)]) -> String {
+    let Some((_, says)) = m.fails.iter().find(|(when, _)| {
+        when.as_ref()
+            .is_none_or(|c| truthy(c, w, locals).unwrap_or(false))
+    }) else {
+        return "its precondition does not hold now".into();
+    };
+    fill(says, |name| match name {
+        "held" => Some(w.held.clone().unwrap_or_else(|| "nothing".into())),
+        "robot" => Some(w.robot.clone().unwrap_or_else(|| "nowhere".into())),
+        _ => locals.iter().find(|(n, _)| n == name).map(|(_, v)| {
+            v.as_name()
+                .map_or_else(|| v.to_json().to_string(), str::to_string)
+        }),
+    })
+}
+
+/// `text` with each `{name}` replaced by `value(name)` (left as written
+/// when it has none).
+pub fn fill(text: &str, value: impl Fn(&str) -> Option<String>) -> String {
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(open) = rest.find('{') {
+        out.push_str(&rest[..open]);
+        let after = &rest[open + 1..];
+        match after.find('}') {
+            Some(close) => {
+                let name = &after[..close];
+                match value(name) {
+                    Some(v) => out.push_str(&v),
+                    None => out.push_str(&rest[open..open + close + 2]),
+                }
+                rest = &after[close + 1..];
+            }
+            None => {
+                out.push_str(&rest[open..]);
+                rest = "";
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The `{name}` holes of a text.
+pub fn holes(text: &str) -> Vec<&str> {
+    let mut out = vec![];
+    let mut rest = text;
+    while let Some(open) = rest.find('{') {
+        let after = &rest[open + 1..];
+        let Some(close) = after.find('}') else { break };
+        out.push(&after[..close]);
+        rest = &after[close + 1..];
+    }
+    out
 }
 
 /// Every binding of a skill's arguments whose precondition holds in `w`,
@@ -523,11 +584,22 @@ impl Environment for SymbolicEnv {
         if terminal(&a.skill) {
             return 0.2;
         }
-        if self.model_step(&self.world, a).is_ok() {
-            1.0
-        } else {
-            0.0
-        }
+        let affordable = match self.spec.policy.affordance.unwrap_or_default() {
+            Affordance::Preconditions => self.model_step(&self.world, a).is_ok(),
+            Affordance::Objects => self.model.actions.get(&a.skill).is_some_and(|m| {
+                m.params
+                    .iter()
+                    .filter(|(_, t)| *t == ArgType::Object)
+                    .all(|(p, _)| {
+                        resolve_name(
+                            a.arg(p),
+                            self.world.objects.iter().map(|o| o.info.name.as_str()),
+                        )
+                        .is_some()
+                    })
+            }),
+        };
+        if affordable { 1.0 } else { 0.0 }
     }
 
     fn failure(&self) -> Option<EnvError> {

@@ -124,8 +124,71 @@ pub struct ActionSpec {
     /// What it changes, in order (the effect language).
     #[serde(default)]
     pub effects: Vec<Spanned<String>>,
-    /// Why it fails when `pre` does not hold (the act's detail).
-    pub fails: Option<String>,
+    /// Why it fails when `pre` does not hold (the act's detail): a text,
+    /// or a list of `{when, says}` tried in order; `{name}` in a text is an
+    /// argument's value, `{held}` or `{robot}`.
+    #[serde(default)]
+    pub fails: Fails,
+}
+
+/// The reasons a symbolic skill gives when its precondition does not hold.
+#[derive(Clone, Debug, Default)]
+pub struct Fails(pub Vec<FailCase>);
+
+/// One reason: what it says, and when it applies (always, when absent).
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FailCase {
+    /// A condition over the world and the skill's arguments.
+    pub when: Option<Spanned<String>>,
+    /// The act's detail; `{name}` is an argument's value, `{held}` or `{robot}`.
+    pub says: Spanned<String>,
+    /// Written as the whole `fails:` text (its span is then not its own).
+    #[serde(skip)]
+    pub whole: bool,
+}
+
+impl JsonSchema for Fails {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Fails".into()
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let case = g.subschema_for::<FailCase>();
+        schemars::json_schema!({
+            "description": "Why the skill fails: a text, or a list of {when, says} tried in order.",
+            "anyOf": [ { "type": "string" }, { "type": "array", "items": case } ]
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for Fails {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Fails;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a text, or a list of `{when, says}`")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Fails, E> {
+                Ok(Fails(vec![FailCase {
+                    when: None,
+                    says: Spanned {
+                        value: v.to_string(),
+                        span: crate::source::Span::new(crate::source::FileId(0), 0, 0),
+                    },
+                    whole: true,
+                }]))
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Fails, A::Error> {
+                let mut cases = vec![];
+                while let Some(c) = seq.next_element::<FailCase>()? {
+                    cases.push(c);
+                }
+                Ok(Fails(cases))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 /// A predicate defined in an env file.
@@ -167,8 +230,6 @@ fn default_process_timeout() -> f64 {
 pub enum Backend {
     /// Physics tabletop (rapier3d).
     Tabletop,
-    /// Symbolic kitchen (mobile manipulation).
-    Kitchen,
     /// An external program speaking the process protocol.
     Process,
     /// Declared in the env file: facts, skills with preconditions and
@@ -181,7 +242,6 @@ impl Backend {
     pub fn name(self) -> &'static str {
         match self {
             Backend::Tabletop => "tabletop",
-            Backend::Kitchen => "kitchen",
             Backend::Process => "process",
             Backend::Symbolic => "symbolic",
         }
@@ -349,6 +409,21 @@ pub struct Policy {
     /// Test-time disturbances.
     #[serde(default)]
     pub disturbances: Vec<Disturbance>,
+    /// A symbolic env's SayCan affordance of an action (default
+    /// `preconditions`).
+    pub affordance: Option<Affordance>,
+}
+
+/// How a symbolic env scores an action's affordance for SayCan.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Affordance {
+    /// 1 when its precondition holds now, else 0 (`done` 0.2).
+    #[default]
+    Preconditions,
+    /// 1 when every object it names is in the scene, else 0 (`done` 0.2): the
+    /// paper's ("1 if its objects are detected").
+    Objects,
 }
 
 /// Planar noise: offset magnitude ~ N(0, sigma), angle uniform, magnitude capped.
