@@ -181,8 +181,10 @@ fn schema_is_json_for_all_kinds_and_one() {
     assert_eq!(all["anyOf"].as_array().unwrap().len(), 5);
     let task: serde_json::Value =
         serde_json::from_str(&stdout(&monologue(&["schema", "task"]))).unwrap();
-    assert!(task["properties"]["flow"].is_object());
-    assert_eq!(task["additionalProperties"], serde_json::json!(false));
+    let full = &task["$defs"]["TaskSpec"];
+    assert!(full["properties"]["flow"].is_object());
+    assert_eq!(full["additionalProperties"], serde_json::json!(false));
+    assert_eq!(task["else"]["$ref"], "#/$defs/TaskSpec");
 }
 
 #[test]

@@ -401,31 +401,121 @@ fn placeholder(span: Span) -> Node {
 /// The JSON Schema of one kind of spec file, or of any spec file.
 pub fn schema(kind: Option<SpecKind>) -> serde_json::Value {
     use schemars::SchemaGenerator;
-    let root = |g: SchemaGenerator, k: SpecKind| match k {
-        SpecKind::Env => g.into_root_schema_for::<EnvSpec>(),
-        SpecKind::Format => g.into_root_schema_for::<FormatSpec>(),
-        SpecKind::Task => g.into_root_schema_for::<TaskSpec>(),
-        SpecKind::Planner => g.into_root_schema_for::<PlannerSpec>(),
-        SpecKind::Suite => g.into_root_schema_for::<SuiteSpec>(),
+    use serde_json::{Value, json};
+    let mut g = SchemaGenerator::default();
+    let kinds = match kind {
+        Some(k) => vec![k],
+        None => SpecKind::ALL.to_vec(),
     };
-    match kind {
-        Some(k) => serde_json::to_value(root(SchemaGenerator::default(), k)).unwrap_or_default(),
-        None => {
-            let mut g = SchemaGenerator::default();
-            let subs = [
-                g.subschema_for::<EnvSpec>(),
-                g.subschema_for::<FormatSpec>(),
-                g.subschema_for::<TaskSpec>(),
-                g.subschema_for::<PlannerSpec>(),
-                g.subschema_for::<SuiteSpec>(),
-            ];
-            let defs = g.take_definitions(true);
-            serde_json::json!({
-                "$schema": "https://json-schema.org/draft/2020-12/schema",
-                "title": "monologue spec file (env, format, task, planner or suite)",
-                "anyOf": subs,
-                "$defs": defs,
+    let refs: Vec<Value> = kinds
+        .iter()
+        .map(|k| {
+            let r = match k {
+                SpecKind::Env => g.subschema_for::<EnvSpec>(),
+                SpecKind::Format => g.subschema_for::<FormatSpec>(),
+                SpecKind::Task => g.subschema_for::<TaskSpec>(),
+                SpecKind::Planner => g.subschema_for::<PlannerSpec>(),
+                SpecKind::Suite => g.subschema_for::<SuiteSpec>(),
+            };
+            serde_json::to_value(r).unwrap_or_default()
+        })
+        .collect();
+    let mut defs: serde_json::Map<String, Value> = g.take_definitions(true).into_iter().collect();
+    let roots: Vec<String> = refs
+        .iter()
+        .filter_map(|r| r["$ref"].as_str())
+        .filter_map(|r| r.rsplit('/').next())
+        .map(str::to_string)
+        .collect();
+    let partial: Vec<(String, Value)> = defs
+        .iter()
+        .map(|(k, v)| {
+            let mut p = partial_schema(v);
+            // Every kind of file may extend another (the loader reads it).
+            if roots.contains(k)
+                && let Some(props) = p["properties"].as_object_mut()
+            {
+                props.entry("extends").or_insert(json!({
+                    "description": "Another file of this kind that this one varies.",
+                    "type": "string",
+                }));
+            }
+            (format!("{k}{PARTIAL}"), p)
+        })
+        .collect();
+    defs.extend(partial);
+    // A file with `extends:` is a partial file: every key is optional, at
+    // every depth, and any value may be `!remove` (null to a YAML reader).
+    let branches: Vec<Value> = refs
+        .iter()
+        .map(|r| {
+            json!({
+                "if": { "type": "object", "required": ["extends"] },
+                "then": partial_schema(r),
+                "else": r,
             })
+        })
+        .collect();
+    let mut root = json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": match kind {
+            Some(k) => format!("monologue {} spec file", k.name()),
+            None => "monologue spec file (env, format, task, planner or suite)".into(),
+        },
+    });
+    match <[Value; 1]>::try_from(branches) {
+        Ok([one]) => {
+            if let (Some(r), Some(b)) = (root.as_object_mut(), one.as_object()) {
+                r.extend(b.clone());
+            }
         }
+        Err(many) => root["anyOf"] = Value::Array(many),
+    }
+    root["$defs"] = Value::Object(defs);
+    root
+}
+
+/// The name suffix of a definition's partial form.
+const PARTIAL: &str = ".partial";
+
+/// A schema with nothing required at any depth, every property and map
+/// value also allowed to be null (`!remove`), references to the partial
+/// forms of definitions.
+fn partial_schema(v: &serde_json::Value) -> serde_json::Value {
+    use serde_json::{Value, json};
+    let or_null = |s: Value| json!({ "anyOf": [s, { "type": "null" }] });
+    match v {
+        Value::Object(m) => {
+            let mut out = serde_json::Map::new();
+            for (k, x) in m {
+                match k.as_str() {
+                    "required" => {}
+                    "$ref" => {
+                        let r = x.as_str().unwrap_or_default();
+                        out.insert(k.clone(), Value::String(format!("{r}{PARTIAL}")));
+                    }
+                    "properties" => {
+                        let props = x
+                            .as_object()
+                            .map(|p| {
+                                p.iter()
+                                    .map(|(name, s)| (name.clone(), or_null(partial_schema(s))))
+                                    .collect()
+                            })
+                            .unwrap_or_default();
+                        out.insert(k.clone(), Value::Object(props));
+                    }
+                    "additionalProperties" if x.is_object() => {
+                        out.insert(k.clone(), or_null(partial_schema(x)));
+                    }
+                    _ => {
+                        out.insert(k.clone(), partial_schema(x));
+                    }
+                }
+            }
+            Value::Object(out)
+        }
+        Value::Array(items) => Value::Array(items.iter().map(partial_schema).collect()),
+        other => other.clone(),
     }
 }
