@@ -215,3 +215,33 @@ fn the_declared_kitchen_keeps_the_kitchen_rules() {
     );
     assert_eq!(k.world().robot.as_deref(), Some("trash can"));
 }
+
+/// A sub-goal sentence may state an env's own relation (`tops`, defined in
+/// the env file): the scene line reports it exactly when it holds.
+#[test]
+fn scene_feedback_reports_an_env_defined_relation() {
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/react/tops.yaml"))
+        .unwrap();
+    let mut cfg = planner(PlannerType::Scripted);
+    cfg.spec.completions = [
+        " the red block is the top of the blue block; the blue block sits on top of the green block",
+        " move a blue block onto the green block",
+        " the red block is not the top of the blue block yet",
+        " move a red block onto the blue block",
+        " Nothing is left.",
+    ]
+    .map(String::from)
+    .to_vec();
+    let t = record(&task, 0, &cfg, &tmp("tops").join("tops.jsonl"));
+    let done: Vec<Vec<String>> = t
+        .events
+        .iter()
+        .filter(|e| e.kind == "scene")
+        .map(|e| serde_json::from_value(e.data["done"].clone()).unwrap())
+        .collect();
+    let tops = "the red block is the top of the blue block".to_string();
+    let under = "the blue block sits on top of the green block".to_string();
+    assert_eq!(done, vec![vec![under.clone()], vec![tops, under]]);
+    assert!(t.outcome.unwrap().success);
+}

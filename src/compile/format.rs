@@ -44,6 +44,8 @@ pub struct CompiledFormat {
     pub form_sources: Vec<Vec<PatternSource>>,
     /// Per kind, per form: the guard's source.
     pub when_sources: Vec<Vec<Option<Spanned<String>>>>,
+    /// Per relation: where its predicate is written.
+    pub relation_spans: Vec<Span>,
 }
 
 /// Variables a prompt template may use.
@@ -148,6 +150,7 @@ impl Compiler {
             cue_sources: vec![],
             form_sources: vec![],
             when_sources: vec![],
+            relation_spans: spec.relations.iter().map(|r| r.predicate.span).collect(),
         };
         for k in kinds {
             compiled.kind_spans.push(k.name_span);
@@ -422,14 +425,13 @@ impl Compiler {
     fn relations(&self, spec: &FormatSpec, diags: &mut Vec<Diagnostic>) -> Vec<Relation> {
         let mut relations = vec![];
         for r in &spec.relations {
-            let preds = ["on", "in", "at"];
-            if !preds.contains(&r.predicate.value.as_str()) {
-                diags.push(self.loader.unknown_name(
-                    r.predicate.span,
-                    "relation predicate",
-                    &r.predicate.value,
-                    &preds,
-                ));
+            // `on`, `in`, `at`, or an env's predicate of two parameters
+            // (checked with the env, by the task).
+            if !is_ident(&r.predicate.value) {
+                diags.push(
+                    self.diag(r.predicate.span, "a relation's predicate is a name")
+                        .with_hint("`on`, `in`, `at`, or a predicate the env defines"),
+                );
             }
             let pattern = self.relation_pattern(&r.pattern, diags);
             let negated = r

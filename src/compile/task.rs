@@ -112,6 +112,7 @@ impl Compiler {
         let feedback = self.feedback_channels(&spec, &env, &mut diags);
         self.check_ranges(&node, super::ranges::TASK, &mut diags);
         self.check_actions(&format, &env, &mut diags);
+        self.check_relations(&format, &env, &mut diags);
         let vocab = env.vocab.clone();
         let (sampler, task_names, task_types) = self.sampler(&spec, &vocab, &mut diags);
         let mut template_names = task_names.clone();
@@ -551,6 +552,48 @@ impl Compiler {
             }
         }
         Ok(plans)
+    }
+
+    /// Each relation's predicate is `on`, `in`, `at` or a predicate of the
+    /// env with two parameters (the scene channel evaluates it).
+    fn check_relations(
+        &self,
+        format: &CompiledFormat,
+        env: &CompiledEnv,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let builtin = ["on", "in", "at"];
+        for (r, span) in format.format.relations.iter().zip(&format.relation_spans) {
+            let name = r.predicate.as_str();
+            if builtin.contains(&name) {
+                continue;
+            }
+            match env.vocab.predicates.iter().find(|p| p.name == name) {
+                Some(p) if p.params.len() == 2 => {}
+                Some(p) => diags.push(
+                    self.diag(
+                        *span,
+                        format!(
+                            "relation `{name}` relates `a` and `b`, but env `{}` defines it with {} parameter(s)",
+                            env.spec.name,
+                            p.params.len()
+                        ),
+                    )
+                    .with_hint("a relation's predicate takes two parameters"),
+                ),
+                None => {
+                    let mut valid: Vec<&str> = builtin.to_vec();
+                    valid.extend(env.vocab.predicates.iter().filter(|p| p.params.len() == 2).map(|p| p.name.as_str()));
+                    diags.push(
+                        self.diag(
+                            *span,
+                            format!("unknown relation predicate `{name}` for env `{}`", env.spec.name),
+                        )
+                        .with_hint(names_hint(name, "relation predicates", &valid)),
+                    );
+                }
+            }
+        }
     }
 
     /// The format's action forms must express the env's skills with their arguments.

@@ -833,13 +833,7 @@ impl Environment for PhysicsTabletop {
                 let done: Vec<String> = ctx
                     .goals
                     .iter()
-                    .filter(|(_, pred, a, b)| match pred.as_str() {
-                        "at" => self
-                            .world
-                            .base_location(a)
-                            .is_some_and(|l| l.eq_ignore_ascii_case(b)),
-                        _ => self.world.on(a, b),
-                    })
+                    .filter(|(_, pred, a, b)| self.world.relation_holds(pred, a, b))
                     .map(|(s, ..)| s.clone())
                     .collect();
                 let mut data = Map::new();

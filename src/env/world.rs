@@ -319,6 +319,22 @@ impl World {
         }
     }
 
+    /// A sub-goal sentence's relation `pred(a, b)` holds: `on`, `in`, `at`
+    /// or a predicate of the env (false when it cannot be evaluated).
+    pub fn relation_holds(&self, pred: &str, a: &str, b: &str) -> bool {
+        let arg = |n: &str| match self.is_location(n) {
+            true => Value::Loc(n.to_string()),
+            false => Value::Obj(n.to_string()),
+        };
+        match pred {
+            "at" => self
+                .base_location(a)
+                .is_some_and(|l| l.eq_ignore_ascii_case(b)),
+            "on" | "in" => self.on(a, b),
+            _ => matches!(self.call_pure(pred, &[arg(a), arg(b)]), Some(Ok(v)) if v.truthy()),
+        }
+    }
+
     /// A world function (none of them changes the world).
     pub fn call_pure(&self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
         let n = |i: usize| args.get(i).and_then(|v| v.as_name()).unwrap_or("");

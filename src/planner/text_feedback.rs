@@ -166,12 +166,8 @@ impl TextFeedback {
                     }
                     "scene" if f.data.contains_key("done") => {
                         let done = names(f.data.get("done"));
-                        let holds = |w: &World, pred: &str, a: &str, b: &str| match pred {
-                            "at" => w
-                                .base_location(a)
-                                .is_some_and(|l| l.eq_ignore_ascii_case(b)),
-                            _ => w.on(a, b),
-                        };
+                        let holds =
+                            |w: &World, pred: &str, a: &str, b: &str| w.relation_holds(pred, a, b);
                         for (s, pred, a, b) in &goals {
                             let reported = done.contains(&s.to_lowercase());
                             if holds(&after, pred, a, b) && !holds(&belief, pred, a, b) && !reported

@@ -622,7 +622,8 @@ pub struct TextSpec {
 #[derive(Clone, Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RelationSpec {
-    /// The predicate: `on`, `in` or `at`, over slots `a` and `b`.
+    /// The predicate over slots `a` and `b`: `on`, `in`, `at`, or one of
+    /// the env's predicates with two parameters.
     pub predicate: Spanned<String>,
     /// The sentence pattern, with slots `a` and `b`.
     pub pattern: Spanned<String>,
