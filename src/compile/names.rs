@@ -175,9 +175,14 @@ fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<La
                         && !forms.contains(s)
                     {
                         let valid: Vec<&str> = forms.iter().map(String::as_str).collect();
+                        let hint = match valid.is_empty() {
+                            true => format!(
+                                "`{k}` has a single `pattern:`, so its events record no form (`{k}.form` is none); test a slot instead"
+                            ),
+                            false => names_hint(s, "forms", &valid),
+                        };
                         errs.push(
-                            LangError::new(format!("`{k}` has no form `{s}`"), l.span)
-                                .hint(names_hint(s, "forms", &valid)),
+                            LangError::new(format!("`{k}` has no form `{s}`"), l.span).hint(hint),
                         );
                     }
                 }

@@ -736,9 +736,14 @@ fn flow_scope<'a>(world: &NameScope<'a>, format: &CompiledFormat) -> NameScope<'
         }
         scope.vars.push(k.name.clone());
         records.insert(k.name.clone(), fields);
+        // A kind of a single `pattern:` records no form: no name compares
+        // equal to its `form` (it is `none`).
         forms.insert(
             k.name.clone(),
-            k.forms.iter().map(|f| f.name.clone()).collect(),
+            match k.single {
+                true => vec![],
+                false => k.forms.iter().map(|f| f.name.clone()).collect(),
+            },
         );
     }
     records.insert(

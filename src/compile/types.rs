@@ -232,11 +232,35 @@ impl<'a> Types<'a> {
             }
             ExprKind::Arith(op, a, b) => {
                 let (ta, tb) = (self.ty(a, locals, errs), self.ty(b, locals, errs));
+                let number = |t: &Ty| matches!(t, Ty::Int | Ty::Num | Ty::Any);
                 match (op, &ta, &tb) {
-                    (_, Ty::List(_), _) => ta,
-                    (ArithOp::Add | ArithOp::Sub, Ty::Int, Ty::Int) => Ty::Int,
-                    (_, Ty::Any, _) | (_, _, Ty::Any) => Ty::Any,
-                    _ => Ty::Num,
+                    (ArithOp::Add, Ty::List(_), Ty::List(_) | Ty::Any)
+                    | (ArithOp::Sub, Ty::List(_), _) => ta,
+                    (_, Ty::Int, Ty::Int) => Ty::Int,
+                    (_, Ty::Any, _)
+                        if !matches!(tb, Ty::Bool | Ty::Text(_) | Ty::Record(_) | Ty::None) =>
+                    {
+                        Ty::Any
+                    }
+                    _ if number(&ta) && number(&tb) => Ty::Num,
+                    _ => {
+                        let (verb, with) = match op {
+                            ArithOp::Add => ("add", "to"),
+                            ArithOp::Sub => ("subtract", "from"),
+                        };
+                        let (x, y) = match op {
+                            ArithOp::Add => (&tb, &ta),
+                            ArithOp::Sub => (&tb, &ta),
+                        };
+                        errs.push(
+                            LangError::new(
+                                format!("cannot {verb} {} {with} {}", x.describe(), y.describe()),
+                                e.span,
+                            )
+                            .hint("`+` and `-` take two numbers, a list and a list (`+`), or a list and what to take out of it (`-`)"),
+                        );
+                        Ty::Any
+                    }
                 }
             }
             ExprKind::Quant {
