@@ -245,3 +245,28 @@ fn scene_feedback_reports_an_env_defined_relation() {
     assert_eq!(done, vec![vec![under.clone()], vec![tops, under]]);
     assert!(t.outcome.unwrap().success);
 }
+
+/// An env predicate in a task's `start` is a condition on the start: the
+/// scene is redrawn until it holds (`within_reach('ball')`: in the robot's
+/// room, though the ball is placed in a random one).
+#[test]
+fn a_start_condition_redraws_the_scene_until_it_holds() {
+    use monologue::internals::env::scene::sample;
+    use monologue::internals::env::symbolic::start_world;
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/start/within_reach.yaml"))
+        .unwrap();
+    let mut redrawn = 0;
+    for seed in 0..20 {
+        let scene = sample(&task.sampler, &task.env.vocab, seed).unwrap();
+        let (world, broken) = start_world(&task.env.vocab, &scene);
+        assert!(broken.is_none());
+        assert_eq!(
+            world.base_location("ball").as_deref(),
+            Some("hall"),
+            "seed {seed}"
+        );
+        redrawn += usize::from(scene.attempts > 1);
+    }
+    assert!(redrawn >= 10, "only {redrawn} of 20 scenes needed a redraw");
+}

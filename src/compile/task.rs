@@ -307,12 +307,14 @@ impl Compiler {
         facts
             .predicates
             .extend(super::symbolic::fact_signatures(vocab));
+        // An env predicate in `start` is a condition the start must meet.
+        facts.predicates.extend(vocab.predicates.iter().cloned());
         for s in &spec.scene.start {
             if let Some(e) = self.checked_expr(s, &facts, &types, None, diags) {
                 if fact_shape_ok(&e, vocab) {
                     sampler.start.push(e);
                 } else {
-                    diags.push(self.lang_diag_s(s, LangError::new("not a start fact", e.span).hint("a start fact is on(a, b), in(a, b), at(a, location), `and` of facts, or `all x in s: fact`")));
+                    diags.push(self.lang_diag_s(s, LangError::new("not a start fact", e.span).hint("a start fact is on(a, b), in(a, b), at(a, location), a fact or predicate of the env, `and` of facts, or `all x in s: fact`")));
                 }
             }
         }

@@ -210,7 +210,7 @@ impl SamplerScope<'_> {
 }
 
 /// Draws a scene from a seed.
-pub fn sample(sampler: &Sampler, vocab: &Vocab, seed: u64) -> Result<Scene, SampleError> {
+pub fn sample(sampler: &Sampler, vocab: &Arc<Vocab>, seed: u64) -> Result<Scene, SampleError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     for attempt in 1..=MAX_ATTEMPTS {
         let mut names: IndexMap<String, Value> = IndexMap::new();
@@ -267,7 +267,7 @@ pub fn sample(sampler: &Sampler, vocab: &Vocab, seed: u64) -> Result<Scene, Samp
             }
             names.insert(name.clone(), Value::List(list));
         }
-        let mut facts = vec![];
+        let mut facts = Start::default();
         for (i, expr) in sampler.start.iter().enumerate() {
             let mut scope = SamplerScope {
                 vocab,
@@ -278,6 +278,10 @@ pub fn sample(sampler: &Sampler, vocab: &Vocab, seed: u64) -> Result<Scene, Samp
                 field: format!("scene.start[{i}]"),
                 error,
             })?;
+        }
+        let Start { facts, conditions } = facts;
+        if !conditions.is_empty() && !holds_at_start(vocab, &objects, &facts, &conditions) {
+            continue;
         }
         if let Some(req) = &sampler.require {
             let mut scope = SamplerScope {
@@ -317,7 +321,9 @@ pub fn sample(sampler: &Sampler, vocab: &Vocab, seed: u64) -> Result<Scene, Samp
     Err(SampleError {
         field: "scene.require".into(),
         error: LangError::new(
-            format!("no scene satisfied `require` in {MAX_ATTEMPTS} draws"),
+            format!(
+                "no scene satisfied `require` and the start's conditions in {MAX_ATTEMPTS} draws"
+            ),
             sampler.require.as_ref().map(|r| r.span).unwrap_or((0, 0)),
         ),
     })
@@ -329,6 +335,10 @@ pub fn fact_shape_ok(e: &Expr, vocab: &Vocab) -> bool {
         ExprKind::Call(f, args) => {
             (matches!(f.as_str(), "on" | "in" | "at") && args.len() == 2)
                 || vocab.facts.get(f).is_some_and(|p| p.len() == args.len())
+                || vocab
+                    .predicates
+                    .iter()
+                    .any(|p| &p.name == f && p.params.len() == args.len())
         }
         ExprKind::And(items) => items.iter().all(|i| fact_shape_ok(i, vocab)),
         ExprKind::Quant {
@@ -338,13 +348,56 @@ pub fn fact_shape_ok(e: &Expr, vocab: &Vocab) -> bool {
     }
 }
 
+/// What a task's `start` list makes: facts to set, and predicates of the
+/// env the start must satisfy (the scene is redrawn until they hold).
+#[derive(Default)]
+struct Start {
+    facts: Vec<Fact>,
+    conditions: Vec<(String, Vec<Value>)>,
+}
+
+/// Every start condition holds in the world the start makes (a symbolic
+/// env's own start effects first).
+fn holds_at_start(
+    vocab: &Arc<Vocab>,
+    objects: &[String],
+    facts: &[Fact],
+    conditions: &[(String, Vec<Value>)],
+) -> bool {
+    let scene = Scene {
+        objects: objects.to_vec(),
+        facts: facts.to_vec(),
+        names: IndexMap::new(),
+        attempts: 0,
+    };
+    let (world, _) = super::symbolic::start_world(vocab, &scene);
+    conditions
+        .iter()
+        .all(|(p, args)| matches!(world.call_pure(p, args), Some(Ok(v)) if v.truthy()))
+}
+
 fn apply_fact(
     e: &Expr,
     scope: &mut SamplerScope,
     locals: &mut Vec<(String, Value)>,
-    out: &mut Vec<Fact>,
+    start: &mut Start,
 ) -> Result<(), LangError> {
+    let out = &mut start.facts;
     match &e.kind {
+        ExprKind::Call(f, args)
+            if scope
+                .vocab
+                .predicates
+                .iter()
+                .any(|p| &p.name == f && p.params.len() == args.len()) =>
+        {
+            let values = args
+                .iter()
+                .map(|a| evaluator::eval_with(a, scope, locals))
+                .collect::<Result<Vec<_>, _>>()?;
+            start.conditions.push((f.clone(), values));
+            Ok(())
+        }
         ExprKind::Call(f, args) if scope.vocab.facts.contains_key(f) => {
             let mut names = vec![];
             for a in args {
@@ -379,7 +432,7 @@ fn apply_fact(
         }
         ExprKind::And(items) => items
             .iter()
-            .try_for_each(|i| apply_fact(i, scope, locals, out)),
+            .try_for_each(|i| apply_fact(i, scope, locals, start)),
         ExprKind::Quant {
             var, domain, body, ..
         } => {
@@ -389,7 +442,7 @@ fn apply_fact(
             };
             for item in items {
                 locals.push((var.clone(), item));
-                let r = apply_fact(body, scope, locals, out);
+                let r = apply_fact(body, scope, locals, start);
                 locals.pop();
                 r?;
             }

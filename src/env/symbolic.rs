@@ -134,17 +134,7 @@ impl SymbolicEnv {
         seed: u64,
     ) -> SymbolicEnv {
         let model = vocab.symbolic.clone().unwrap_or_default();
-        let mut broken = None;
-        let mut world = scene.world_after(vocab.clone(), |w| {
-            for e in &model.start {
-                match apply(w, e, &[]) {
-                    Ok(()) => {}
-                    Err(why) => {
-                        broken.get_or_insert(why.to_string());
-                    }
-                }
-            }
-        });
+        let (mut world, broken) = start_world(&vocab, scene);
         let surface = vocab
             .locations
             .iter()
@@ -175,6 +165,21 @@ impl SymbolicEnv {
             .copied()
             .unwrap_or(0.0)
     }
+}
+
+/// The world a symbolic env's episode starts in: its own `start` effects,
+/// then the scene's facts; and why the start could not be applied, if so.
+pub fn start_world(vocab: &Arc<Vocab>, scene: &super::scene::Scene) -> (World, Option<String>) {
+    let model = vocab.symbolic.clone().unwrap_or_default();
+    let mut broken = None;
+    let world = scene.world_after(vocab.clone(), |w| {
+        for e in &model.start {
+            if let Err(why) = apply(w, e, &[]) {
+                broken.get_or_insert(why.to_string());
+            }
+        }
+    });
+    (world, broken)
 }
 
 /// A skill's arguments as the planner wrote them, resolved to the world's
