@@ -209,6 +209,11 @@ impl Error {
         self.kind
     }
 
+    /// The summary, without the `error: ` of its display.
+    pub fn message(&self) -> &str {
+        &self.message
+    }
+
     /// The located diagnostics, if any.
     pub fn diagnostics(&self) -> &[Diagnostic] {
         &self.diagnostics

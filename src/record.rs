@@ -402,6 +402,9 @@ pub enum EndReason {
     PlannerError,
     /// The environment failed.
     EnvError,
+    /// Something the spec computes failed at run time (a guard, a condition
+    /// or a render on this episode's values); the detail says what.
+    SpecError,
     /// The user interrupted the run.
     Interrupted,
 }
@@ -419,6 +422,7 @@ impl EndReason {
             EndReason::Invalid => "invalid",
             EndReason::PlannerError => "planner_error",
             EndReason::EnvError => "env_error",
+            EndReason::SpecError => "spec_error",
             EndReason::Interrupted => "interrupted",
         }
     }

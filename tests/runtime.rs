@@ -162,6 +162,36 @@ fn eval_resumes_skipping_episodes_recorded_whole() {
 }
 
 #[test]
+fn a_spec_failing_on_an_episodes_values_ends_that_episode_only() {
+    // The format's guard reads blocks[3]; scenes have one to three blocks.
+    let dir = tmp("spec_error");
+    let mut c = Compiler::new();
+    let suite = c
+        .compile_suite(Path::new("tests/fixtures/spec_error/suite.yaml"))
+        .unwrap();
+    let opts = monologue::internals::eval::EvalOptions {
+        out: dir.clone(),
+        jobs: 2,
+        episodes: None,
+        planner: PlannerConfig::oracle(),
+        progress: false,
+    };
+    let report = monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap();
+    assert_eq!(report.ran, 6);
+    let row = |task: &str| report.tasks.iter().find(|r| r.task == task).unwrap();
+    assert_eq!(row("fourth_block").reasons.get("spec_error"), Some(&3));
+    assert_eq!(row("pick_up_soda").successes, 3);
+    let t = Transcript::read(&dir.join("plain/fourth_block/seed-0000.jsonl")).unwrap();
+    let o = t.outcome.unwrap();
+    assert!(!o.success);
+    let why = o.detail.unwrap();
+    assert!(
+        why.contains("`when`") && why.contains("out of range"),
+        "{why}"
+    );
+}
+
+#[test]
 fn humans_answer_and_interject_and_can_change_the_goal() {
     let mut c = Compiler::new();
     let task = c

@@ -371,7 +371,7 @@ impl<'t> Episode<'t> {
     fn branch(&mut self, cond: &Expr) -> Step {
         match self.eval(cond) {
             Ok(v) => Step::Next(if v.truthy() { 0 } else { 1 }),
-            Err(e) => Step::End(EndReason::EnvError, Some(e.to_string())),
+            Err(e) => Step::End(EndReason::SpecError, Some(e.message().to_string())),
         }
     }
 
@@ -488,14 +488,16 @@ pub fn run_episode_with(
         if let Some(e) = ep.env.failure() {
             break (EndReason::EnvError, Some(e.to_string()));
         }
-        match ep.advance(human, sink)? {
-            Stop::End(r, d) => break (r, d),
-            Stop::Plan(node) => {
-                if let Some(end) = ep.plan(node, planner, sink)? {
-                    break end;
-                }
-                ep.go(0);
-            }
+        // A spec's expression or template failing on this episode's values
+        // ends the episode (recorded, with why); failing to record ends the run.
+        match spec_failure(ep.advance(human, sink))? {
+            Err(why) => break (EndReason::SpecError, Some(why)),
+            Ok(Stop::End(r, d)) => break (r, d),
+            Ok(Stop::Plan(node)) => match spec_failure(ep.plan(node, planner, sink))? {
+                Err(why) => break (EndReason::SpecError, Some(why)),
+                Ok(Some(end)) => break end,
+                Ok(None) => ep.go(0),
+            },
         }
     };
     let success = ep.goal_holds();
@@ -511,6 +513,16 @@ pub fn run_episode_with(
     };
     sink.outcome(&outcome)?;
     Ok(outcome)
+}
+
+/// An episode step's result, with a run-time failure of the spec (a
+/// `Run` error) as `Ok(Err(why))`; other errors (recording) stay errors.
+fn spec_failure<T>(r: Result<T>) -> Result<std::result::Result<T, String>> {
+    match r {
+        Ok(v) => Ok(Ok(v)),
+        Err(e) if e.kind() == crate::error::ErrorKind::Run => Ok(Err(e.message().to_string())),
+        Err(e) => Err(e),
+    }
 }
 
 /// The language of the planner's first line in an episode of `task` at
