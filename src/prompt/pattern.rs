@@ -207,6 +207,10 @@ fn render_slot(ty: &SlotType, v: &Json) -> Result<String, String> {
             if s.is_empty() {
                 return Err("expected non-empty text".into());
             }
+            // What is written must read back as the same value.
+            if matches!(ty, SlotType::Word) && s.contains(char::is_whitespace) {
+                return Err(format!("a `word` slot holds one word, not {s:?}"));
+            }
             Ok(s)
         }
         SlotType::Int => v
@@ -261,6 +265,30 @@ mod tests {
         let data = b.extract(&caps, 0);
         assert_eq!(render(&p, &data).unwrap(), line);
         data
+    }
+
+    #[test]
+    fn a_word_slot_renders_one_word_only() {
+        let p = parse("go to {room:word}").unwrap();
+        let mut d = Data::new();
+        d.insert("room".into(), "hall".into());
+        assert_eq!(render(&p, &d).unwrap(), "go to hall");
+        d.insert("room".into(), "living room".into());
+        assert!(render(&p, &d).unwrap_err().contains("one word"));
+    }
+
+    #[test]
+    fn articles_agree_with_the_word_after_them() {
+        let p = parse(r#"find {art:"a"|"an"} {o:object}"#).unwrap();
+        let mut d = Data::new();
+        d.insert("o".into(), "apple".into());
+        assert_eq!(render(&p, &d).unwrap(), "find an apple");
+        d.insert("o".into(), "banana".into());
+        assert_eq!(render(&p, &d).unwrap(), "find a banana");
+        // A written article stays as written.
+        d.insert("art".into(), "a".into());
+        d.insert("o".into(), "apple".into());
+        assert_eq!(render(&p, &d).unwrap(), "find a apple");
     }
 
     #[test]
