@@ -142,13 +142,18 @@ impl Loader {
         let mut chain = vec![];
         let (id, node) = self.node_chain(path, from, &mut chain)?;
         if let Some((key, span)) = unmatched_removal(&node) {
-            return Err(Error::spec(vec![
-                self.diag(
-                    span,
-                    format!("`{key}: !remove` removes nothing: no file this one extends has `{key}` here"),
-                )
-                .with_hint("`!remove` takes a key out of the file named by `extends:`; check the key's name and nesting"),
-            ]));
+            let d = match key.as_str() {
+                "-" => self
+                    .diag(span, "`!remove` in a list removes nothing: lists are replaced whole")
+                    .with_hint("write the list as it should be; `!remove` takes a key out of a map"),
+                _ => self
+                    .diag(
+                        span,
+                        format!("`{key}: !remove` removes nothing: no file this one extends has `{key}` here"),
+                    )
+                    .with_hint("`!remove` takes a key out of the file named by `extends:`; check the key's name and nesting"),
+            };
+            return Err(Error::spec(vec![d]));
         }
         Ok((id, node))
     }
