@@ -7,23 +7,27 @@
 use super::CompiledTask;
 use crate::env::Action;
 use crate::lang::pattern::SlotType;
+use crate::prompt::format::Format;
 use crate::prompt::pattern::{Data, render};
 use crate::record::Event;
+use crate::spec::types::EnvSpec;
+
+/// The skill that ends an episode: that of the format's done form
+/// (`roles: {done: FORM}`), else the env's argument-less `done` or `stop`.
+pub(crate) fn terminal_skill<'a>(fmt: &'a Format, env: &'a EnvSpec) -> Option<&'a str> {
+    if let (Some(a), Some(d)) = (fmt.roles.action, fmt.roles.done) {
+        return Some(fmt.kinds[a].forms[d].skill.as_str());
+    }
+    env.skills
+        .iter()
+        .find(|(n, args)| args.is_empty() && matches!(n.as_str(), "done" | "stop"))
+        .map(|(n, _)| n.as_str())
+}
 
 impl CompiledTask {
-    /// The skill that ends an episode: that of the format's done form
-    /// (`roles: {done: FORM}`), else the env's argument-less `done` or `stop`.
+    /// The skill that ends an episode (see [`terminal_skill`]).
     pub fn terminal_skill(&self) -> Option<&str> {
-        let fmt = &self.format.format;
-        if let (Some(a), Some(d)) = (fmt.roles.action, fmt.roles.done) {
-            return Some(fmt.kinds[a].forms[d].skill.as_str());
-        }
-        self.env
-            .spec
-            .skills
-            .iter()
-            .find(|(n, args)| args.is_empty() && matches!(n.as_str(), "done" | "stop"))
-            .map(|(n, _)| n.as_str())
+        terminal_skill(&self.format.format, &self.env.spec)
     }
 
     /// Writes an action as the planner's part of a line of `kind` (join +

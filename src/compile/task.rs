@@ -481,16 +481,9 @@ impl Compiler {
         let Some(action) = fmt.roles.action else {
             return;
         };
-        let terminal = match fmt.roles.done {
-            Some(d) => Some(fmt.kinds[action].forms[d].skill.clone()),
-            None => env
-                .spec
-                .skills
-                .iter()
-                .find(|(n, a)| a.is_empty() && matches!(n.as_str(), "done" | "stop"))
-                .map(|(n, _)| n.clone()),
+        let Some(skill) = super::action::terminal_skill(fmt, &env.spec) else {
+            return;
         };
-        let Some(skill) = terminal else { return };
         let forms: Vec<&str> = fmt.kinds[action]
             .forms
             .iter()
