@@ -5,7 +5,7 @@
 use super::{Compiler, key_at, node_at};
 use crate::error::{Diagnostic, Error, Result, names_hint};
 use crate::lang::LangError;
-use crate::lang::pattern::{Part, Pattern, SlotType};
+use crate::lang::pattern::{Pattern, SlotType};
 use crate::lang::{expr, flow, pattern};
 use crate::prompt::format::{
     DEFAULT_PROMPT, Form, Format, FormatParts, Kind, Layout, Relation, Roles, TextStyle,
@@ -539,12 +539,7 @@ impl Compiler {
             && has_slot(k, false)
         {
             for (rel, rs) in relations.iter().zip(&spec.relations) {
-                let says_is = rel
-                    .pattern
-                    .parts
-                    .iter()
-                    .any(|p| matches!(p, Part::Lit(l) if l.contains(" is ")));
-                if rel.negated.is_none() && !says_is {
+                if !rel.negatable() {
                     diags.push(
                         self.diag(rs.pattern.span, format!("the thought `{}` says which sub-goals do not hold yet, but this relation has no ` is ` to negate", kinds[k].name))
                             .with_hint("add `negated:` with the sentence that it does not hold yet, e.g. '{a:object} is not yet on top of {b:object}.'"),

@@ -36,16 +36,22 @@ pub struct TextFeedback {
     names: IndexMap<String, Value>,
 }
 
-/// The objects the prompt's opening scene lines name (the tabletop's
-/// `objects` line: visible and occluded), if it opens with one.
-fn opening_objects(events: &[Event]) -> Option<Vec<String>> {
-    let opening = events.iter().take_while(|e| e.kind != ACT);
-    let line = opening
-        .filter(|e| is_visible(e))
-        .find(|e| e.data.contains_key("visible"))?;
-    let mut seen = names(line.data.get("visible"));
-    seen.extend(names(line.data.get("occluded")));
+/// The objects a scene line names (the tabletop's `objects` line: visible
+/// and occluded), if it is one.
+fn shown(e: &Event) -> Option<Vec<String>> {
+    let visible = e.data.get("visible")?;
+    let mut seen = names(Some(visible));
+    seen.extend(names(e.data.get("occluded")));
     Some(seen)
+}
+
+/// The objects the prompt's opening scene line names, if it opens with one.
+fn opening_objects(events: &[Event]) -> Option<Vec<String>> {
+    events
+        .iter()
+        .take_while(|e| e.kind != ACT)
+        .filter(|e| is_visible(e))
+        .find_map(shown)
 }
 
 /// The world without the objects the planner has not seen: what rested on
@@ -96,23 +102,10 @@ impl TextFeedback {
         self.seen = req.events.len();
         let fmt = &req.task.format.format;
         // The planner's own sub-goal list, if it wrote one.
-        let goals: Vec<(String, String, String, String)> = req
-            .events
-            .iter()
-            .rev()
-            .find(|e| fmt.is(fmt.roles.subgoals, &e.kind))
-            .map(|e| {
-                e.data
-                    .values()
-                    .flat_map(|v| names(Some(v)))
-                    .collect::<Vec<_>>()
-            })
-            .unwrap_or_default()
+        let goals: Vec<(String, String, String, String)> = fmt
+            .subgoals(req.events)
             .into_iter()
-            .filter_map(|s| {
-                fmt.parse_relation(&s)
-                    .map(|(p, a, b)| (s, p, a.to_lowercase(), b.to_lowercase()))
-            })
+            .map(|(s, p, a, b)| (s, p, a.to_lowercase(), b.to_lowercase()))
             .collect();
         let mut i = 0;
         while i < new.len() {
@@ -166,17 +159,17 @@ impl TextFeedback {
                     }
                     "scene" if f.data.contains_key("done") => {
                         let done = names(f.data.get("done"));
-                        let holds =
-                            |w: &World, pred: &str, a: &str, b: &str| w.relation_holds(pred, a, b);
                         for (s, pred, a, b) in &goals {
                             let reported = done.contains(&s.to_lowercase());
-                            if holds(&after, pred, a, b) && !holds(&belief, pred, a, b) && !reported
+                            if after.relation_holds(pred, a, b)
+                                && !belief.relation_holds(pred, a, b)
+                                && !reported
                             {
                                 ok = false;
                             }
                             // A sub-goal that was done and is no longer: its object was moved.
                             if !reported
-                                && holds(&belief, pred, a, b)
+                                && belief.relation_holds(pred, a, b)
                                 && let Some(o) = belief.object_mut(a)
                             {
                                 o.support = Support::Table;
@@ -198,10 +191,8 @@ impl TextFeedback {
             }
             // An object the scene line shows for the first time was under
             // what was just moved: it rests where that was thought to rest.
-            if let Some(f) = feedback.iter().find(|f| f.data.contains_key("visible")) {
-                let mut shown = names(f.data.get("visible"));
-                shown.extend(names(f.data.get("occluded")));
-                self.reveal(&mut belief, &shown, moved_from.unwrap_or(Support::Table));
+            if let Some(seen) = feedback.iter().find_map(|f| shown(f)) {
+                self.reveal(&mut belief, &seen, moved_from.unwrap_or(Support::Table));
             }
             // Scene feedback says what is at the robot's location now.
             if let Some(seen) = feedback

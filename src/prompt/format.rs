@@ -64,12 +64,16 @@ impl Roles {
     }
 }
 
-/// A sentence with its first ` is ` made ` is not ` (the negation of a
-/// relation that declares none), or `None` when it has no ` is `.
-pub fn negate_is(sentence: &str) -> Option<String> {
+/// What a relation without a `negated:` pattern negates: its first ` is `
+/// becomes ` is not `.
+const IS: &str = " is ";
+
+/// A sentence with its first ` is ` made ` is not `, or `None` when it has
+/// no ` is `.
+fn negate_is(sentence: &str) -> Option<String> {
     sentence
-        .contains(" is ")
-        .then(|| sentence.replacen(" is ", " is not ", 1))
+        .contains(IS)
+        .then(|| sentence.replacen(IS, " is not ", 1))
 }
 
 /// One form (alternative pattern) of a kind.
@@ -262,12 +266,26 @@ pub struct FormatParts {
 /// A sub-goal sentence pattern and the world predicate it states.
 #[derive(Clone, Debug)]
 pub struct Relation {
-    /// `on`, `in` or `at`.
+    /// `on`, `in`, `at`, or a predicate of the env with two parameters.
     pub predicate: String,
     /// The sentence, slots `a` and `b`.
     pub pattern: Pattern,
     /// The sentence saying it does not hold yet (same slots), if declared.
     pub negated: Option<Pattern>,
+}
+
+impl Relation {
+    /// The planners can say that it does not hold yet: it declares
+    /// `negated:`, or its sentence has an ` is ` to negate.
+    pub fn negatable(&self) -> bool {
+        use crate::lang::pattern::Part;
+        self.negated.is_some()
+            || self
+                .pattern
+                .parts
+                .iter()
+                .any(|p| matches!(p, Part::Lit(l) if l.contains(IS)))
+    }
 }
 
 /// The conventions of the sentences the built-in planners write.
@@ -364,6 +382,29 @@ impl Format {
             }
         }
         Ok(f)
+    }
+
+    /// The sub-goals of the last sub-goal event among `events`, each as
+    /// (sentence as written, predicate, a, b); sentences no relation
+    /// pattern reads are left out.
+    pub fn subgoals(&self, events: &[Event]) -> Vec<(String, String, String, String)> {
+        let Some(ev) = events
+            .iter()
+            .rev()
+            .find(|e| self.is(self.roles.subgoals, &e.kind))
+        else {
+            return vec![];
+        };
+        ev.data
+            .values()
+            .filter_map(|v| v.as_array())
+            .flatten()
+            .filter_map(|s| s.as_str())
+            .filter_map(|s| {
+                self.parse_relation(s)
+                    .map(|(p, a, b)| (s.to_string(), p, a, b))
+            })
+            .collect()
     }
 
     /// Parses a sub-goal sentence: (predicate, a, b).

@@ -211,25 +211,7 @@ impl<'t> Episode<'t> {
 
     /// The planner's sub-goals, parsed with the format's relation patterns.
     fn goals(&self) -> Vec<(String, String, String, String)> {
-        let fmt = &self.task.format.format;
-        let Some(ev) = self
-            .events
-            .iter()
-            .rev()
-            .find(|e| fmt.is(fmt.roles.subgoals, &e.kind))
-        else {
-            return vec![];
-        };
-        ev.data
-            .values()
-            .filter_map(|v| v.as_array())
-            .flatten()
-            .filter_map(|s| s.as_str())
-            .filter_map(|s| {
-                fmt.parse_relation(s)
-                    .map(|(p, a, b)| (s.to_string(), p, a, b))
-            })
-            .collect()
+        self.task.format.format.subgoals(&self.events)
     }
 
     /// Runs system nodes until a Plan node or the end.
