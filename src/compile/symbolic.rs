@@ -105,13 +105,13 @@ impl Compiler {
                 .and_then(|c| self.condition(c, scope, "a `fails` condition", diags));
             let span = if case.whole { written } else { case.says.span };
             for hole in holes(&case.says.value) {
-                if !names.contains(&hole) {
+                if !names.contains(&hole.as_str()) {
                     diags.push(
                         self.diag(
                             span,
                             format!("`{{{hole}}}` in `fails` names nothing this skill knows"),
                         )
-                        .with_hint(names_hint(hole, "names", &names)),
+                        .with_hint(names_hint(&hole, "names", &names)),
                     );
                 }
             }

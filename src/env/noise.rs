@@ -5,16 +5,12 @@
 //! and precision) reporting what is where the robot is.
 
 use super::world::{Support, World};
-use super::{Action, ObserveContext, resolve_name};
+use super::{Action, ObserveContext};
 use crate::spec::types::{DetectorMode, DisturbanceKind, EnvSpec};
 use rand::Rng;
 use rand::seq::IndexedRandom;
 use rand_chacha::ChaCha8Rng;
 use serde_json::{Map, Value as Json};
-
-fn object<'a>(w: &'a World, name: &str) -> Option<&'a str> {
-    resolve_name(name, w.objects.iter().map(|o| o.info.name.as_str()))
-}
 
 /// A built-in disturbance after `a`: the held object knocked out of the
 /// gripper, or the action's object moved to another surface. What
@@ -35,7 +31,7 @@ pub(super) fn disturb(
             Some(format!("the {h} was knocked out of the gripper"))
         }
         DisturbanceKind::MoveObject | DisturbanceKind::KnockObject => {
-            let target = object(world, a.arg("object")).map(str::to_string);
+            let target = world.resolve_object(a.arg("object")).map(str::to_string);
             let o = target.filter(|o| world.held.as_deref() != Some(o.as_str()))?;
             let here = world.base_location(&o);
             let elsewhere: Vec<String> = world

@@ -342,41 +342,30 @@ fn why_not(w: &World, m: &ActionModel, locals: &[(String, Value)]) -> String {
 
 /// `text` with each `{name}` replaced by `value(name)` (left as written
 /// when it has none).
-pub fn fill(text: &str, value: impl Fn(&str) -> Option<String>) -> String {
+fn fill(text: &str, mut value: impl FnMut(&str) -> Option<String>) -> String {
     let mut out = String::new();
     let mut rest = text;
     while let Some(open) = rest.find('{') {
-        out.push_str(&rest[..open]);
         let after = &rest[open + 1..];
-        match after.find('}') {
-            Some(close) => {
-                let name = &after[..close];
-                match value(name) {
-                    Some(v) => out.push_str(&v),
-                    None => out.push_str(&rest[open..open + close + 2]),
-                }
-                rest = &after[close + 1..];
-            }
-            None => {
-                out.push_str(&rest[open..]);
-                rest = "";
-            }
+        let Some(close) = after.find('}') else { break };
+        out.push_str(&rest[..open]);
+        match value(&after[..close]) {
+            Some(v) => out.push_str(&v),
+            None => out.push_str(&rest[open..open + close + 2]),
         }
+        rest = &after[close + 1..];
     }
     out.push_str(rest);
     out
 }
 
 /// The `{name}` holes of a text.
-pub fn holes(text: &str) -> Vec<&str> {
+pub fn holes(text: &str) -> Vec<String> {
     let mut out = vec![];
-    let mut rest = text;
-    while let Some(open) = rest.find('{') {
-        let after = &rest[open + 1..];
-        let Some(close) = after.find('}') else { break };
-        out.push(&after[..close]);
-        rest = &after[close + 1..];
-    }
+    fill(text, |name| {
+        out.push(name.to_string());
+        None
+    });
     out
 }
 
@@ -595,13 +584,7 @@ impl Environment for SymbolicEnv {
                 m.params
                     .iter()
                     .filter(|(_, t)| *t == ArgType::Object)
-                    .all(|(p, _)| {
-                        resolve_name(
-                            a.arg(p),
-                            self.world.objects.iter().map(|o| o.info.name.as_str()),
-                        )
-                        .is_some()
-                    })
+                    .all(|(p, _)| self.world.resolve_object(a.arg(p)).is_some())
             }),
         };
         if affordable { 1.0 } else { 0.0 }

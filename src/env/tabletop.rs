@@ -36,10 +36,6 @@ pub(crate) fn is_fixed(w: &World, name: &str) -> bool {
         .is_some_and(|k| k.fixed)
 }
 
-pub(crate) fn object<'a>(w: &'a World, name: &str) -> Option<&'a str> {
-    resolve_name(name, w.objects.iter().map(|o| o.info.name.as_str()))
-}
-
 /// The top of the stack resting on `name` (itself if nothing is on it).
 pub(crate) fn top_of(w: &World, name: &str) -> String {
     let mut cur = name.to_string();
@@ -64,7 +60,7 @@ pub fn apply(w: &World, a: &Action) -> Result<World, EnvError> {
     match a.skill.as_str() {
         "done" | "stop" => Ok(w.clone()),
         "pick_place" => {
-            let Some(pick) = object(w, a.arg("pick")) else {
+            let Some(pick) = w.resolve_object(a.arg("pick")) else {
                 return Err(EnvError::Inapplicable(format!(
                     "there is no {} on the table",
                     a.arg("pick")
@@ -82,7 +78,7 @@ pub fn apply(w: &World, a: &Action) -> Result<World, EnvError> {
                 )));
             }
             let place = a.arg("place");
-            let support = if let Some(obj) = object(w, place) {
+            let support = if let Some(obj) = w.resolve_object(place) {
                 if obj == pick {
                     return Err(EnvError::Inapplicable(format!(
                         "the {pick} cannot be placed on itself"
@@ -382,7 +378,7 @@ impl PhysicsTabletop {
     }
 
     fn index(&self, name: &str) -> Option<usize> {
-        let n = object(&self.world, name)?;
+        let n = self.world.resolve_object(name)?;
         self.table.bodies.iter().position(|b| b.name == n)
     }
 
@@ -652,7 +648,11 @@ impl Environment for PhysicsTabletop {
             });
         };
         // Where the place is: a named location, or the top of the stack on the target object.
-        let (intended, target) = match object(&self.world, a.arg("place")).map(str::to_string) {
+        let (intended, target) = match self
+            .world
+            .resolve_object(a.arg("place"))
+            .map(str::to_string)
+        {
             Some(obj) => {
                 let top = if is_container(&self.world, &obj) {
                     obj.clone()
@@ -857,7 +857,7 @@ impl Environment for PhysicsTabletop {
             "done" | "stop" => 0.2,
             _ => {
                 let known = |v: &str| {
-                    object(&self.world, v).is_some()
+                    self.world.resolve_object(v).is_some()
                         || resolve_name(v, self.world.vocab.locations.keys().map(String::as_str))
                             .is_some()
                 };

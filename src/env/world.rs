@@ -319,6 +319,12 @@ impl World {
         }
     }
 
+    /// The scene object a name the planner wrote refers to (see
+    /// [`resolve_name`](super::resolve_name)).
+    pub fn resolve_object(&self, name: &str) -> Option<&str> {
+        super::resolve_name(name, self.objects.iter().map(|o| o.info.name.as_str()))
+    }
+
     /// A sub-goal sentence's relation `pred(a, b)` holds: `on`, `in`, `at`
     /// or a predicate of the env (false when it cannot be evaluated).
     pub fn relation_holds(&self, pred: &str, a: &str, b: &str) -> bool {
