@@ -127,23 +127,24 @@ fn the_same_seed_gives_the_same_episode() {
     }
 }
 
+/// An eval of a suite with the oracle, 2 jobs, into `dir`.
+fn oracle_eval(suite: &str, dir: &Path) -> monologue::internals::eval::Summary {
+    let mut c = Compiler::new();
+    let suite = c.compile_suite(Path::new(suite)).unwrap();
+    let opts = monologue::internals::eval::EvalOptions {
+        out: dir.to_path_buf(),
+        jobs: 2,
+        episodes: None,
+        planner: PlannerConfig::oracle(),
+        progress: false,
+    };
+    monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap()
+}
+
 #[test]
 fn eval_resumes_skipping_episodes_recorded_whole() {
     let dir = tmp("resume");
-    let run_eval = || {
-        let mut c = Compiler::new();
-        let suite = c
-            .compile_suite(Path::new("tests/fixtures/suite_small.yaml"))
-            .unwrap();
-        let opts = monologue::internals::eval::EvalOptions {
-            out: dir.clone(),
-            jobs: 2,
-            episodes: None,
-            planner: PlannerConfig::oracle(),
-            progress: false,
-        };
-        monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap()
-    };
+    let run_eval = || oracle_eval("tests/fixtures/suite_small.yaml", &dir);
     let first = run_eval();
     assert_eq!(first.ran, 6);
     let again = run_eval();
@@ -165,18 +166,7 @@ fn eval_resumes_skipping_episodes_recorded_whole() {
 fn a_spec_failing_on_an_episodes_values_ends_that_episode_only() {
     // The format's guard reads blocks[3]; scenes have one to three blocks.
     let dir = tmp("spec_error");
-    let mut c = Compiler::new();
-    let suite = c
-        .compile_suite(Path::new("tests/fixtures/spec_error/suite.yaml"))
-        .unwrap();
-    let opts = monologue::internals::eval::EvalOptions {
-        out: dir.clone(),
-        jobs: 2,
-        episodes: None,
-        planner: PlannerConfig::oracle(),
-        progress: false,
-    };
-    let report = monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap();
+    let report = oracle_eval("tests/fixtures/spec_error/suite.yaml", &dir);
     assert_eq!(report.ran, 6);
     let row = |task: &str| report.tasks.iter().find(|r| r.task == task).unwrap();
     assert_eq!(row("fourth_block").reasons.get("spec_error"), Some(&3));

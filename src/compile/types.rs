@@ -248,13 +248,9 @@ impl<'a> Types<'a> {
                             ArithOp::Add => ("add", "to"),
                             ArithOp::Sub => ("subtract", "from"),
                         };
-                        let (x, y) = match op {
-                            ArithOp::Add => (&tb, &ta),
-                            ArithOp::Sub => (&tb, &ta),
-                        };
                         errs.push(
                             LangError::new(
-                                format!("cannot {verb} {} {with} {}", x.describe(), y.describe()),
+                                format!("cannot {verb} {} {with} {}", tb.describe(), ta.describe()),
                                 e.span,
                             )
                             .hint("`+` and `-` take two numbers, a list and a list (`+`), or a list and what to take out of it (`-`)"),

@@ -141,21 +141,36 @@ impl Loader {
     pub fn node(&mut self, path: &Path, from: Option<Span>) -> Result<(FileId, Node)> {
         let mut chain = vec![];
         let (id, node) = self.node_chain(path, from, &mut chain)?;
-        if let Some((key, span)) = unmatched_removal(&node) {
-            let d = match key.as_str() {
-                "-" => self
-                    .diag(span, "`!remove` in a list removes nothing: lists are replaced whole")
-                    .with_hint("write the list as it should be; `!remove` takes a key out of a map"),
-                _ => self
-                    .diag(
-                        span,
-                        format!("`{key}: !remove` removes nothing: no file this one extends has `{key}` here"),
-                    )
-                    .with_hint("`!remove` takes a key out of the file named by `extends:`; check the key's name and nesting"),
-            };
-            return Err(Error::spec(vec![d]));
-        }
+        let hint = "`!remove` takes a key out of the file named by `extends:`; check the key's name and nesting";
+        self.check_removals(&node, "no file this one extends has", Some(hint))?;
         Ok((id, node))
+    }
+
+    /// Refuses a `!remove` left after merging: its key was not in the base
+    /// (`base_has`: how to say so).
+    fn check_removals(&self, node: &Node, base_has: &str, hint: Option<&str>) -> Result<()> {
+        let Some((key, span)) = unmatched_removal(node) else {
+            return Ok(());
+        };
+        let d = match key.as_str() {
+            "-" => self
+                .diag(
+                    span,
+                    "`!remove` in a list removes nothing: lists are replaced whole",
+                )
+                .with_hint("write the list as it should be; `!remove` takes a key out of a map"),
+            _ => {
+                let d = self.diag(
+                    span,
+                    format!("`{key}: !remove` removes nothing: {base_has} `{key}` here"),
+                );
+                match hint {
+                    Some(h) => d.with_hint(h),
+                    None => d,
+                }
+            }
+        };
+        Err(Error::spec(vec![d]))
     }
 
     fn node_chain(
@@ -297,12 +312,7 @@ impl Loader {
             Some(o) => merge(node, o.clone()),
             None => node,
         };
-        if let Some((key, span)) = unmatched_removal(&node) {
-            return Err(Error::spec(vec![self.diag(
-                span,
-                format!("`{key}: !remove` removes nothing: the env has no `{key}` here"),
-            )]));
-        }
+        self.check_removals(&node, "the env has no", None)?;
         let spec = de::from_node::<EnvSpec>(&node)
             .map_err(|e| Error::spec(vec![self.de_diag(e, node.span)]))?;
         Ok(Loaded { spec, file, node })
@@ -343,10 +353,7 @@ pub fn merge(base: Node, child: Node) -> Node {
             for (k, v) in c {
                 match k.as_str().and_then(|s| at.get(s)).copied() {
                     Some(i) if matches!(v.value, NodeValue::Remove) => {
-                        // Keep the slot (indices stay valid); dropped below.
-                        b[i].1 = v;
-                        b[i].1.value = NodeValue::Remove;
-                        b[i].0.span = k.span;
+                        // Dropped below, so that `at`'s indices stay valid.
                         removed.insert(i);
                     }
                     Some(i) => {
