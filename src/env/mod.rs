@@ -164,6 +164,13 @@ impl Vocab {
         }
     }
 
+    /// The env's predicate of this name taking `arity` arguments.
+    pub fn predicate(&self, name: &str, arity: usize) -> Option<&Predicate> {
+        self.predicates
+            .iter()
+            .find(|p| p.name == name && p.params.len() == arity)
+    }
+
     /// The plural set name for objects of a kind ("blocks" for "block").
     pub fn plural(kind: &str) -> String {
         if kind.ends_with('s') || kind.ends_with("sh") || kind.ends_with("ch") {

@@ -335,10 +335,7 @@ pub fn fact_shape_ok(e: &Expr, vocab: &Vocab) -> bool {
         ExprKind::Call(f, args) => {
             (matches!(f.as_str(), "on" | "in" | "at") && args.len() == 2)
                 || vocab.facts.get(f).is_some_and(|p| p.len() == args.len())
-                || vocab
-                    .predicates
-                    .iter()
-                    .any(|p| &p.name == f && p.params.len() == args.len())
+                || vocab.predicate(f, args.len()).is_some()
         }
         ExprKind::And(items) => items.iter().all(|i| fact_shape_ok(i, vocab)),
         ExprKind::Quant {
@@ -384,13 +381,7 @@ fn apply_fact(
 ) -> Result<(), LangError> {
     let out = &mut start.facts;
     match &e.kind {
-        ExprKind::Call(f, args)
-            if scope
-                .vocab
-                .predicates
-                .iter()
-                .any(|p| &p.name == f && p.params.len() == args.len()) =>
-        {
+        ExprKind::Call(f, args) if scope.vocab.predicate(f, args.len()).is_some() => {
             let values = args
                 .iter()
                 .map(|a| evaluator::eval_with(a, scope, locals))

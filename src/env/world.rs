@@ -420,11 +420,7 @@ impl World {
     /// An env-defined predicate, evaluated on this world with its
     /// parameters bound (`None`: no predicate of that name and arity).
     fn predicate(&self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
-        let p = self
-            .vocab
-            .predicates
-            .iter()
-            .find(|p| p.name == name && p.params.len() == args.len())?;
+        let p = self.vocab.predicate(name, args.len())?;
         let locals: Vec<(String, Value)> = p
             .params
             .iter()
