@@ -46,6 +46,7 @@ fn main() {
             episodes: Some(episodes),
             planner: planner.clone(),
             progress: false,
+            retry_errors: false,
         };
         let before = server.requests();
         let t = Instant::now();

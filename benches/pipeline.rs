@@ -118,6 +118,7 @@ fn eval_throughput(c: &mut Criterion) {
                     episodes: Some(5),
                     planner: planner.clone(),
                     progress: false,
+                    retry_errors: false,
                 };
                 let done =
                     monologue::internals::eval::run(&units, suite.spec.seeds, &opts).unwrap();

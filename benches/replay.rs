@@ -25,6 +25,7 @@ fn record_run(out: &Path, planner: PlannerType) {
             episodes: Some(seeds),
             planner: config.clone(),
             progress: false,
+            retry_errors: false,
         };
         monologue::internals::eval::eval_suite(&mut c, &s, &opts).unwrap();
     }

@@ -35,7 +35,7 @@ pub use env::{ActResult, Action, EnvError};
 pub use error::{Diagnostic, Error, ErrorKind, Result, Severity};
 pub use eval::{EvalOptions, Summary, eval_suite};
 pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError, PlannerOptions};
-pub use record::{EndReason, Event, Header, Outcome, Transcript};
+pub use record::{EndReason, Event, Header, Outcome, OutcomeClass, Transcript};
 pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};
 pub use replay::{EnvMode, Report, RunReport, fork, picture_at, replay, replay_dir, task_of};
 pub use report::{ReportOptions, ReportStats, write_report};

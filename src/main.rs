@@ -3,10 +3,10 @@
 
 use clap::{Parser, Subcommand, ValueEnum};
 use monologue::{
-    Compiler, Difference, EndReason, EnvMode, Error, EvalOptions, Human, PlannerConfig,
-    PlannerOptions, Recorder, ReportOptions, Result, ScriptedHuman, SnapMode, SnapOptions,
-    SpecKind, TerminalHuman, Transcript, VariantSpec, check_paths, eval_suite, first_line,
-    first_prompt, interrupted, picture_at, run_episode, write_report,
+    Compiler, Difference, EndReason, EnvMode, Error, EvalOptions, Human, OutcomeClass,
+    PlannerConfig, PlannerOptions, Recorder, ReportOptions, Result, ScriptedHuman, SnapMode,
+    SnapOptions, SpecKind, TerminalHuman, Transcript, VariantSpec, check_paths, eval_suite,
+    first_line, first_prompt, interrupted, picture_at, run_episode, write_report,
 };
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -114,6 +114,8 @@ enum Command {
         /// Also write the HTML report, to OUT/report.
         #[arg(long)]
         report: bool,
+        #[command(flatten)]
+        resume: ResumeArgs,
         #[command(flatten)]
         llm: LlmArgs,
     },
@@ -427,8 +429,9 @@ fn run(cmd: Command) -> Result<ExitCode> {
             jobs,
             planner,
             report,
+            resume,
             llm,
-        } => eval(&suite, out, episodes, jobs, planner, report, &llm),
+        } => eval(&suite, out, episodes, jobs, planner, report, resume, &llm),
         Command::Report {
             run,
             against,
@@ -593,7 +596,7 @@ fn run_one(
     eprintln!(
         "{}: {} after {} steps ({}{}); {} planner calls, {} cached -> {}",
         t.name,
-        if o.success { "success" } else { "failure" },
+        o.class().name(),
         o.steps,
         o.reason.name(),
         o.detail
@@ -604,13 +607,15 @@ fn run_one(
         o.cache_hits,
         out.display()
     );
-    Ok(match (o.success, o.reason) {
+    Ok(match (o.class(), o.reason) {
         (_, EndReason::Interrupted) => ExitCode::from(130),
-        (true, _) => ExitCode::SUCCESS,
-        (false, _) => ExitCode::from(1),
+        (OutcomeClass::Success, _) => ExitCode::SUCCESS,
+        (OutcomeClass::Failure, _) => ExitCode::from(1),
+        (OutcomeClass::Error, _) => ExitCode::from(EXIT_ERRORS),
     })
 }
 
+#[allow(clippy::too_many_arguments)]
 fn eval(
     suite: &Path,
     out: PathBuf,
@@ -618,6 +623,7 @@ fn eval(
     jobs: Option<usize>,
     planner: Option<PathBuf>,
     with_report: bool,
+    resume: ResumeArgs,
     llm: &LlmArgs,
 ) -> Result<ExitCode> {
     let mut c = Compiler::new();
@@ -631,19 +637,48 @@ fn eval(
         episodes,
         planner: config,
         progress: true,
+        retry_errors: resume.retry_errors,
     };
     on_ctrl_c();
     let summary = eval_suite(&mut c, &s, &opts)?;
     out!("{}", summary.markdown());
     eprintln!("summaries in {}/summary.md, .json, .csv", out.display());
+    if summary.errors_kept > 0 && !resume.retry_errors {
+        eprintln!(
+            "kept {} episodes recorded with an error outcome; to run them again: monologue eval {} --out {} --retry-errors",
+            summary.errors_kept,
+            suite.display(),
+            out.display()
+        );
+    }
     if with_report && !interrupted() {
         report(out.clone(), None, out.join("report"), Some(jobs))?;
     }
     Ok(if interrupted() {
         ExitCode::from(130)
+    } else if summary.errors > 0 && !resume.allow_errors {
+        eprintln!(
+            "{} episodes ended in an error (exit {EXIT_ERRORS}; --allow-errors exits 0)",
+            summary.errors
+        );
+        ExitCode::from(EXIT_ERRORS)
     } else {
         ExitCode::SUCCESS
     })
+}
+
+/// The exit code of `run` and `eval` when an episode ended in an error.
+const EXIT_ERRORS: u8 = 3;
+
+/// How an eval treats episodes already recorded, and errors.
+#[derive(clap::Args, Debug, Clone, Copy)]
+struct ResumeArgs {
+    /// Run again the episodes recorded with an error outcome (same seeds); keep every other transcript.
+    #[arg(long)]
+    retry_errors: bool,
+    /// Exit 0 even when episodes ended in an error (else exit 3).
+    #[arg(long)]
+    allow_errors: bool,
 }
 
 fn cores() -> usize {
@@ -736,7 +771,7 @@ fn fork(
     let o = monologue::fork(&t, &recorded, k, p.as_mut(), config.record(), &mut rec)?;
     eprintln!(
         "forked at step {k}: {} after {} steps ({}) -> {}",
-        if o.success { "success" } else { "failure" },
+        o.class().name(),
         o.steps,
         o.reason.name(),
         out.display()

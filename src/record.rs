@@ -400,6 +400,9 @@ pub enum EndReason {
     Invalid,
     /// The planner failed (server errors after all attempts).
     PlannerError,
+    /// A built-in planner's search ended without a plan (its budget ran
+    /// out, or no plan exists); the detail gives the reason and the numbers.
+    PlannerGaveUp,
     /// The environment failed.
     EnvError,
     /// Something the spec computes failed at run time (a guard, a condition
@@ -409,7 +412,60 @@ pub enum EndReason {
     Interrupted,
 }
 
+/// The three classes of outcome every count keeps apart.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OutcomeClass {
+    /// The episode ran and the goal holds at its end.
+    Success,
+    /// The episode ran and the goal does not hold at its end (the planner
+    /// stopped, the steps ran out, or it kept writing invalid lines).
+    Failure,
+    /// The episode did not run to an end of its own: the planner, the env
+    /// or the spec failed, a built-in planner gave up, or the user
+    /// interrupted. Never counted in a success rate.
+    Error,
+}
+
+impl OutcomeClass {
+    /// The class as written.
+    pub fn name(self) -> &'static str {
+        match self {
+            OutcomeClass::Success => "success",
+            OutcomeClass::Failure => "failure",
+            OutcomeClass::Error => "error",
+        }
+    }
+}
+
+impl Outcome {
+    /// Success, failure or error: an error end reason is an error whatever
+    /// the goal says.
+    pub fn class(&self) -> OutcomeClass {
+        if self.reason.is_error() {
+            OutcomeClass::Error
+        } else if self.success {
+            OutcomeClass::Success
+        } else {
+            OutcomeClass::Failure
+        }
+    }
+}
+
 impl EndReason {
+    /// True for the reasons that end an episode in the error class: what
+    /// ended it was not the planner's play but a failure (or the user).
+    pub fn is_error(self) -> bool {
+        matches!(
+            self,
+            EndReason::PlannerError
+                | EndReason::PlannerGaveUp
+                | EndReason::EnvError
+                | EndReason::SpecError
+                | EndReason::Interrupted
+        )
+    }
+
     /// Reasons a flow's `end` statement may name.
     pub const FLOW: [EndReason; 3] = [EndReason::Stop, EndReason::GoalReached, EndReason::MaxSteps];
 
@@ -421,6 +477,7 @@ impl EndReason {
             EndReason::MaxSteps => "max_steps",
             EndReason::Invalid => "invalid",
             EndReason::PlannerError => "planner_error",
+            EndReason::PlannerGaveUp => "planner_gave_up",
             EndReason::EnvError => "env_error",
             EndReason::SpecError => "spec_error",
             EndReason::Interrupted => "interrupted",

@@ -87,9 +87,10 @@ fn a_failing_process_ends_its_episode_and_the_eval_goes_on() {
         "--jobs",
         "2",
     ]);
+    // Episodes ended in an error: exit 3, and the errors are in no rate.
     assert_eq!(
         o.status.code(),
-        Some(0),
+        Some(3),
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
@@ -104,6 +105,12 @@ fn a_failing_process_ends_its_episode_and_the_eval_goes_on() {
             // The fault strikes at seed 1 only; seeds 0 and 2 run on a fresh process.
             assert_eq!(reasons["env_error"], 1, "{task}: {row}");
             assert_eq!(row["successes"], 2, "{task}: {row}");
+            assert_eq!(
+                (&row["errors"], &row["failures"]),
+                (&1.into(), &0.into()),
+                "{task}: {row}"
+            );
+            assert_eq!(row["rate"], 1.0, "the error is not a failure: {row}");
         }
     }
     let detail = |task: &str| {

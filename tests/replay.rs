@@ -256,6 +256,7 @@ fn two_runs(dir: &Path, suite: &str) -> (PathBuf, PathBuf) {
             episodes: Some(4),
             planner: planner(kind),
             progress: false,
+            retry_errors: false,
         };
         monologue::internals::eval::eval_suite(&mut Compiler::new(), &suite, &opts).unwrap();
         dir.join(name)
@@ -284,9 +285,9 @@ fn whole_runs_replay_and_diff() {
     for f in &d.flipped {
         let ta = Transcript::read(&a.join(&f.episode)).unwrap();
         let tb = Transcript::read(&b.join(&f.episode)).unwrap();
-        assert_eq!(ta.outcome.unwrap().success, f.success_a);
-        assert_eq!(tb.outcome.unwrap().success, f.success_b);
-        assert_ne!(f.success_a, f.success_b);
+        assert_eq!(ta.outcome.unwrap().class(), f.a);
+        assert_eq!(tb.outcome.unwrap().class(), f.b);
+        assert_ne!(f.a, f.b);
     }
     // A run whose task no longer replays is grouped by where it diverges.
     // (Copies sit as deep as the originals: task paths are recorded
@@ -477,8 +478,14 @@ fn snapshots_of_replay_and_diff_output() {
     assert!(!episodes.same);
     let runs_dir = tmp("snapshots-runs");
     let (ra, rb) = two_runs(&runs_dir, "tests/fixtures/replay/suite.yaml");
-    let runs = diff_runs(&ra, &rb).unwrap();
+    let mut runs = diff_runs(&ra, &rb).unwrap();
     assert!(!runs.flipped.is_empty());
+    assert_eq!(
+        (runs.a.as_str(), runs.b.as_str()),
+        (ra.to_str().unwrap(), rb.to_str().unwrap())
+    );
+    // The runs' temp directories, as the machine would not make them again.
+    (runs.a, runs.b) = ("runs/a".into(), "runs/b".into());
     snapshot_settings().bind(|| {
         insta::assert_snapshot!("replay_pattern_text", by_pattern.text());
         insta::assert_snapshot!("replay_pattern_json", json(&by_pattern));

@@ -65,6 +65,7 @@ fn closed_loop_feedback_beats_feedback_off_under_disturbances() {
         episodes: Some(8),
         planner,
         progress: false,
+        retry_errors: false,
     };
     let s = monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap();
     let total = |v: &str| {
@@ -73,6 +74,7 @@ fn closed_loop_feedback_beats_feedback_off_under_disturbances() {
             .find(|r| r.family == "total" && r.variant == v)
             .unwrap()
             .rate
+            .unwrap()
     };
     let (off, success, object) = (
         total("saycan+disturbed"),
@@ -88,7 +90,11 @@ fn closed_loop_feedback_beats_feedback_off_under_disturbances() {
     let md = std::fs::read_to_string(dir.join("summary.md")).unwrap();
     assert!(md.contains("| total |"));
     let csv = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
-    assert!(csv.starts_with("family,task,variant,episodes,successes,rate,ci_low,ci_high"));
+    assert!(
+        csv.starts_with(
+            "family,task,variant,episodes,successes,failures,errors,rate,ci_low,ci_high"
+        )
+    );
     assert_eq!(csv.lines().count(), 1 + 8 * 6 + 4 * 6);
 }
 
@@ -137,6 +143,7 @@ fn oracle_eval(suite: &str, dir: &Path) -> monologue::internals::eval::Summary {
         episodes: None,
         planner: PlannerConfig::oracle(),
         progress: false,
+        retry_errors: false,
     };
     monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap()
 }

@@ -191,6 +191,7 @@ fn feedback_raises_success_as_in_table_1() {
         episodes: Some(12),
         planner,
         progress: false,
+        retry_errors: false,
     };
     let s = monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap();
     let total = |v: &str| {
@@ -199,6 +200,7 @@ fn feedback_raises_success_as_in_table_1() {
             .find(|r| r.family == "total" && r.variant == v)
             .unwrap()
             .rate
+            .unwrap()
     };
     assert!(
         total("object+success") > total("object") + 0.1,

@@ -160,7 +160,7 @@ fn directory_commands_skip_and_list_what_they_cannot_read() {
 }
 
 #[test]
-fn an_interrupted_episode_is_not_run_not_failed() {
+fn an_interrupted_episode_is_an_error_not_a_failure() {
     use monologue::internals::eval::{Tally, summarize, units};
     let mut c = Compiler::new();
     let suite = c
@@ -187,12 +187,20 @@ fn an_interrupted_episode_is_not_run_not_failed() {
         episodes: None,
         planner: PlannerConfig::oracle(),
         progress: false,
+        retry_errors: false,
     };
-    let s = summarize("small", &units, &tallies, 3, &opts, 0.0);
+    let s = summarize("small", &units, &tallies, 3, &opts, 0.0, 0);
     let row = &s.tasks[0];
-    assert_eq!((row.episodes, row.successes, row.rate), (1, 1, 1.0));
-    assert_eq!(row.not_run, 2, "an interrupted and an unstarted seed");
-    assert!(s.markdown().contains("did not run"));
+    assert_eq!(
+        (row.episodes, row.successes, row.failures, row.errors),
+        (2, 1, 0, 1)
+    );
+    assert_eq!(row.rate, Some(1.0), "the interrupted episode is in no rate");
+    assert_eq!(row.error_reasons["interrupted"], 1);
+    assert_eq!(row.not_run, 1, "the unstarted seed");
+    let md = s.markdown();
+    assert!(md.contains("1 episodes ended in an error"), "{md}");
+    assert!(md.contains("did not run"), "{md}");
 }
 
 #[test]

@@ -64,6 +64,8 @@ pub struct EvalOptions {
     pub planner: PlannerConfig,
     /// Show a progress bar.
     pub progress: bool,
+    /// Run again the episodes recorded with an error outcome (else kept).
+    pub retry_errors: bool,
 }
 
 /// What a run of a suite did.
@@ -71,12 +73,14 @@ pub struct EvalOptions {
 pub struct Ran {
     /// Per unit, in unit order.
     pub tallies: Vec<Tally>,
+    /// Episodes recorded before with an error outcome, kept as they were.
+    pub errors_kept: usize,
 }
 
 impl Ran {
     /// Episodes that finished (recorded now or before).
     pub fn finished(&self) -> usize {
-        self.tallies.iter().map(|t| t.episodes as usize).sum()
+        self.tallies.iter().map(|t| t.episodes() as usize).sum()
     }
 }
 
@@ -114,8 +118,14 @@ pub fn episode_path(out: &Path, unit: &Unit, seed: u64) -> PathBuf {
         .join(format!("seed-{seed:04}.jsonl"))
 }
 
-/// A transcript recorded whole (with an outcome that is not `interrupted`), if there is one.
-fn recorded_whole(path: &Path, task: &CompiledTask, seed: u64) -> Option<Outcome> {
+/// A transcript recorded whole (with an outcome that is not `interrupted`,
+/// and not an error when `retry_errors`), if there is one.
+fn recorded_whole(
+    path: &Path,
+    task: &CompiledTask,
+    seed: u64,
+    retry_errors: bool,
+) -> Option<Outcome> {
     let t = Transcript::read(path).ok()?;
     let same_task = t
         .header
@@ -123,7 +133,8 @@ fn recorded_whole(path: &Path, task: &CompiledTask, seed: u64) -> Option<Outcome
         .as_ref()
         .is_some_and(|f| f.sha256 == task.sha256);
     let o = t.outcome?;
-    (same_task && t.header.seed == Some(seed) && o.reason != EndReason::Interrupted).then_some(o)
+    let keep = o.reason != EndReason::Interrupted && !(retry_errors && o.reason.is_error());
+    (same_task && t.header.seed == Some(seed) && keep).then_some(o)
 }
 
 /// Seeds per task and variant, checked.
@@ -148,6 +159,7 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
     let stop = AtomicBool::new(false);
     let tallies: Mutex<Vec<Tally>> = Mutex::new(vec![Tally::default(); units.len()]);
     let failure: Mutex<Option<Error>> = Mutex::new(None);
+    let errors_kept = AtomicU64::new(0);
     let record = opts.planner.record();
     let workers = opts.planner.workers(opts.jobs).min(total.max(1) as usize);
     let fail = |e: Error| {
@@ -176,8 +188,13 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
                     let (i, seed) = ((k / u64::from(seeds)) as usize, k % u64::from(seeds));
                     let unit = &units[i];
                     let path = episode_path(&opts.out, unit, seed);
-                    let result = match recorded_whole(&path, &unit.task, seed) {
-                        Some(outcome) => Ok((outcome, false)),
+                    let result = match recorded_whole(&path, &unit.task, seed, opts.retry_errors) {
+                        Some(outcome) => {
+                            if outcome.reason.is_error() {
+                                errors_kept.fetch_add(1, Ordering::SeqCst);
+                            }
+                            Ok((outcome, false))
+                        }
                         None => {
                             run_one(unit, seed, &path, planner.as_mut(), &record).map(|o| (o, true))
                         }
@@ -204,7 +221,10 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
     let tallies = tallies
         .into_inner()
         .map_err(|_| Error::run("a worker panicked"))?;
-    Ok(Ran { tallies })
+    Ok(Ran {
+        tallies,
+        errors_kept: errors_kept.into_inner() as usize,
+    })
 }
 
 /// Closes the worker thread's idle process envs when dropped.
@@ -307,6 +327,7 @@ pub fn eval_suite(c: &mut Compiler, suite: &CompiledSuite, opts: &EvalOptions) -
         seeds,
         opts,
         started.elapsed().as_secs_f64(),
+        ran.errors_kept,
     );
     summary.write(&opts.out)?;
     Ok(summary)

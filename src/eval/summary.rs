@@ -4,7 +4,7 @@
 
 use super::{EvalOptions, Unit};
 use crate::error::{Error, Result};
-use crate::record::{EndReason, Outcome};
+use crate::record::{Outcome, OutcomeClass};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -30,19 +30,29 @@ pub struct Row {
     /// Task (`*` for a family total).
     pub task: String,
     pub variant: String,
+    /// Episodes with an outcome: successes + failures + errors.
     pub episodes: u32,
-    /// Successful episodes.
+    /// Episodes that ran and reached the goal.
     pub successes: u32,
-    /// Success rate.
-    pub rate: f64,
+    /// Episodes that ran and did not reach it.
+    pub failures: u32,
+    /// Episodes that ended in an error (planner, env or spec error, a
+    /// planner that gave up, interrupted): in no rate.
+    pub errors: u32,
+    /// Success rate over the episodes that ran (successes + failures);
+    /// none when none ran.
+    pub rate: Option<f64>,
     /// Wilson 95% interval, low.
-    pub ci_low: f64,
+    pub ci_low: Option<f64>,
     /// Wilson 95% interval, high.
-    pub ci_high: f64,
+    pub ci_high: Option<f64>,
+    /// Mean steps of the episodes that ran.
     pub mean_steps: f64,
-    /// End reasons and their counts.
+    /// End reasons and their counts (every class).
     pub reasons: BTreeMap<String, u32>,
-    /// Episodes of the group that did not finish (interrupted, or never started).
+    /// The end reasons of the errors and their counts.
+    pub error_reasons: BTreeMap<String, u32>,
+    /// Episodes of the group with no outcome (never started, or killed).
     pub not_run: u32,
     pub planner_calls: u32,
     /// Planner calls served from the cache.
@@ -51,22 +61,30 @@ pub struct Row {
     pub wall_s: f64,
 }
 
+impl Row {
+    /// Episodes that ran to an end of their own: what the rate is over.
+    pub fn ran(&self) -> u32 {
+        self.successes + self.failures
+    }
+}
+
 /// What the finished episodes of a group came to.
 #[derive(Clone, Debug, Default)]
 pub struct Tally {
-    /// Episodes that finished (any end but `interrupted`).
-    pub episodes: u32,
     pub successes: u32,
-    /// Steps, summed.
+    pub failures: u32,
+    /// Episodes that ended in an error (interrupted ones too).
+    pub errors: u32,
+    /// Steps of the episodes that ran, summed.
     pub steps: u64,
     /// End reasons and their counts.
     pub reasons: BTreeMap<String, u32>,
+    /// End reasons of the errors and their counts.
+    pub error_reasons: BTreeMap<String, u32>,
     pub planner_calls: u32,
     pub cache_hits: u32,
     /// Episode wall time, summed, milliseconds.
     pub wall_ms: f64,
-    /// Episodes that ended `interrupted`: not run, not failed.
-    pub interrupted: u32,
     /// Episodes run now (the rest were found recorded whole).
     pub ran: u32,
 }
@@ -75,56 +93,72 @@ impl Tally {
     /// Counts one episode's outcome.
     pub fn add(&mut self, o: &Outcome, ran: bool) {
         self.ran += u32::from(ran);
-        if o.reason == EndReason::Interrupted {
-            self.interrupted += 1;
-            return;
+        let reason = o.reason.name().to_string();
+        match o.class() {
+            OutcomeClass::Success => self.successes += 1,
+            OutcomeClass::Failure => self.failures += 1,
+            OutcomeClass::Error => {
+                self.errors += 1;
+                *self.error_reasons.entry(reason.clone()).or_insert(0) += 1;
+            }
         }
-        self.episodes += 1;
-        self.successes += u32::from(o.success);
-        self.steps += u64::from(o.steps);
-        *self.reasons.entry(o.reason.name().to_string()).or_insert(0) += 1;
+        if o.class() != OutcomeClass::Error {
+            self.steps += u64::from(o.steps);
+        }
+        *self.reasons.entry(reason).or_insert(0) += 1;
         self.planner_calls += o.planner_calls;
         self.cache_hits += o.cache_hits;
         self.wall_ms += o.wall_ms;
     }
 
+    /// Episodes with an outcome.
+    pub fn episodes(&self) -> u32 {
+        self.successes + self.failures + self.errors
+    }
+
     /// Adds another group's counts.
     pub fn merge(&mut self, t: &Tally) {
-        self.episodes += t.episodes;
         self.successes += t.successes;
+        self.failures += t.failures;
+        self.errors += t.errors;
         self.steps += t.steps;
         for (k, v) in &t.reasons {
             *self.reasons.entry(k.clone()).or_insert(0) += v;
         }
+        for (k, v) in &t.error_reasons {
+            *self.error_reasons.entry(k.clone()).or_insert(0) += v;
+        }
         self.planner_calls += t.planner_calls;
         self.cache_hits += t.cache_hits;
         self.wall_ms += t.wall_ms;
-        self.interrupted += t.interrupted;
         self.ran += t.ran;
     }
 }
 
 /// A summary row of a group of episodes, of which `expected` were to run.
 pub fn row(family: &str, task: &str, variant: &str, t: &Tally, expected: u64) -> Row {
-    let (n, k) = (t.episodes, t.successes);
+    let (n, k) = (t.successes + t.failures, t.successes);
     let (lo, hi) = wilson(k, n);
     Row {
         family: family.into(),
         task: task.into(),
         variant: variant.into(),
-        episodes: n,
+        episodes: t.episodes(),
         successes: k,
-        rate: if n == 0 { 0.0 } else { k as f64 / n as f64 },
-        ci_low: lo,
-        ci_high: hi,
+        failures: t.failures,
+        errors: t.errors,
+        rate: (n > 0).then(|| k as f64 / n as f64),
+        ci_low: (n > 0).then_some(lo),
+        ci_high: (n > 0).then_some(hi),
         mean_steps: if n == 0 {
             0.0
         } else {
             t.steps as f64 / n as f64
         },
         reasons: t.reasons.clone(),
+        error_reasons: t.error_reasons.clone(),
         not_run: expected
-            .saturating_sub(u64::from(n))
+            .saturating_sub(u64::from(t.episodes()))
             .min(u64::from(u32::MAX)) as u32,
         planner_calls: t.planner_calls,
         cache_hits: t.cache_hits,
@@ -145,8 +179,12 @@ pub struct Summary {
     pub wall_s: f64,
     /// Episodes run now (the rest were recorded already).
     pub ran: usize,
-    /// Episodes that did not finish (interrupted, or not started): not counted in any rate.
+    /// Episodes with no outcome (not started, or killed): in no count.
     pub not_run: usize,
+    /// Episodes that ended in an error: in no rate.
+    pub errors: usize,
+    /// Error episodes found recorded and kept (not run again) by this run.
+    pub errors_kept: usize,
     /// Variants, in suite order.
     pub variants: Vec<String>,
     /// Per task and variant.
@@ -164,6 +202,7 @@ pub fn summarize(
     seeds: u32,
     opts: &EvalOptions,
     wall_s: f64,
+    errors_kept: usize,
 ) -> Summary {
     let mut variants: Vec<String> = vec![];
     let mut families: Vec<String> = vec![];
@@ -206,6 +245,7 @@ pub fn summarize(
     }
     let ran = tallies.iter().map(|t| t.ran as usize).sum();
     let not_run = tasks.iter().map(|r| r.not_run as usize).sum();
+    let errors = tasks.iter().map(|r| r.errors as usize).sum();
     Summary {
         suite: suite.into(),
         planner: opts.planner.record(),
@@ -213,22 +253,36 @@ pub fn summarize(
         wall_s,
         ran,
         not_run,
+        errors,
+        errors_kept,
         variants,
         tasks,
         families: fam_rows,
     }
 }
 
+/// A rate cell: the rate and its interval over the episodes that ran, and
+/// the errors beside it.
 fn pct(r: &Row) -> String {
-    if r.episodes == 0 {
-        return "-".into();
+    let rate = match (r.rate, r.ci_low, r.ci_high) {
+        (Some(p), Some(lo), Some(hi)) => {
+            format!("{:.1}% [{:.0}-{:.0}]", p * 100.0, lo * 100.0, hi * 100.0)
+        }
+        _ => "-".to_string(),
+    };
+    match r.errors {
+        0 => rate,
+        1 => format!("{rate} (1 error)"),
+        n => format!("{rate} ({n} errors)"),
     }
-    format!(
-        "{:.1}% [{:.0}-{:.0}]",
-        r.rate * 100.0,
-        r.ci_low * 100.0,
-        r.ci_high * 100.0
-    )
+}
+
+/// `planner_error 3, env_error 1`.
+fn counts(m: &BTreeMap<String, u32>, sep: &str) -> String {
+    m.iter()
+        .map(|(k, v)| format!("{k}{sep}{v}"))
+        .collect::<Vec<_>>()
+        .join(if sep == "=" { ";" } else { ", " })
 }
 
 impl Summary {
@@ -241,13 +295,36 @@ impl Summary {
             .and_then(|n| n.as_str())
             .unwrap_or("?");
         let n: u32 = self.tasks.iter().map(|r| r.episodes).sum();
+        let (ok, failed): (u32, u32) = self
+            .tasks
+            .iter()
+            .fold((0, 0), |(a, b), r| (a + r.successes, b + r.failures));
         s.push_str(&format!(
-            "planner `{planner}`, {n} episodes ({} run now), {} jobs, {:.1} s wall time\n\n",
-            self.ran, self.jobs, self.wall_s
+            "planner `{planner}`, {n} episodes ({} run now): {ok} successes, {failed} failures, {} errors; {} jobs, {:.1} s wall time\n\n",
+            self.ran, self.errors, self.jobs, self.wall_s
         ));
+        s.push_str("Rates are over the episodes that ran to an end (success or failure). Errors (a planner, env or spec error, a planner that gave up, an interrupt) are counted apart and in no rate.\n\n");
+        if self.errors > 0 {
+            let mut by = BTreeMap::new();
+            for r in &self.tasks {
+                for (k, v) in &r.error_reasons {
+                    *by.entry(k.clone()).or_insert(0) += v;
+                }
+            }
+            s.push_str(&format!(
+                "**{} episodes ended in an error** ({}){}: run the same eval with `--retry-errors` to run them again.\n\n",
+                self.errors,
+                counts(&by, " "),
+                if self.errors_kept > 0 {
+                    format!(", {} of them recorded before and kept", self.errors_kept)
+                } else {
+                    String::new()
+                }
+            ));
+        }
         if self.not_run > 0 {
             s.push_str(&format!(
-                "**{} episodes did not run** (interrupted): the rates below are of the {n} that finished; run the same eval again to resume.\n\n",
+                "**{} episodes did not run** (not started, or killed): run the same eval again to resume.\n\n",
                 self.not_run
             ));
         }
@@ -277,20 +354,26 @@ impl Summary {
             }
             s.push('\n');
         }
-        s.push_str("\n## By task\n\n| family | task | variant | episodes | success | 95% CI | mean steps | end reasons | planner calls | cache hits | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+        s.push_str("\n## By task\n\n| family | task | variant | episodes | successes | failures | errors | success | 95% CI | mean steps | end reasons | planner calls | cache hits | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for r in &self.tasks {
-            let reasons: Vec<String> = r.reasons.iter().map(|(k, v)| format!("{k} {v}")).collect();
+            let (rate, ci) = match (r.rate, r.ci_low, r.ci_high) {
+                (Some(p), Some(lo), Some(hi)) => (
+                    format!("{:.1}%", p * 100.0),
+                    format!("{:.0}-{:.0}%", lo * 100.0, hi * 100.0),
+                ),
+                _ => ("-".to_string(), "-".to_string()),
+            };
             s.push_str(&format!(
-                "| {} | {} | {} | {} | {:.1}% | {:.0}-{:.0}% | {:.1} | {} | {} | {} | {:.2} |\n",
+                "| {} | {} | {} | {} | {} | {} | {} | {rate} | {ci} | {:.1} | {} | {} | {} | {:.2} |\n",
                 r.family,
                 r.task,
                 r.variant,
                 r.episodes,
-                r.rate * 100.0,
-                r.ci_low * 100.0,
-                r.ci_high * 100.0,
+                r.successes,
+                r.failures,
+                r.errors,
                 r.mean_steps,
-                reasons.join(", "),
+                counts(&r.reasons, " "),
                 r.planner_calls,
                 r.cache_hits,
                 r.wall_s
@@ -302,22 +385,24 @@ impl Summary {
     /// The per-task rows as CSV.
     pub fn csv(&self) -> String {
         let mut s = String::from(
-            "family,task,variant,episodes,successes,rate,ci_low,ci_high,mean_steps,reasons,planner_calls,cache_hits,wall_s,not_run\n",
+            "family,task,variant,episodes,successes,failures,errors,rate,ci_low,ci_high,mean_steps,reasons,error_reasons,planner_calls,cache_hits,wall_s,not_run\n",
         );
         for r in self.tasks.iter().chain(&self.families) {
-            let reasons: Vec<String> = r.reasons.iter().map(|(k, v)| format!("{k}={v}")).collect();
             s.push_str(&format!(
-                "{},{},{},{},{},{:.4},{:.4},{:.4},{:.3},{},{},{},{:.3},{}\n",
+                "{},{},{},{},{},{},{},{},{},{},{:.3},{},{},{},{},{:.3},{}\n",
                 csv_field(&r.family),
                 csv_field(&r.task),
                 csv_field(&r.variant),
                 r.episodes,
                 r.successes,
-                r.rate,
-                r.ci_low,
-                r.ci_high,
+                r.failures,
+                r.errors,
+                num4(r.rate),
+                num4(r.ci_low),
+                num4(r.ci_high),
                 r.mean_steps,
-                csv_field(&reasons.join(";")),
+                csv_field(&counts(&r.reasons, "=")),
+                csv_field(&counts(&r.error_reasons, "=")),
                 r.planner_calls,
                 r.cache_hits,
                 r.wall_s,
@@ -341,6 +426,11 @@ impl Summary {
         )?;
         w("summary.csv", self.csv())
     }
+}
+
+/// A rate for CSV: four decimals, or empty when there is none.
+fn num4(x: Option<f64>) -> String {
+    x.map(|x| format!("{x:.4}")).unwrap_or_default()
 }
 
 fn csv_field(s: &str) -> String {

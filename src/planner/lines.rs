@@ -2,6 +2,7 @@
 //! search, the sub-goal list of the planned end state, and the thought of
 //! what is still to do, each rendered in the task's format.
 
+use super::GiveUp;
 use super::search::{PlanCache, holds, plan};
 use crate::compile::CompiledTask;
 use crate::env::world::{Support, World};
@@ -35,7 +36,8 @@ pub fn goal_sentences(
 }
 
 /// Text for a non-action planned kind (a goal list or a thought), given the
-/// world the planner believes in, the goal and the planned end state.
+/// world the planner believes in, the goal and the planned end state (a
+/// give-up when no plan reaches the goal).
 pub fn other_text(
     task: &CompiledTask,
     kind: usize,
@@ -43,10 +45,10 @@ pub fn other_text(
     goal: &Expr,
     start: &World,
     model: &dyn Environment,
-) -> String {
+) -> Result<String, GiveUp> {
     let fmt = &task.format.format;
     let k = &fmt.kinds[kind];
-    let planned = plan(model, belief, goal).map(|(_, end)| end);
+    let planned = Some(plan(model, belief, goal)?.1);
     for f in &k.forms {
         let slots: Vec<_> = f.pattern.slots().collect();
         let text = match slots.as_slice() {
@@ -82,29 +84,31 @@ pub fn other_text(
             _ => None,
         };
         if let Some(t) = text {
-            return format!("{}{}", k.join, t);
+            return Ok(format!("{}{}", k.join, t));
         }
     }
-    String::new()
+    Ok(String::new())
 }
 
 /// The next line a planner believing in `belief` writes for the kind
-/// `req` asks for (`start`: the world it believed in at the start).
+/// `req` asks for (`start`: the world it believed in at the start): the
+/// done form once the goal holds in the belief, a give-up when no plan
+/// reaches it.
 pub fn next_text(
     req: &super::PlanRequest,
     belief: &World,
     start: &World,
     cache: &mut PlanCache,
-) -> String {
+) -> Result<String, GiveUp> {
     let (task, kind, model, goal) = (req.task, req.kind, req.env, req.goal);
     if task.format.format.roles.action != Some(kind) {
         return other_text(task, kind, belief, goal, start, model);
     }
-    let next = cache.next(model, belief, goal);
-    let action = match next {
+    let action = match cache.next(model, belief, goal)? {
         Some(a) => a,
         None => Action::new(task.terminal_skill().unwrap_or("done"), &[]),
     };
-    task.action_text(kind, req.suffixes, &action)
-        .unwrap_or_default()
+    Ok(task
+        .action_text(kind, req.suffixes, &action)
+        .unwrap_or_default())
 }

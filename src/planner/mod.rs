@@ -83,6 +83,66 @@ pub enum PlannerError {
     Exhausted(String),
     /// The planner cannot do what the step needs (score without scoring, no candidates).
     Unsupported(String),
+    /// A built-in planner's search found no plan: the episode ends as
+    /// `planner_gave_up`, never as a done line.
+    GaveUp(GiveUp),
+}
+
+/// Why a search ended without a plan, and how far it got.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GiveUp {
+    /// What stopped it.
+    pub why: GiveUpReason,
+    /// States expanded.
+    pub expanded: usize,
+    /// The deepest state reached (actions from the start).
+    pub depth: usize,
+    /// Time spent searching, milliseconds.
+    pub ms: f64,
+}
+
+/// What stopped a search.
+#[derive(Clone, Debug, PartialEq)]
+pub enum GiveUpReason {
+    /// The budget of states ran out.
+    States(usize),
+    /// The time budget ran out (seconds).
+    Time(f64),
+    /// Every reachable state was searched: no plan exists from here.
+    NoPlan,
+    /// Every state within the depth bound was searched.
+    Depth(usize),
+    /// A recorded give-up played back: its detail as recorded.
+    Recorded(String),
+}
+
+impl GiveUp {
+    /// A recorded give-up (its detail), for replays.
+    pub fn recorded(detail: &str) -> GiveUp {
+        GiveUp {
+            why: GiveUpReason::Recorded(detail.to_string()),
+            expanded: 0,
+            depth: 0,
+            ms: 0.0,
+        }
+    }
+}
+
+impl std::fmt::Display for GiveUp {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let why = match &self.why {
+            GiveUpReason::Recorded(detail) => return f.write_str(detail),
+            GiveUpReason::States(n) => format!("its budget of {n} states ran out"),
+            GiveUpReason::Time(s) => format!("its time budget of {s} s ran out"),
+            GiveUpReason::NoPlan => "no plan reaches the goal from this state".to_string(),
+            GiveUpReason::Depth(d) => format!("no plan of at most {d} actions reaches the goal"),
+        };
+        write!(
+            f,
+            "the search gave up: {why} ({} states expanded, depth {}, {:.1} ms)",
+            self.expanded, self.depth, self.ms
+        )
+    }
 }
 
 impl std::fmt::Display for PlannerError {
@@ -93,6 +153,7 @@ impl std::fmt::Display for PlannerError {
             PlannerError::Server(why)
             | PlannerError::Exhausted(why)
             | PlannerError::Unsupported(why) => f.write_str(why),
+            PlannerError::GaveUp(g) => g.fmt(f),
         }
     }
 }

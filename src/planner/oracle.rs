@@ -21,7 +21,7 @@ impl Planner for Oracle {
             Some(t) => t,
             None => {
                 let world = req.env.world();
-                next_text(req, world, world, &mut self.cache)
+                next_text(req, world, world, &mut self.cache).map_err(PlannerError::GaveUp)?
             }
         };
         Ok(Completion {

@@ -1,6 +1,7 @@
 //! Planning on the env's noise-free model: weighted A* from a world state to
 //! one where the goal holds, guided by how much of the goal a state satisfies.
 
+use super::{GiveUp, GiveUpReason};
 use crate::env::world::{Reading, Support, World};
 use crate::env::{Action, Environment};
 use crate::lang::evaluator;
@@ -9,6 +10,7 @@ use crate::lang::expr::Expr;
 use crate::lang::expr::ExprKind;
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashSet};
+use std::time::Instant;
 
 /// Most actions a plan may take.
 pub const MAX_DEPTH: usize = 30;
@@ -135,15 +137,21 @@ pub struct PlanCache {
 
 impl PlanCache {
     /// The next action towards `goal` from `world`: the cached plan's, if
-    /// the world is where it expected to be, else a new plan's.
-    pub fn next(&mut self, model: &dyn Environment, world: &World, goal: &Expr) -> Option<Action> {
+    /// the world is where it expected to be, else a new plan's; `None` when
+    /// the goal holds already, an error when no plan was found.
+    pub fn next(
+        &mut self,
+        model: &dyn Environment,
+        world: &World,
+        goal: &Expr,
+    ) -> Result<Option<Action>, GiveUp> {
         let goal_key = format!("{goal:?}");
         let here = key(world);
         if self.goal == goal_key
             && let Some(i) = self.steps.iter().position(|(k, _)| *k == here)
         {
             self.steps.drain(..i);
-            return self.steps.first().map(|(_, a)| a.clone());
+            return Ok(self.steps.first().map(|(_, a)| a.clone()));
         }
         self.goal = goal_key;
         self.steps.clear();
@@ -155,16 +163,22 @@ impl PlanCache {
             self.steps.push((k, a));
             w = next;
         }
-        self.steps.first().map(|(_, a)| a.clone())
+        Ok(self.steps.first().map(|(_, a)| a.clone()))
     }
 }
 
 /// A short action sequence from `start` to a world where `goal` holds, and
 /// the world it ends in: weighted A* with the goal's [`progress`] as the
-/// heuristic (shortest first among equally promising states).
-pub fn plan(model: &dyn Environment, start: &World, goal: &Expr) -> Option<(Vec<Action>, World)> {
+/// heuristic (shortest first among equally promising states). Without a
+/// plan, says why the search gave up.
+pub fn plan(
+    model: &dyn Environment,
+    start: &World,
+    goal: &Expr,
+) -> Result<(Vec<Action>, World), GiveUp> {
+    let started = Instant::now();
     if holds(goal, start) {
-        return Some((vec![], start.clone()));
+        return Ok((vec![], start.clone()));
     }
     // The heuristic counts the moves still to make, roughly one per object.
     let scale = start.objects.len().max(1) as f64;
@@ -176,11 +190,21 @@ pub fn plan(model: &dyn Environment, start: &World, goal: &Expr) -> Option<(Vec<
     seen.insert(key(start));
     let mut frontier: BinaryHeap<Reverse<(i64, usize)>> = BinaryHeap::new();
     frontier.push(Reverse(((h(start) * 1000.0) as i64, 0)));
+    let (mut expanded, mut deepest, mut cut) = (0, 0, false);
+    let give_up = |why, expanded, depth| GiveUp {
+        why,
+        expanded,
+        depth,
+        ms: started.elapsed().as_secs_f64() * 1000.0,
+    };
     while let Some(Reverse((_, idx))) = frontier.pop() {
         let depth = nodes[idx].2;
+        deepest = deepest.max(depth);
         if depth >= MAX_DEPTH {
+            cut = true;
             continue;
         }
+        expanded += 1;
         let successors = model.successors(&nodes[idx].0);
         for (a, n) in successors {
             if !seen.insert(key(&n)) {
@@ -198,13 +222,18 @@ pub fn plan(model: &dyn Environment, start: &World, goal: &Expr) -> Option<(Vec<
                     cur = parent;
                 }
                 path.reverse();
-                return Some((path, nodes[child].0.clone()));
+                return Ok((path, nodes[child].0.clone()));
             }
             if nodes.len() > MAX_STATES {
-                return None;
+                return Err(give_up(GiveUpReason::States(MAX_STATES), expanded, deepest));
             }
             frontier.push(Reverse(((f * 1000.0) as i64, child)));
         }
     }
-    None
+    let why = if cut {
+        GiveUpReason::Depth(MAX_DEPTH)
+    } else {
+        GiveUpReason::NoPlan
+    };
+    Err(give_up(why, expanded, deepest))
 }

@@ -281,7 +281,7 @@ impl Planner for TextFeedback {
             return Err(PlannerError::Unsupported("no belief".into()));
         };
         // Its plan holds while what it believes comes out as planned.
-        let text = next_text(req, belief, start, &mut self.cache);
+        let text = next_text(req, belief, start, &mut self.cache).map_err(PlannerError::GaveUp)?;
         Ok(Completion {
             text,
             attempts: 1,

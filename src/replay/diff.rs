@@ -6,7 +6,7 @@
 use crate::error::Result;
 use crate::prompt::format::ACTION_KIND;
 use crate::record::{ACT, INVALID, transcript_files};
-use crate::record::{Event, Header, Outcome, Transcript};
+use crate::record::{Event, Header, Outcome, OutcomeClass, Transcript};
 use serde::Serialize;
 use similar::{Algorithm, DiffOp, capture_diff_slices};
 use std::collections::BTreeMap;
@@ -79,6 +79,8 @@ pub struct EpisodeDiff {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct OutcomeSummary {
     pub success: bool,
+    /// Success, failure or error.
+    pub class: OutcomeClass,
     /// End reason.
     pub reason: String,
     pub steps: u32,
@@ -88,6 +90,7 @@ impl From<&Outcome> for OutcomeSummary {
     fn from(o: &Outcome) -> Self {
         OutcomeSummary {
             success: o.success,
+            class: o.class(),
             reason: o.reason.name().into(),
             steps: o.steps,
         }
@@ -439,12 +442,7 @@ fn planner_summary(p: &Option<serde_json::Value>) -> String {
 
 fn outcome_text(o: &Option<OutcomeSummary>) -> String {
     match o {
-        Some(o) => format!(
-            "{} ({}, {} steps)",
-            if o.success { "success" } else { "failure" },
-            o.reason,
-            o.steps
-        ),
+        Some(o) => format!("{} ({}, {} steps)", o.class.name(), o.reason, o.steps),
         None => "unfinished".into(),
     }
 }
@@ -536,35 +534,84 @@ impl EpisodeDiff {
     }
 }
 
-/// Per task and variant, the success of two runs.
+/// Per task and variant, the outcomes of two runs.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RunRow {
     pub task: String,
     pub variant: String,
     /// Episodes in both runs.
     pub episodes: usize,
-    /// Success rate in A.
-    pub rate_a: f64,
-    /// Success rate in B.
-    pub rate_b: f64,
+    /// Outcomes in A.
+    pub a: Classes,
+    /// Outcomes in B.
+    pub b: Classes,
 }
 
-/// An episode whose outcome flipped.
+impl RunRow {
+    /// B's rate minus A's, when both have episodes that ran.
+    pub fn change(&self) -> Option<f64> {
+        Some(self.b.rate()? - self.a.rate()?)
+    }
+}
+
+/// How many episodes of a group ended in each class.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Classes {
+    pub successes: usize,
+    pub failures: usize,
+    pub errors: usize,
+}
+
+impl Classes {
+    /// Counts one outcome.
+    pub fn add(&mut self, c: OutcomeClass) {
+        match c {
+            OutcomeClass::Success => self.successes += 1,
+            OutcomeClass::Failure => self.failures += 1,
+            OutcomeClass::Error => self.errors += 1,
+        }
+    }
+
+    /// The success rate over the episodes that ran (not the errors).
+    pub fn rate(&self) -> Option<f64> {
+        let n = self.successes + self.failures;
+        (n > 0).then(|| self.successes as f64 / n as f64)
+    }
+
+    /// `75.0%`, with the errors beside it.
+    pub fn cell(&self) -> String {
+        let rate = self
+            .rate()
+            .map(|r| format!("{:.1}%", r * 100.0))
+            .unwrap_or_else(|| "-".into());
+        match self.errors {
+            0 => rate,
+            n => format!("{rate} ({n} errors)"),
+        }
+    }
+}
+
+/// An episode whose outcome class changed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Flip {
     /// Its path inside the runs.
     pub episode: String,
-    /// Succeeded in A.
-    pub success_a: bool,
-    /// Succeeded in B.
-    pub success_b: bool,
+    /// Its class in A.
+    pub a: OutcomeClass,
+    /// Its class in B.
+    pub b: OutcomeClass,
     /// Its first difference.
     pub first: String,
 }
 
-/// The difference of two eval runs.
+/// The difference of two eval runs: A is the first named, B the second;
+/// every change is B's number minus A's.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RunDiff {
+    /// Run A's directory.
+    pub a: String,
+    /// Run B's directory.
+    pub b: String,
     /// Nothing differs.
     pub same: bool,
     /// Per task and variant.
@@ -582,29 +629,36 @@ pub struct RunDiff {
 impl RunDiff {
     /// The diff as text.
     pub fn text(&self) -> String {
-        let mut s = String::from(
-            "| task | variant | episodes | A | B | change |\n|---|---|---|---|---|---|\n",
+        let mut s = format!(
+            "A: {}\nB: {}\nrates are over the episodes that ran (errors apart); change = B - A, in points\n\n",
+            self.a, self.b
         );
+        s.push_str("| task | variant | episodes | A | B | change |\n|---|---|---|---|---|---|\n");
         for r in &self.rows {
             s.push_str(&format!(
-                "| {} | {} | {} | {:.1}% | {:.1}% | {:+.1} |\n",
+                "| {} | {} | {} | {} | {} | {} |\n",
                 r.task,
                 r.variant,
                 r.episodes,
-                r.rate_a * 100.0,
-                r.rate_b * 100.0,
-                (r.rate_b - r.rate_a) * 100.0
+                r.a.cell(),
+                r.b.cell(),
+                r.change()
+                    .map(|c| format!("{:+.1}", c * 100.0))
+                    .unwrap_or_else(|| "-".into())
             ));
         }
         s.push_str(&format!(
-            "\n{} episodes differ; {} flipped outcome\n",
+            "\n{} episodes differ; {} changed outcome\n",
             self.different,
             self.flipped.len()
         ));
         for f in &self.flipped {
             s.push_str(&format!(
-                "  {}: {} -> {}; first: {}\n",
-                f.episode, f.success_a, f.success_b, f.first
+                "  {}: {} in A -> {} in B; first: {}\n",
+                f.episode,
+                f.a.name(),
+                f.b.name(),
+                f.first
             ));
         }
         for u in &self.unmatched {
@@ -637,7 +691,7 @@ pub fn diff_runs(a: &Path, b: &Path) -> Result<RunDiff> {
         .into_iter()
         .map(|p| (rel(b, &p), p))
         .collect();
-    let mut groups: BTreeMap<(String, String), (usize, usize, usize)> = BTreeMap::new();
+    let mut groups: BTreeMap<(String, String), (usize, Classes, Classes)> = BTreeMap::new();
     let mut flipped = vec![];
     let mut different = 0;
     let mut unmatched: Vec<String> = fa
@@ -679,14 +733,16 @@ pub fn diff_runs(a: &Path, b: &Path) -> Result<RunDiff> {
             .and_then(|n| n.as_str())
             .unwrap_or("default")
             .to_string();
-        let (sa, sb) = (
-            ta.outcome.as_ref().is_some_and(|o| o.success),
-            tb.outcome.as_ref().is_some_and(|o| o.success),
-        );
+        let class = |t: &Transcript| {
+            t.outcome
+                .as_ref()
+                .map_or(OutcomeClass::Error, Outcome::class)
+        };
+        let (sa, sb) = (class(&ta), class(&tb));
         let g = groups.entry((task, variant)).or_default();
         g.0 += 1;
-        g.1 += usize::from(sa);
-        g.2 += usize::from(sb);
+        g.1.add(sa);
+        g.2.add(sb);
         let d = diff(&ta, &tb);
         if !d.same {
             different += 1;
@@ -694,23 +750,25 @@ pub fn diff_runs(a: &Path, b: &Path) -> Result<RunDiff> {
         if sa != sb {
             flipped.push(Flip {
                 episode: name.clone(),
-                success_a: sa,
-                success_b: sb,
+                a: sa,
+                b: sb,
                 first: d.first().unwrap_or_else(|| "the outcome".into()),
             });
         }
     }
     let rows: Vec<RunRow> = groups
         .into_iter()
-        .map(|((task, variant), (n, ka, kb))| RunRow {
+        .map(|((task, variant), (n, a, b))| RunRow {
             task,
             variant,
             episodes: n,
-            rate_a: ka as f64 / n.max(1) as f64,
-            rate_b: kb as f64 / n.max(1) as f64,
+            a,
+            b,
         })
         .collect();
     Ok(RunDiff {
+        a: a.display().to_string(),
+        b: b.display().to_string(),
         same: different == 0 && unmatched.is_empty() && skipped.is_empty(),
         rows,
         flipped,

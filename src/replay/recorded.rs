@@ -7,15 +7,18 @@ use crate::env::world::World;
 use crate::env::{ActResult, Action, EnvError, Environment, ObserveContext};
 use crate::error::Result;
 use crate::lang::evaluator::Value;
-use crate::planner::{Completion, PlanRequest, Planner, PlannerError};
-use crate::record::{ACT, Transcript};
+use crate::planner::{Completion, GiveUp, PlanRequest, Planner, PlannerError};
+use crate::record::{ACT, EndReason, Transcript};
 use crate::run::human::{Human, Remark};
 use serde_json::{Map, Value as Json};
 use std::collections::{HashMap, VecDeque};
 
-/// Completions from a recording, in order.
+/// Completions from a recording, in order; after the last, the way the
+/// recorded planner ended (a give-up is given up again).
 pub struct RecordedPlanner {
     completions: VecDeque<String>,
+    /// The recorded give-up's detail, when the episode ended in one.
+    gave_up: Option<String>,
 }
 
 impl RecordedPlanner {
@@ -33,6 +36,11 @@ impl RecordedPlanner {
                 .filter(|e| e.step <= k)
                 .filter_map(|e| e.plan.as_ref().map(|p| p.completion.clone()))
                 .collect(),
+            gave_up: t
+                .outcome
+                .as_ref()
+                .filter(|o| o.reason == EndReason::PlannerGaveUp && k == u32::MAX)
+                .map(|o| o.detail.clone().unwrap_or_default()),
         }
     }
 
@@ -51,9 +59,12 @@ impl Planner for RecordedPlanner {
                 cache_hits: 1,
                 ..Completion::default()
             }),
-            None => Err(PlannerError::Exhausted(
-                "the recording has no more completions".into(),
-            )),
+            None => match &self.gave_up {
+                Some(detail) => Err(PlannerError::GaveUp(GiveUp::recorded(detail))),
+                None => Err(PlannerError::Exhausted(
+                    "the recording has no more completions".into(),
+                )),
+            },
         }
     }
 }

@@ -82,24 +82,31 @@ pub fn chart(rows: &[Row], variants: &[String]) -> Chart {
                 continue;
             };
             let x = x0 + vi as f64 * BAR_W;
-            let y = y_of(r.rate);
+            let y = y_of(r.rate.unwrap_or(0.0));
             bars.push(Bar {
                 x: x + 1.0,
                 y,
                 w: BAR_W - 2.0,
                 h: TOP + PLOT_H - y,
-                err_top: y_of(r.ci_high),
-                err_bottom: y_of(r.ci_low),
+                err_top: y_of(r.ci_high.unwrap_or(0.0)),
+                err_bottom: y_of(r.ci_low.unwrap_or(0.0)),
                 cx: x + BAR_W / 2.0,
                 fill: PALETTE[vi % PALETTE.len()],
-                label: format!(
-                    "{f} / {v}: {}/{} = {:.1}% [{:.1}-{:.1}]",
-                    r.successes,
-                    r.episodes,
-                    r.rate * 100.0,
-                    r.ci_low * 100.0,
-                    r.ci_high * 100.0
-                ),
+                label: match (r.rate, r.ci_low, r.ci_high) {
+                    (Some(p), Some(lo), Some(hi)) => format!(
+                        "{f} / {v}: {}/{} = {:.1}% [{:.1}-{:.1}]{}",
+                        r.successes,
+                        r.ran(),
+                        p * 100.0,
+                        lo * 100.0,
+                        hi * 100.0,
+                        match r.errors {
+                            0 => String::new(),
+                            n => format!(", {n} errors apart"),
+                        }
+                    ),
+                    _ => format!("{f} / {v}: none ran to an end, {} errors", r.errors),
+                },
             });
         }
     }

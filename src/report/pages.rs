@@ -7,7 +7,7 @@ use crate::error::{Error, Result};
 use crate::eval::{Row, Tally, row};
 use crate::prompt::format::Format;
 use crate::record::{ACT, Event, INVALID, Transcript, UNPARSED, prompt_hash};
-use crate::replay::diff::{EpisodeDiff, Flip, RunDiff, diff};
+use crate::replay::diff::{Classes, EpisodeDiff, Flip, RunDiff, diff};
 use minijinja::{Environment, Value, context};
 use serde::Serialize;
 use serde_json::Value as Json;
@@ -128,8 +128,21 @@ impl Tasks {
     }
 }
 
-fn pct(x: f64) -> String {
-    format!("{:.1}", x * 100.0)
+/// The outcome classes of some episodes (one without an outcome counts as
+/// nothing: it is listed apart as unfinished).
+fn classes(eps: &[&Episode]) -> Classes {
+    let mut c = Classes::default();
+    for e in eps {
+        if let Some(o) = &e.transcript.outcome {
+            c.add(o.class());
+        }
+    }
+    c
+}
+
+fn pct(x: Option<f64>) -> String {
+    x.map(|x| format!("{:.1}", x * 100.0))
+        .unwrap_or_else(|| "-".into())
 }
 
 fn view_row(r: &Row) -> Value {
@@ -139,6 +152,10 @@ fn view_row(r: &Row) -> Value {
         variant => r.variant.clone(),
         episodes => r.episodes,
         successes => r.successes,
+        failures => r.failures,
+        errors => r.errors,
+        ran => r.ran(),
+        error_reasons => r.error_reasons.iter().map(|(k, v)| format!("{k} {v}")).collect::<Vec<_>>().join(", "),
         rate_pct => pct(r.rate),
         ci_low_pct => pct(r.ci_low),
         ci_high_pct => pct(r.ci_high),
@@ -201,7 +218,7 @@ fn family_rows(run: &Run, variants: &[String], families: &[String]) -> Vec<Row> 
                     t.add(o, false);
                 }
             }
-            let expected = seeds.map_or(u64::from(t.episodes), |s| s * tasks_in(f));
+            let expected = seeds.map_or(u64::from(t.episodes()), |s| s * tasks_in(f));
             let name = f.map(String::as_str).unwrap_or("total");
             out.push(row(name, "*", v, &t, expected));
         }
@@ -297,17 +314,14 @@ pub fn index(run: &Run, base: &Base) -> Value {
                         .iter()
                         .filter(|e| &e.task == task && &e.variant == v)
                         .collect();
-                    let n = eps.len();
-                    let k = eps
-                        .iter()
-                        .filter(|e| e.transcript.outcome.as_ref().is_some_and(|o| o.success))
-                        .count();
-                    let rate = if n == 0 { 0.0 } else { k as f64 / n as f64 };
+                    let c = classes(&eps);
                     context! {
                         variant => v,
-                        successes => k,
-                        episodes => n,
-                        rate_pct => pct(rate),
+                        successes => c.successes,
+                        ran => c.successes + c.failures,
+                        errors => c.errors,
+                        episodes => eps.len(),
+                        rate_pct => pct(c.rate()),
                         href => format!("episodes.html#task={}&variant={}", href(task), href(v)),
                     }
                 })
@@ -611,30 +625,29 @@ fn last_prompt(task: &CompiledTask, t: &Transcript) -> (String, String, Option<S
 
 /// The change per task and variant, and the flipped episodes.
 pub fn run_diff(run: &Run, other: &Run, d: &RunDiff, base: &Base) -> Value {
-    let count = |r: &Run, task: &str, variant: &str| -> (usize, usize) {
+    let count = |r: &Run, task: &str, variant: &str| -> Classes {
         let eps: Vec<&Episode> = r
             .episodes
             .iter()
             .filter(|e| e.task == task && e.variant == variant)
             .collect();
-        let k = eps
-            .iter()
-            .filter(|e| e.transcript.outcome.as_ref().is_some_and(|o| o.success))
-            .count();
-        (k, eps.len())
+        classes(&eps)
     };
     let rows: Vec<Value> = d
         .rows
         .iter()
         .map(|r| {
-            let (ak, an) = count(run, &r.task, &r.variant);
-            let (bk, bn) = count(other, &r.task, &r.variant);
+            let (a, b) = (count(run, &r.task, &r.variant), count(other, &r.task, &r.variant));
+            let change = r.change();
             context! {
                 task => r.task.clone(),
                 variant => r.variant.clone(),
-                a_successes => ak, a_episodes => an, a_rate_pct => pct(r.rate_a),
-                b_successes => bk, b_episodes => bn, b_rate_pct => pct(r.rate_b),
-                delta_pct => format!("{:+.1}", (r.rate_b - r.rate_a) * 100.0),
+                a_successes => a.successes, a_ran => a.successes + a.failures, a_errors => a.errors,
+                a_rate_pct => pct(a.rate()),
+                b_successes => b.successes, b_ran => b.successes + b.failures, b_errors => b.errors,
+                b_rate_pct => pct(b.rate()),
+                delta_pct => change.map(|c| format!("{:+.1}", c * 100.0)).unwrap_or_else(|| "-".into()),
+                delta_sign => change.map(|c| if c > 0.0 { "up" } else if c < 0.0 { "down" } else { "same" }).unwrap_or("same"),
             }
         })
         .collect();
@@ -645,8 +658,8 @@ pub fn run_diff(run: &Run, other: &Run, d: &RunDiff, base: &Base) -> Value {
             let (variant, task, seed) = split_rel(&f.episode);
             context! {
                 task => task, variant => variant, seed => seed,
-                from => if f.success_a { "success" } else { "failure" },
-                to => if f.success_b { "success" } else { "failure" },
+                from => f.a.name(),
+                to => f.b.name(),
                 href => href(&diff_path(&f.episode)),
                 first => f.first.clone(),
             }

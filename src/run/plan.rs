@@ -191,6 +191,9 @@ impl Episode<'_> {
                 Err(e) if e == PlannerError::Interrupted || interrupted() => {
                     return Ok(Some((EndReason::Interrupted, Some(e.to_string()))));
                 }
+                Err(e @ PlannerError::GaveUp(_)) => {
+                    return Ok(Some((EndReason::PlannerGaveUp, Some(e.to_string()))));
+                }
                 Err(e) => return Ok(Some((EndReason::PlannerError, Some(e.to_string())))),
             };
             self.stats.count(&completion);
