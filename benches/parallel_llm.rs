@@ -47,6 +47,7 @@ fn main() {
             planner: planner.clone(),
             progress: false,
             retry_errors: false,
+            force_resume: false,
         };
         let before = server.requests();
         let t = Instant::now();

@@ -119,6 +119,7 @@ fn eval_throughput(c: &mut Criterion) {
                     planner: planner.clone(),
                     progress: false,
                     retry_errors: false,
+                    force_resume: false,
                 };
                 let done =
                     monologue::internals::eval::run(&units, suite.spec.seeds, &opts).unwrap();

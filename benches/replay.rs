@@ -26,6 +26,7 @@ fn record_run(out: &Path, planner: PlannerType) {
             planner: config.clone(),
             progress: false,
             retry_errors: false,
+            force_resume: false,
         };
         monologue::internals::eval::eval_suite(&mut c, &s, &opts).unwrap();
     }
@@ -48,7 +49,7 @@ fn replay_and_diff(c: &mut Criterion) {
         "replay 1,008 episodes (kitchen + sim), --env recorded",
         |bench| {
             bench.iter(|| {
-                let r = replay_dir(&a, EnvMode::Recorded, None).unwrap();
+                let r = replay_dir(&a, EnvMode::Recorded, &monologue::Against::Recorded).unwrap();
                 assert_eq!((r.episodes, r.identical), (1008, 1008));
             })
         },
@@ -57,7 +58,7 @@ fn replay_and_diff(c: &mut Criterion) {
         "replay 1,008 episodes (kitchen + sim), --env live",
         |bench| {
             bench.iter(|| {
-                let r = replay_dir(&a, EnvMode::Live, None).unwrap();
+                let r = replay_dir(&a, EnvMode::Live, &monologue::Against::Recorded).unwrap();
                 assert_eq!((r.episodes, r.identical), (1008, 1008));
             })
         },

@@ -16,6 +16,7 @@ mod error;
 mod eval;
 mod graph;
 mod lang;
+mod output;
 mod planner;
 mod prompt;
 mod record;
@@ -37,7 +38,9 @@ pub use eval::{EvalOptions, Summary, eval_suite};
 pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError, PlannerOptions};
 pub use record::{EndReason, Event, Header, Outcome, OutcomeClass, Transcript};
 pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};
-pub use replay::{EnvMode, Report, RunReport, fork, picture_at, replay, replay_dir, task_of};
+pub use replay::{
+    Against, EnvMode, Report, RunReport, fork, picture_at, replay, replay_dir, task_of,
+};
 pub use report::{ReportOptions, ReportStats, write_report};
 pub use run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
 pub use run::sink::{Memory, Recorder, Sink};
@@ -82,6 +85,10 @@ pub mod internals {
     /// See the crate's `lang` module.
     pub mod lang {
         pub use crate::lang::*;
+    }
+    /// See the crate's `output` module.
+    pub mod output {
+        pub use crate::output::*;
     }
     /// See the crate's `planner` module.
     pub mod planner {

@@ -3,7 +3,7 @@
 
 use clap::{Parser, Subcommand, ValueEnum};
 use monologue::{
-    Compiler, Difference, EndReason, EnvMode, Error, EvalOptions, Human, OutcomeClass,
+    Against, Compiler, Difference, EndReason, EnvMode, Error, EvalOptions, Human, OutcomeClass,
     PlannerConfig, PlannerOptions, Recorder, ReportOptions, Result, ScriptedHuman, SnapMode,
     SnapOptions, SpecKind, TerminalHuman, Transcript, VariantSpec, check_paths, eval_suite,
     first_line, first_prompt, interrupted, picture_at, run_episode, write_report,
@@ -158,8 +158,11 @@ enum Command {
         #[arg(long, value_enum, default_value_t = EnvArg::Recorded)]
         env: EnvArg,
         /// Replay against this task file instead of the recorded one.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "specs")]
         task: Option<PathBuf>,
+        /// Replay against the spec files under DIR as they are now (each recorded path's part below its folder named like DIR), not the files the episodes were recorded with.
+        #[arg(long, value_name = "DIR")]
+        specs: Option<PathBuf>,
         /// Replay the first K steps, then continue live with --planner.
         #[arg(long, requires_all = ["planner", "out"])]
         fork_at: Option<u32>,
@@ -449,17 +452,23 @@ fn run(cmd: Command) -> Result<ExitCode> {
             episode,
             env,
             task,
+            specs,
             fork_at,
             planner,
             out,
             llm,
             json,
-        } => match (fork_at, out) {
-            (Some(k), Some(out)) => {
-                fork(&episode, task.as_deref(), k, planner.as_deref(), &out, &llm)
+        } => {
+            let against = match (task, specs) {
+                (Some(t), _) => Against::Task(t),
+                (None, Some(d)) => Against::Specs(d),
+                (None, None) => Against::Recorded,
+            };
+            match (fork_at, out) {
+                (Some(k), Some(out)) => fork(&episode, &against, k, planner.as_deref(), &out, &llm),
+                _ => replay(&episode, env, &against, json),
             }
-            _ => replay(&episode, env, task.as_deref(), json),
-        },
+        }
         Command::Diff { a, b, json } => diff(&a, &b, json),
         Command::Graph { task, format } => graph(&task, format),
         Command::Import {
@@ -638,6 +647,7 @@ fn eval(
         planner: config,
         progress: true,
         retry_errors: resume.retry_errors,
+        force_resume: resume.force_resume,
     };
     on_ctrl_c();
     let summary = eval_suite(&mut c, &s, &opts)?;
@@ -679,6 +689,9 @@ struct ResumeArgs {
     /// Exit 0 even when episodes ended in an error (else exit 3).
     #[arg(long)]
     allow_errors: bool,
+    /// Resume although input files changed since the run began (recorded in its manifest).
+    #[arg(long)]
+    force_resume: bool,
 }
 
 fn cores() -> usize {
@@ -735,27 +748,28 @@ fn scene(
     Ok(ExitCode::SUCCESS)
 }
 
-fn replay(episode: &Path, env: EnvArg, task: Option<&Path>, json: bool) -> Result<ExitCode> {
+fn replay(episode: &Path, env: EnvArg, against: &Against, json: bool) -> Result<ExitCode> {
     let mode = match env {
         EnvArg::Recorded => EnvMode::Recorded,
         EnvArg::Live => EnvMode::Live,
     };
+    eprintln!("replaying {} {}", episode.display(), against.describe());
     if episode.is_dir() {
-        let r = monologue::replay_dir(episode, mode, task)?;
+        let r = monologue::replay_dir(episode, mode, against)?;
         print_report(json, &r, r.text())?;
         return Ok(verdict(r.all_identical()));
     }
     let recorded = Transcript::read(episode)?;
-    let t = monologue::task_of(&mut Compiler::new(), &recorded, Some(episode), task)?;
+    let t = monologue::task_of(&recorded, episode, against)?;
     let shown = episode.display().to_string();
-    let r = monologue::replay(&t, &recorded, mode, &shown, task.is_none())?;
+    let r = monologue::replay(&t, &recorded, mode, &shown, against.same_specs())?;
     print_report(json, &r, r.text())?;
     Ok(verdict(r.identical))
 }
 
 fn fork(
     episode: &Path,
-    task: Option<&Path>,
+    against: &Against,
     k: u32,
     planner: Option<&Path>,
     out: &Path,
@@ -763,7 +777,7 @@ fn fork(
 ) -> Result<ExitCode> {
     let recorded = Transcript::read(episode)?;
     let mut c = Compiler::new();
-    let t = monologue::task_of(&mut c, &recorded, Some(episode), task)?;
+    let t = monologue::task_of(&recorded, episode, against)?;
     let config = planner_config(&mut c, planner, llm)?;
     let mut p = config.open()?;
     let mut rec = Recorder::create(out, true)?;

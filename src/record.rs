@@ -3,6 +3,7 @@
 //! other part of the crate may use it.
 
 use crate::error::{Error, Result};
+use crate::spec::inputs::{Recorded, STORE};
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value as Json};
 use std::io::{BufRead, Write};
@@ -68,6 +69,11 @@ pub struct Header {
     /// Where an imported episode came from, and its place in that file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<Source>,
+    /// Every spec file the episode was made from (the task, the files it
+    /// extends, its env and format, prefixes, templates), relative to the
+    /// transcript's directory, with their content hashes.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub inputs: Vec<FileRef>,
 }
 
 /// A file and the SHA-256 of its content.
@@ -379,11 +385,46 @@ pub fn prompt_hash(text: &str) -> String {
     format!("blake3:{}", blake3::hash(text.as_bytes()).to_hex())
 }
 
-/// Hex SHA-256 of some bytes.
-pub fn sha256_hex(bytes: &[u8]) -> String {
-    use sha2::{Digest, Sha256};
-    let digest = Sha256::digest(bytes);
-    digest.iter().map(|b| format!("{b:02x}")).collect()
+pub use crate::spec::inputs::sha256_hex;
+
+/// The file that names what a run directory holds (see `eval::manifest`).
+pub const MANIFEST: &str = "manifest.json";
+
+/// The run directory a transcript belongs to: the nearest directory above
+/// it (at most a few levels) with a manifest and a store of inputs.
+pub fn run_dir_of(transcript: &Path) -> Option<PathBuf> {
+    transcript
+        .parent()?
+        .ancestors()
+        .take(6)
+        .find(|d| d.join(MANIFEST).is_file() && d.join(STORE).is_dir())
+        .map(Path::to_path_buf)
+}
+
+/// The files a recording was made from, as a loader reads them back: each
+/// at its recorded path (relative to the transcript's directory), from the
+/// run's store of inputs when the transcript is in a run directory, else
+/// from the path itself, and only with the recorded content. `None` for a
+/// transcript that names no inputs (made by an older version).
+pub fn recorded_inputs(transcript: &Path, header: &Header) -> Option<Recorded> {
+    if header.inputs.is_empty() {
+        return None;
+    }
+    let dir = transcript.parent().unwrap_or(Path::new(""));
+    let store = run_dir_of(transcript).map(|d| d.join(STORE));
+    let mut r = Recorded::new();
+    for f in &header.inputs {
+        let at = crate::spec::normalize(&dir.join(&f.path));
+        let mut places = vec![];
+        if let Some(s) = &store
+            && crate::spec::inputs::is_sha256(&f.sha256)
+        {
+            places.push(crate::spec::inputs::blob(s, &f.sha256));
+        }
+        places.push(at.clone());
+        r.add(at, f.sha256.clone(), places);
+    }
+    Some(r)
 }
 
 /// Why an episode ended.

@@ -45,7 +45,8 @@ fn domain(name: &str) {
             let t = record(&task, seed, &cfg, &out);
             let o = t.outcome.as_ref().unwrap();
             assert!(o.success, "{} seed {seed}: {o:?}", path.display());
-            let again = task_of(&mut c, &t, Some(&out), None).unwrap();
+            let again =
+                task_of(&t, &out, &monologue::internals::replay::Against::Recorded).unwrap();
             for mode in [EnvMode::Recorded, EnvMode::Live] {
                 let r = replay(&again, &t, mode, "x", true).unwrap();
                 assert!(

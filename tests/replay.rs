@@ -11,7 +11,7 @@ use common::{bin, planner, record, tmp};
 use monologue::internals::compile::Compiler;
 use monologue::internals::record::Transcript;
 use monologue::internals::replay::diff::{diff, diff_runs};
-use monologue::internals::replay::{EnvMode, What, fork, replay, replay_dir, task_of};
+use monologue::internals::replay::{Against, EnvMode, What, fork, replay, replay_dir, task_of};
 use monologue::internals::run::sink::Recorder;
 use monologue::internals::spec::types::PlannerType;
 use std::path::{Path, PathBuf};
@@ -50,7 +50,7 @@ fn every_shipped_task_replays_identically_at_seeds_0_to_2() {
                 let out = dir.join(format!("{}-{kind:?}-{seed}.jsonl", task.name));
                 let t = record(&task, seed, &cfg, &out);
                 // The task is found again from the header, as the CLI does.
-                let again = task_of(&mut c, &t, Some(&out), None).unwrap();
+                let again = task_of(&t, &out, &Against::Recorded).unwrap();
                 for mode in [EnvMode::Recorded, EnvMode::Live] {
                     let r = replay(&again, &t, mode, "x", true).unwrap();
                     assert!(
@@ -257,6 +257,7 @@ fn two_runs(dir: &Path, suite: &str) -> (PathBuf, PathBuf) {
             planner: planner(kind),
             progress: false,
             retry_errors: false,
+            force_resume: false,
         };
         monologue::internals::eval::eval_suite(&mut Compiler::new(), &suite, &opts).unwrap();
         dir.join(name)
@@ -272,7 +273,7 @@ fn whole_runs_replay_and_diff() {
     let dir = tmp("runs");
     let (a, b) = two_runs(&dir, "tests/fixtures/replay/suite.yaml");
     for mode in [EnvMode::Recorded, EnvMode::Live] {
-        let r = replay_dir(&a, mode, None).unwrap();
+        let r = replay_dir(&a, mode, &Against::Recorded).unwrap();
         assert!(r.episodes >= 8);
         assert_eq!(r.identical, r.episodes, "{}", r.text());
     }
@@ -301,7 +302,7 @@ fn whole_runs_replay_and_diff() {
     first_plan.plan.as_mut().unwrap().prompt_hash = "blake3:00".into();
     t.write(&deep.join("x.jsonl")).unwrap();
     std::fs::copy(&one, deep.join("y.jsonl")).unwrap();
-    let r = replay_dir(&broken, EnvMode::Recorded, None).unwrap();
+    let r = replay_dir(&broken, EnvMode::Recorded, &Against::Recorded).unwrap();
     assert_eq!((r.episodes, r.identical), (2, 1));
     assert_eq!(r.groups.len(), 1);
     assert_eq!(
@@ -506,11 +507,10 @@ fn recorded_real_model_episodes_replay_without_a_server() {
         monologue::internals::record::transcript_files(Path::new("tests/fixtures/real_llm"))
             .unwrap();
     assert!(files.len() >= 2, "{files:?}");
-    let mut c = Compiler::new();
     for f in files {
         let t = Transcript::read(&f).unwrap();
         assert_eq!(t.header.planner.as_ref().unwrap()["type"], "openai");
-        let task = task_of(&mut c, &t, Some(&f), None).unwrap();
+        let task = task_of(&t, &f, &Against::Recorded).unwrap();
         for mode in [EnvMode::Recorded, EnvMode::Live] {
             let r = replay(&task, &t, mode, "x", true).unwrap();
             assert!(r.identical, "{} {mode:?}:\n{}", f.display(), r.text());

@@ -66,6 +66,7 @@ fn closed_loop_feedback_beats_feedback_off_under_disturbances() {
         planner,
         progress: false,
         retry_errors: false,
+        force_resume: false,
     };
     let s = monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap();
     let total = |v: &str| {
@@ -144,6 +145,7 @@ fn oracle_eval(suite: &str, dir: &Path) -> monologue::internals::eval::Summary {
         planner: PlannerConfig::oracle(),
         progress: false,
         retry_errors: false,
+        force_resume: false,
     };
     monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap()
 }

@@ -83,9 +83,25 @@ impl Compiler {
         from: Option<Span>,
     ) -> Result<Arc<CompiledFormat>> {
         let key = normalize(path);
-        if let Some(f) = self.formats.get(&key) {
-            return Ok(f.clone());
+        if let Some((f, files)) = self.formats.get(&key) {
+            let (f, files) = (f.clone(), files.clone());
+            self.loader.touch(&files);
+            return Ok(f);
         }
+        self.loader.track();
+        let compiled = self.compile_format_untracked(path, from);
+        let files: Vec<PathBuf> = self.loader.tracked().into_iter().map(|(p, _)| p).collect();
+        let compiled = compiled?;
+        self.loader.touch(&files);
+        self.formats.insert(key, (compiled.clone(), files));
+        Ok(compiled)
+    }
+
+    fn compile_format_untracked(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+    ) -> Result<Arc<CompiledFormat>> {
         let loaded: Loaded<FormatSpec> = self.loader.load(path, from, SpecKind::Format)?;
         let (spec, root) = (&loaded.spec, &loaded.node);
         let mut diags: Vec<Diagnostic> = vec![];
@@ -144,7 +160,7 @@ impl Compiler {
         }
         let mut compiled = CompiledFormat {
             format,
-            path: key.clone(),
+            path: normalize(path),
             flow: spec.flow.clone(),
             kind_spans: vec![],
             cue_sources: vec![],
@@ -158,9 +174,7 @@ impl Compiler {
             compiled.form_sources.push(k.form_sources);
             compiled.when_sources.push(k.when_sources);
         }
-        let compiled = Arc::new(compiled);
-        self.formats.insert(key, compiled.clone());
-        Ok(compiled)
+        Ok(Arc::new(compiled))
     }
 
     /// One kind: its name, forms, cue and layout, checked.

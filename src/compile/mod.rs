@@ -53,7 +53,8 @@ pub struct CompiledSuite {
 pub struct Compiler {
     /// The loader and its sources.
     pub loader: Loader,
-    formats: HashMap<PathBuf, Arc<CompiledFormat>>,
+    /// Formats compiled so far, with the files each was read from.
+    formats: HashMap<PathBuf, (Arc<CompiledFormat>, Vec<PathBuf>)>,
     /// Warnings of everything compiled so far (each once).
     warnings: Vec<Diagnostic>,
 }
@@ -62,6 +63,14 @@ impl Compiler {
     /// A fresh compiler.
     pub fn new() -> Compiler {
         Compiler::default()
+    }
+
+    /// A compiler that reads the files of a recording (see [`Loader::with_recorded`]).
+    pub fn with_recorded(inputs: crate::spec::inputs::Recorded) -> Compiler {
+        Compiler {
+            loader: Loader::with_recorded(inputs),
+            ..Compiler::default()
+        }
     }
 
     /// Warnings of what compiled so far.
@@ -349,12 +358,41 @@ impl Compiler {
         if variants.is_empty() {
             variants.push(VariantSpec::default());
         }
+        // Task name -> the suite entry that named it: transcripts go to
+        // VARIANT/TASK/seed-N.jsonl, so two tasks of one name would overwrite
+        // each other's.
+        let mut names: HashMap<String, (Span, PathBuf)> = HashMap::new();
         for (family, files) in &spec.families {
             for f in files {
                 let p = self.loader.resolve_spanned(f);
                 let mut ok = true;
-                for v in &variants {
-                    if let Err(e) = self.compile_task_with(&p, Some(f.span), v) {
+                for (vi, v) in variants.iter().enumerate() {
+                    let compiled = self.compile_task_with(&p, Some(f.span), v);
+                    if vi == 0
+                        && let Ok(t) = &compiled
+                    {
+                        match names.get(&t.name) {
+                            Some((first, first_path)) => {
+                                let (line, _) =
+                                    self.loader.sources.file(first.file).line_col(first.start);
+                                diags.push(
+                                    self.diag(
+                                        f.span,
+                                        format!(
+                                            "a second task named `{}`: its transcripts would overwrite those of `{}` (line {line})",
+                                            t.name,
+                                            first_path.display()
+                                        ),
+                                    )
+                                    .with_hint("every task of a suite needs its own `name:` (transcripts go to VARIANT/TASK/seed-N.jsonl)"),
+                                );
+                            }
+                            None => {
+                                names.insert(t.name.clone(), (f.span, p.clone()));
+                            }
+                        }
+                    }
+                    if let Err(e) = compiled {
                         ok = false;
                         for d in e.diagnostics() {
                             if !diags.contains(d) {

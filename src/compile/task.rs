@@ -71,6 +71,8 @@ pub struct CompiledTask {
     pub interjection_goals: Vec<Option<Expr>>,
     /// Reset parameters for a process env.
     pub env_params: serde_json::Map<String, serde_json::Value>,
+    /// Every file it was compiled from, with its SHA-256, in first-read order.
+    pub inputs: Vec<(PathBuf, String)>,
 }
 
 impl CompiledTask {
@@ -94,8 +96,23 @@ impl Compiler {
         self.compile_task_with(path, from, &VariantSpec::default())
     }
 
-    /// Compiles a task with a suite variant's changes (feedback channels, disturbances on or off).
+    /// Compiles a task with a suite variant's changes (feedback channels,
+    /// disturbances on or off), noting every file it reads.
     pub fn compile_task_with(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        variant: &VariantSpec,
+    ) -> Result<CompiledTask> {
+        self.loader.track();
+        let task = self.compile_task_untracked(path, from, variant);
+        let inputs = self.loader.tracked();
+        let mut task = task?;
+        task.inputs = inputs;
+        Ok(task)
+    }
+
+    fn compile_task_untracked(
         &mut self,
         path: &Path,
         from: Option<Span>,
@@ -182,6 +199,7 @@ impl Compiler {
             human: spec.human.clone().unwrap_or_default(),
             interjection_goals,
             env_params: spec.env_params.clone(),
+            inputs: vec![],
         })
     }
 

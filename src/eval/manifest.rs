@@ -6,17 +6,18 @@
 
 use crate::error::{Error, Result};
 use crate::record::{FileRef, relative_path, sha256_hex};
+use crate::source::MAX_SPEC_BYTES;
+use crate::spec::inputs::{STORE, blob, first_change, short};
 use serde::{Deserialize, Serialize};
 use serde_json::Value as Json;
 use std::io::{Read, Seek, Write};
 use std::path::{Path, PathBuf};
 
-/// The file that names what a run directory holds.
-pub const MANIFEST: &str = "manifest.json";
+pub use crate::record::MANIFEST;
 /// The file an eval holds an exclusive lock on while it writes.
 pub const LOCK: &str = ".lock";
-/// Version of the manifest's layout.
-pub const MANIFEST_SCHEMA: u32 = 1;
+/// Version of the manifest's layout (2: the inputs and their store).
+pub const MANIFEST_SCHEMA: u32 = 2;
 
 /// What an eval directory was made with.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -39,6 +40,33 @@ pub struct Manifest {
     pub variants: Vec<Json>,
     /// Seeds 0..N per task and variant.
     pub seeds: u32,
+    /// Every file the run's episodes depend on (the suite, the planner
+    /// file, and each task's files), relative to the run directory, with
+    /// content hashes; a copy of each is in `inputs/`, named by its hash.
+    #[serde(default)]
+    pub inputs: Vec<FileRef>,
+    /// Resumes that went on with changed inputs (`--force-resume`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub forced: Vec<Forced>,
+    /// Runs that re-ran the errored episodes (`--retry-errors`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub retries: Vec<Retry>,
+}
+
+/// A resume that went on although inputs had changed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Forced {
+    /// What had changed, in words (file and field).
+    pub changes: Vec<String>,
+}
+
+/// A `--retry-errors` run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Retry {
+    /// Episodes with an error outcome it found recorded and ran again.
+    pub errors: usize,
 }
 
 /// A task of a suite in a manifest.
@@ -113,10 +141,40 @@ impl Manifest {
         }
         None
     }
-}
 
-fn short(h: &str) -> &str {
-    h.get(..12).unwrap_or(h)
+    /// The inputs of `self` that `other` has with other content or not at
+    /// all, and those only `other` has: `(path, hash here, hash there)`.
+    /// Files are matched by content first: the same files seen from
+    /// another directory are the same inputs.
+    pub fn input_changes(&self, other: &Manifest) -> Vec<(String, Option<String>, Option<String>)> {
+        let theirs: std::collections::HashSet<&str> =
+            other.inputs.iter().map(|f| f.sha256.as_str()).collect();
+        let ours: std::collections::HashSet<&str> =
+            self.inputs.iter().map(|f| f.sha256.as_str()).collect();
+        let mut out = vec![];
+        for f in self
+            .inputs
+            .iter()
+            .filter(|f| !theirs.contains(f.sha256.as_str()))
+        {
+            let now = other.inputs.iter().find(|g| g.path == f.path);
+            out.push((
+                f.path.clone(),
+                Some(f.sha256.clone()),
+                now.map(|g| g.sha256.clone()),
+            ));
+        }
+        for g in other
+            .inputs
+            .iter()
+            .filter(|g| !ours.contains(g.sha256.as_str()))
+        {
+            if !self.inputs.iter().any(|f| f.path == g.path) {
+                out.push((g.path.clone(), None, Some(g.sha256.clone())));
+            }
+        }
+        out
+    }
 }
 
 fn file_name(p: &str) -> String {
@@ -168,25 +226,110 @@ pub fn read(out: &Path) -> Result<Option<Manifest>> {
 }
 
 /// Makes `out` a run directory of `manifest`: writes the manifest into an
-/// empty or new directory, or checks that the one there is the same run.
-pub fn claim(out: &Path, manifest: &Manifest) -> Result<()> {
+/// empty or new directory, or checks that the one there is the same run
+/// (with `force`, changed inputs are let through and recorded). Returns
+/// the manifest now in force.
+pub fn claim(out: &Path, manifest: &Manifest, force: bool) -> Result<Manifest> {
     match read(out)? {
-        Some(existing) => match existing.difference(manifest) {
-            None => Ok(()),
-            Some((field, was, now)) => Err(Error::input(format!(
-                "{} holds another run: its {field} is {was}, this eval's is {now}; \
-                 resume only with the same suite, tasks, planner, variants and seeds, \
-                 or write this one to a new --out",
-                out.display()
-            ))),
-        },
+        Some(existing) => {
+            if let Some((field, was, now)) = existing.difference(manifest) {
+                return Err(Error::input(format!(
+                    "{} holds another run: its {field} is {was}, this eval's is {now}; \
+                     resume only with the same suite, tasks, planner, variants and seeds, \
+                     or write this one to a new --out",
+                    out.display()
+                )));
+            }
+            let changes = describe_changes(out, &existing, manifest);
+            if changes.is_empty() {
+                let mut kept = manifest.clone();
+                kept.forced = existing.forced;
+                kept.retries = existing.retries;
+                kept.inputs = existing.inputs;
+                return Ok(kept);
+            }
+            if !force {
+                return Err(Error::input(format!(
+                    "{} was run with other inputs: {}; its episodes and this eval's would mix in one summary. \
+                     Write this eval to a new --out, or resume anyway with --force-resume (recorded in the manifest)",
+                    out.display(),
+                    changes.join("; ")
+                )));
+            }
+            let mut next = manifest.clone();
+            next.retries = existing.retries;
+            next.forced = existing.forced;
+            next.forced.push(Forced { changes });
+            write(out, &next)?;
+            Ok(next)
+        }
         None if has_transcripts(out) => Err(Error::input(format!(
             "{} holds transcripts but no {MANIFEST} (not an eval of this version, or not an eval); \
              write this eval to a new --out",
             out.display()
         ))),
-        None => write(out, manifest),
+        None => {
+            write(out, manifest)?;
+            Ok(manifest.clone())
+        }
     }
+}
+
+/// Each changed input in words: the file, and the first key (or line)
+/// that differs, read from the run's copy of the old version.
+fn describe_changes(out: &Path, was: &Manifest, now: &Manifest) -> Vec<String> {
+    let store = out.join(STORE);
+    was.input_changes(now)
+        .into_iter()
+        .map(|(rel, old, new)| (crate::spec::normalize(&out.join(&rel)), old, new))
+        .map(|(at, old, new)| (at.display().to_string(), at, old, new))
+        .map(|(path, at, old, new)| match (old, new) {
+            (Some(old), Some(new)) => {
+                let before = crate::source::read_text(&blob(&store, &old), MAX_SPEC_BYTES);
+                let after = crate::source::read_text(&at, MAX_SPEC_BYTES);
+                match (before, after) {
+                    (Ok(b), Ok(a)) => format!("{path} changed ({})", first_change(&b, &a)),
+                    _ => format!("{path} changed (sha256 {} -> {})", short(&old), short(&new)),
+                }
+            }
+            (Some(_), None) => format!("{path} is no longer used"),
+            (None, _) => format!("{path} is new"),
+        })
+        .collect()
+}
+
+/// Copies each input into the run's store (`inputs/`, by content hash),
+/// unless a copy with that content is there; refuses a store entry that
+/// is not a regular file.
+pub fn store_inputs(out: &Path, files: &[(PathBuf, String)]) -> Result<()> {
+    let store = out.join(STORE);
+    crate::output::create_dir_within(out, &store)?;
+    for (path, sha) in files {
+        let at = blob(&store, sha);
+        if let Ok(text) = crate::source::read_text(&at, MAX_SPEC_BYTES)
+            && sha256_hex(text.as_bytes()) == *sha
+        {
+            continue;
+        }
+        let text =
+            crate::source::read_text(path, MAX_SPEC_BYTES).map_err(|e| Error::read(path, &e))?;
+        if sha256_hex(text.as_bytes()) != *sha {
+            return Err(Error::input(format!(
+                "{} changed while the eval started (sha256 {} when compiled, {} now); run it again",
+                path.display(),
+                short(sha),
+                short(&sha256_hex(text.as_bytes()))
+            )));
+        }
+        crate::output::write_file(&at, text.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// Records a `--retry-errors` run in the manifest.
+pub fn record_retry(out: &Path, manifest: &mut Manifest, errors: usize) -> Result<()> {
+    manifest.retries.push(Retry { errors });
+    write(out, manifest)
 }
 
 fn has_transcripts(out: &Path) -> bool {
@@ -194,11 +337,8 @@ fn has_transcripts(out: &Path) -> bool {
 }
 
 fn write(out: &Path, manifest: &Manifest) -> Result<()> {
-    let path = out.join(MANIFEST);
     let body = serde_json::to_string_pretty(manifest).map_err(|e| Error::run(e.to_string()))?;
-    let tmp = out.join(format!("{MANIFEST}.partial"));
-    std::fs::write(&tmp, body + "\n").map_err(|e| Error::io(tmp.display(), e))?;
-    std::fs::rename(&tmp, &path).map_err(|e| Error::io(path.display(), e))
+    crate::output::write_file(&out.join(MANIFEST), (body + "\n").as_bytes())
 }
 
 /// An exclusive hold on a run directory, released when dropped.

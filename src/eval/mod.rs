@@ -12,7 +12,7 @@ use crate::cancel::interrupted;
 use crate::compile::{CompiledSuite, CompiledTask, Compiler};
 use crate::error::{Error, Result};
 use crate::planner::PlannerConfig;
-use crate::record::{EndReason, Outcome, Transcript};
+use crate::record::{EndReason, FileRef, Outcome, Transcript, sha256_hex};
 use crate::run::human::Scripted;
 use crate::run::sink::Recorder;
 use crate::spec::types::VariantSpec;
@@ -66,6 +66,8 @@ pub struct EvalOptions {
     pub progress: bool,
     /// Run again the episodes recorded with an error outcome (else kept).
     pub retry_errors: bool,
+    /// Resume although inputs changed (recorded in the manifest).
+    pub force_resume: bool,
 }
 
 /// What a run of a suite did.
@@ -75,6 +77,8 @@ pub struct Ran {
     pub tallies: Vec<Tally>,
     /// Episodes recorded before with an error outcome, kept as they were.
     pub errors_kept: usize,
+    /// Episodes recorded before with an error outcome, run again.
+    pub retried: usize,
 }
 
 impl Ran {
@@ -118,23 +122,39 @@ pub fn episode_path(out: &Path, unit: &Unit, seed: u64) -> PathBuf {
         .join(format!("seed-{seed:04}.jsonl"))
 }
 
-/// A transcript recorded whole (with an outcome that is not `interrupted`,
-/// and not an error when `retry_errors`), if there is one.
-fn recorded_whole(
-    path: &Path,
-    task: &CompiledTask,
-    seed: u64,
-    retry_errors: bool,
-) -> Option<Outcome> {
-    let t = Transcript::read(path).ok()?;
+/// What an episode's transcript says about running it.
+enum Found {
+    /// Nothing whole of this task and seed: run it.
+    Nothing,
+    /// Recorded whole: kept.
+    Whole(Outcome),
+    /// Recorded with an error outcome, and errors are retried: run again.
+    Error,
+}
+
+/// What is recorded at `path` for this task and seed: a whole episode
+/// (an outcome that is not `interrupted`), or one to retry.
+fn recorded(path: &Path, task: &CompiledTask, seed: u64, retry_errors: bool) -> Found {
+    let Ok(t) = Transcript::read(path) else {
+        return Found::Nothing;
+    };
     let same_task = t
         .header
         .task
         .as_ref()
         .is_some_and(|f| f.sha256 == task.sha256);
-    let o = t.outcome?;
-    let keep = o.reason != EndReason::Interrupted && !(retry_errors && o.reason.is_error());
-    (same_task && t.header.seed == Some(seed) && keep).then_some(o)
+    match t.outcome {
+        Some(o) if same_task && t.header.seed == Some(seed) => {
+            if o.reason == EndReason::Interrupted {
+                Found::Nothing
+            } else if retry_errors && o.reason.is_error() {
+                Found::Error
+            } else {
+                Found::Whole(o)
+            }
+        }
+        _ => Found::Nothing,
+    }
 }
 
 /// Seeds per task and variant, checked.
@@ -159,7 +179,7 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
     let stop = AtomicBool::new(false);
     let tallies: Mutex<Vec<Tally>> = Mutex::new(vec![Tally::default(); units.len()]);
     let failure: Mutex<Option<Error>> = Mutex::new(None);
-    let errors_kept = AtomicU64::new(0);
+    let (errors_kept, retried) = (AtomicU64::new(0), AtomicU64::new(0));
     let record = opts.planner.record();
     let workers = opts.planner.workers(opts.jobs).min(total.max(1) as usize);
     let fail = |e: Error| {
@@ -188,15 +208,19 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
                     let (i, seed) = ((k / u64::from(seeds)) as usize, k % u64::from(seeds));
                     let unit = &units[i];
                     let path = episode_path(&opts.out, unit, seed);
-                    let result = match recorded_whole(&path, &unit.task, seed, opts.retry_errors) {
-                        Some(outcome) => {
+                    let result = match recorded(&path, &unit.task, seed, opts.retry_errors) {
+                        Found::Whole(outcome) => {
                             if outcome.reason.is_error() {
                                 errors_kept.fetch_add(1, Ordering::SeqCst);
                             }
                             Ok((outcome, false))
                         }
-                        None => {
-                            run_one(unit, seed, &path, planner.as_mut(), &record).map(|o| (o, true))
+                        found => {
+                            if matches!(found, Found::Error) {
+                                retried.fetch_add(1, Ordering::SeqCst);
+                            }
+                            run_one(unit, seed, &opts.out, &path, planner.as_mut(), &record)
+                                .map(|o| (o, true))
                         }
                     };
                     match result {
@@ -224,6 +248,7 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
     Ok(Ran {
         tallies,
         errors_kept: errors_kept.into_inner() as usize,
+        retried: retried.into_inner() as usize,
     })
 }
 
@@ -240,10 +265,14 @@ impl Drop for CloseIdle {
 fn run_one(
     unit: &Unit,
     seed: u64,
+    out: &Path,
     path: &Path,
     planner: &mut dyn crate::planner::Planner,
     record: &serde_json::Value,
 ) -> Result<Outcome> {
+    if let Some(dir) = path.parent() {
+        crate::output::create_dir_within(out, dir)?;
+    }
     let mut rec = Recorder::create(path, false)?;
     let mut human = Scripted::new(&unit.task.human);
     let setup = crate::run::Setup {
@@ -297,6 +326,13 @@ pub fn manifest_of(
         }
     }
     let planner = opts.planner.record();
+    let inputs = inputs_of(suite, units, opts)?
+        .iter()
+        .map(|(p, h)| FileRef {
+            path: crate::record::relative_path(p, out),
+            sha256: h.clone(),
+        })
+        .collect();
     Ok(Manifest {
         schema: manifest::MANIFEST_SCHEMA,
         monologue: env!("CARGO_PKG_VERSION").to_string(),
@@ -307,7 +343,43 @@ pub fn manifest_of(
         planner,
         variants,
         seeds,
+        inputs,
+        forced: vec![],
+        retries: vec![],
     })
+}
+
+/// Every file a run depends on, once, with its hash: the suite, the
+/// planner file and the script it names, then each task's files.
+pub fn inputs_of(
+    suite: &CompiledSuite,
+    units: &[Unit],
+    opts: &EvalOptions,
+) -> Result<Vec<(PathBuf, String)>> {
+    let mut files: Vec<(PathBuf, String)> = vec![];
+    let mut add = |p: PathBuf, h: String| {
+        if !files.iter().any(|(q, _)| *q == p) {
+            files.push((p, h));
+        }
+    };
+    let mut own = vec![suite.path.clone()];
+    if let Some(p) = &opts.planner.path {
+        own.push(crate::spec::normalize(p));
+        if let Some(f) = &opts.planner.spec.file {
+            own.push(crate::planner::relative_to(Some(p), f));
+        }
+    }
+    for p in own {
+        let text = crate::source::read_text(&p, crate::source::MAX_TRANSCRIPT_BYTES)
+            .map_err(|e| Error::read(&p, &e))?;
+        add(p, sha256_hex(text.as_bytes()));
+    }
+    for u in units {
+        for (p, h) in &u.task.inputs {
+            add(p.clone(), h.clone());
+        }
+    }
+    Ok(files)
 }
 
 /// Compiles, runs and summarizes a suite into `opts.out`: takes the
@@ -317,10 +389,18 @@ pub fn eval_suite(c: &mut Compiler, suite: &CompiledSuite, opts: &EvalOptions) -
     let seeds = seeds_of(suite.spec.seeds, opts)?;
     let units = units(c, suite)?;
     let _lock = DirLock::take(&opts.out)?;
-    manifest::claim(&opts.out, &manifest_of(suite, &units, opts, seeds)?)?;
+    let mut manifest = manifest::claim(
+        &opts.out,
+        &manifest_of(suite, &units, opts, seeds)?,
+        opts.force_resume,
+    )?;
+    manifest::store_inputs(&opts.out, &inputs_of(suite, &units, opts)?)?;
     let started = Instant::now();
     let ran = run(&units, suite.spec.seeds, opts)?;
-    let summary = summarize(
+    if opts.retry_errors {
+        manifest::record_retry(&opts.out, &mut manifest, ran.retried)?;
+    }
+    let mut summary = summarize(
         &suite.spec.name,
         &units,
         &ran.tallies,
@@ -329,6 +409,11 @@ pub fn eval_suite(c: &mut Compiler, suite: &CompiledSuite, opts: &EvalOptions) -
         started.elapsed().as_secs_f64(),
         ran.errors_kept,
     );
+    summary.forced = manifest
+        .forced
+        .iter()
+        .flat_map(|f| f.changes.clone())
+        .collect();
     summary.write(&opts.out)?;
     Ok(summary)
 }

@@ -185,6 +185,10 @@ pub struct Summary {
     pub errors: usize,
     /// Error episodes found recorded and kept (not run again) by this run.
     pub errors_kept: usize,
+    /// Input changes resumes went on with (`--force-resume`): the episodes
+    /// of this run were not all made from the same files.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub forced: Vec<String>,
     /// Variants, in suite order.
     pub variants: Vec<String>,
     /// Per task and variant.
@@ -255,6 +259,7 @@ pub fn summarize(
         not_run,
         errors,
         errors_kept,
+        forced: vec![],
         variants,
         tasks,
         families: fam_rows,
@@ -320,6 +325,12 @@ impl Summary {
                 } else {
                     String::new()
                 }
+            ));
+        }
+        if !self.forced.is_empty() {
+            s.push_str(&format!(
+                "**Resumed with changed inputs** (`--force-resume`): {}. Episodes recorded before and after the change are counted together.\n\n",
+                self.forced.join("; ")
             ));
         }
         if self.not_run > 0 {
@@ -415,10 +426,8 @@ impl Summary {
     /// Writes summary.md, summary.json and summary.csv into `dir`.
     pub fn write(&self, dir: &Path) -> Result<()> {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir.display(), e))?;
-        let w = |name: &str, body: String| {
-            let p = dir.join(name);
-            std::fs::write(&p, body).map_err(|e| Error::io(p.display(), e))
-        };
+        let w =
+            |name: &str, body: String| crate::output::write_file(&dir.join(name), body.as_bytes());
         w("summary.md", self.markdown())?;
         w(
             "summary.json",

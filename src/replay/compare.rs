@@ -2,7 +2,6 @@
 //! differ, what differs there (the path, the prompt, a line's rendering, a
 //! parse, feedback, the end), in words and as a unified diff.
 
-use super::EnvMode;
 use crate::prompt::format::{Format, TextBuilder};
 use crate::record::{ACT, Event, INVALID, Outcome, Transcript, sha256_hex};
 use serde::Serialize;
@@ -82,7 +81,6 @@ pub fn compare(
     recorded: &Transcript,
     replayed: &[Event],
     outcome: Option<&Outcome>,
-    mode: EnvMode,
     prefix_now: &str,
 ) -> Option<Divergence> {
     let c = Comparison {
@@ -94,7 +92,7 @@ pub fn compare(
     let n = recorded.events.len().max(replayed.len());
     (0..n)
         .find_map(|i| c.event(i))
-        .or_else(|| outcome_divergence(recorded.outcome.as_ref(), outcome, mode))
+        .or_else(|| outcome_divergence(recorded.outcome.as_ref(), outcome))
 }
 
 /// One recording and its replay, compared event by event.
@@ -225,15 +223,14 @@ impl Comparison<'_> {
 }
 
 /// A different end: reason or steps (and, with live feedback, success).
+/// The outcomes differ in success, end reason or steps (in either mode: a
+/// recorded replay recomputes the world, see `RecordedEnv`).
 fn outcome_divergence(
     recorded: Option<&Outcome>,
     replayed: Option<&Outcome>,
-    mode: EnvMode,
 ) -> Option<Divergence> {
     let (a, b) = (recorded?, replayed?);
-    let differs = a.reason != b.reason
-        || a.steps != b.steps
-        || (mode == EnvMode::Live && a.success != b.success);
+    let differs = a.reason != b.reason || a.steps != b.steps || a.success != b.success;
     if !differs {
         return None;
     }
@@ -248,7 +245,7 @@ fn outcome_divergence(
     let said = |o: &Outcome| {
         format!(
             "{} after {} steps ({})",
-            if o.success { "success" } else { "failure" },
+            o.class().name(),
             o.steps,
             o.reason.name()
         )

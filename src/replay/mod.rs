@@ -18,7 +18,7 @@ pub use crate::record::Skipped;
 use crate::record::{Event, Outcome, Transcript, resolve_recorded, sha256_hex};
 use crate::run::sink::{Memory, Sink};
 use crate::spec::Spanned;
-use crate::spec::types::VariantSpec;
+use crate::spec::types::{Backend, VariantSpec};
 pub use compare::{Divergence, What, compare};
 pub use picture::{picture_at, pictures};
 pub use recorded::{RecordedEnv, RecordedHuman, RecordedPlanner};
@@ -81,23 +81,42 @@ impl Report {
     }
 }
 
-/// The task of a recording, compiled now with its recorded variant: the
-/// header's task file (found relative to the transcript at `at`, as this
-/// version records it, or to the working directory, as older ones did), or
-/// `task` instead when given.
-pub fn task_of(
-    c: &mut Compiler,
-    t: &Transcript,
-    at: Option<&Path>,
-    task: Option<&Path>,
-) -> Result<CompiledTask> {
-    let path = match task {
-        Some(p) => p.to_path_buf(),
-        None => recorded_task_path(t, at)?,
-    };
+/// Which spec files a recording is replayed against.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Against {
+    /// The files it was made from: the run's copies of them, or the files
+    /// at their recorded paths while their content is unchanged.
+    Recorded,
+    /// The spec files as they are now under this folder: each recorded
+    /// path's part below its own folder of the same name (`specs/`),
+    /// found under this one.
+    Specs(PathBuf),
+    /// This task file instead of the recorded one.
+    Task(PathBuf),
+}
+
+impl Against {
+    /// What a replay against these files is, in words.
+    pub fn describe(&self) -> String {
+        match self {
+            Against::Recorded => "against the files it was recorded with".into(),
+            Against::Specs(d) => format!("against the specs in {} as they are now", d.display()),
+            Against::Task(t) => format!("against the task {}", t.display()),
+        }
+    }
+
+    /// The task is the recorded one (not a stand-in), so a changed task
+    /// file or prefix is itself a difference.
+    pub fn same_specs(&self) -> bool {
+        !matches!(self, Against::Task(_))
+    }
+}
+
+/// The variant a transcript's header records, as a suite would give it.
+fn recorded_variant(t: &Transcript) -> VariantSpec {
     let v = t.header.variant.as_ref();
     let span = crate::source::Span::new(crate::source::FileId(0), 0, 0);
-    let variant = VariantSpec {
+    VariantSpec {
         feedback: v
             .and_then(|v| v.get("feedback"))
             .and_then(|f| f.as_array())
@@ -110,8 +129,65 @@ pub fn task_of(
         disturbances: v
             .and_then(|v| v.get("disturbances"))
             .and_then(|d| d.as_bool()),
+    }
+}
+
+/// The task of a recording at `at`, compiled now with its recorded variant,
+/// from the files `against` says.
+pub fn task_of(t: &Transcript, at: &Path, against: &Against) -> Result<CompiledTask> {
+    let (mut c, path) = task_source(t, at, against)?;
+    c.compile_task_with(&path, None, &recorded_variant(t))
+}
+
+/// The compiler (its loader reading the right files) and the task path to
+/// compile for a recording.
+fn task_source(t: &Transcript, at: &Path, against: &Against) -> Result<(Compiler, PathBuf)> {
+    let recorded = || {
+        t.header.task.as_ref().ok_or_else(|| {
+            Error::input(
+                "the transcript names no task (imported transcripts cannot be replayed); pass --task",
+            )
+        })
     };
-    c.compile_task_with(&path, None, &variant)
+    match against {
+        Against::Task(p) => Ok((Compiler::new(), p.clone())),
+        Against::Specs(dir) => {
+            let task = recorded()?;
+            let (path, _) = resolve_recorded(&task.path, Some(at));
+            let now = reroot(&path, dir).ok_or_else(|| {
+                Error::input(format!(
+                    "the recorded task `{}` is not under a folder named `{}`, so it has no place in {}; pass --task FILE",
+                    path.display(),
+                    dir.file_name().map(|n| n.to_string_lossy()).unwrap_or_default(),
+                    dir.display()
+                ))
+            })?;
+            Ok((Compiler::new(), now))
+        }
+        Against::Recorded => {
+            let task = recorded()?;
+            if let Some(inputs) = crate::record::recorded_inputs(at, &t.header) {
+                let dir = at.parent().unwrap_or(Path::new(""));
+                let path = crate::spec::normalize(&dir.join(&task.path));
+                return Ok((Compiler::with_recorded(inputs), path));
+            }
+            // Made by an older version: only the task file has a hash.
+            let path = recorded_task_path(t, Some(at))?;
+            let text = crate::source::read_text(&path, crate::source::MAX_SPEC_BYTES)
+                .map_err(|e| Error::read(&path, &e))?;
+            let now = sha256_hex(text.as_bytes());
+            if now != task.sha256 {
+                return Err(Error::input(format!(
+                    "the task file {} changed since the recording (sha256 {} -> {}) and the transcript names no copy of it; \
+                     replay against the files as they are now with --specs DIR or --task FILE",
+                    path.display(),
+                    crate::spec::inputs::short(&task.sha256),
+                    crate::spec::inputs::short(&now)
+                )));
+            }
+            Ok((Compiler::new(), path))
+        }
+    }
 }
 
 /// Where the recorded task file is now, or an error saying where it was looked for.
@@ -137,6 +213,91 @@ fn recorded_task_path(t: &Transcript, at: Option<&Path>) -> Result<PathBuf> {
     )))
 }
 
+/// `recorded` moved under `specs`: its part below the last folder of the
+/// same name as `specs`.
+fn reroot(recorded: &Path, specs: &Path) -> Option<PathBuf> {
+    let marker = specs.file_name()?;
+    let parts: Vec<_> = recorded.components().collect();
+    let at = parts
+        .iter()
+        .rposition(|c| matches!(c, std::path::Component::Normal(n) if *n == marker))?;
+    let mut out = specs.to_path_buf();
+    for c in &parts[at + 1..] {
+        out.push(c);
+    }
+    Some(out)
+}
+
+/// The compiled task of every recording of a directory, compiled once per
+/// task file, variant and set of inputs.
+pub struct Tasks {
+    against: Against,
+    /// One compiler per set of recorded inputs (a run has one, or one per
+    /// forced resume).
+    compilers: HashMap<String, Compiler>,
+    by_key: HashMap<String, std::result::Result<CompiledTask, String>>,
+}
+
+impl Tasks {
+    /// Compiles from the files `against` says.
+    pub fn new(against: Against) -> Tasks {
+        Tasks {
+            against,
+            compilers: HashMap::new(),
+            by_key: HashMap::new(),
+        }
+    }
+
+    /// What tells two recordings' tasks apart: the task, where it was
+    /// recorded from, the variant and the inputs.
+    pub fn key(t: &Transcript, at: &Path) -> String {
+        let inputs: Vec<&str> = t.header.inputs.iter().map(|f| f.sha256.as_str()).collect();
+        format!(
+            "{:?}|{:?}|{:?}|{}",
+            t.header.task.as_ref().map(|x| (&x.path, &x.sha256)),
+            at.parent(),
+            t.header.variant,
+            inputs.join(",")
+        )
+    }
+
+    /// Every task compiled so far, by [`Tasks::key`].
+    pub fn into_compiled(self) -> HashMap<String, std::result::Result<CompiledTask, String>> {
+        self.by_key
+    }
+
+    /// The task of the recording at `at`, or why it cannot be compiled.
+    pub fn of(&mut self, t: &Transcript, at: &Path) -> std::result::Result<&CompiledTask, String> {
+        let inputs: Vec<&str> = t.header.inputs.iter().map(|f| f.sha256.as_str()).collect();
+        let inputs = inputs.join(",");
+        let key = Tasks::key(t, at);
+        if !self.by_key.contains_key(&key) {
+            let compiled = task_source(t, at, &self.against).and_then(|(fresh, path)| {
+                // The recorded inputs are read relative to each transcript;
+                // the current files are one set.
+                let set = match self.against {
+                    Against::Recorded => format!("{inputs}|{:?}", at.parent()),
+                    _ => String::new(),
+                };
+                let c = self.compilers.entry(set).or_insert(fresh);
+                c.compile_task_with(&path, None, &recorded_variant(t))
+            });
+            let compiled = compiled.map_err(|e| {
+                e.to_string()
+                    .trim_start_matches("error: ")
+                    .trim()
+                    .to_string()
+            });
+            self.by_key.insert(key.clone(), compiled);
+        }
+        match self.by_key.get(&key) {
+            Some(Ok(task)) => Ok(task),
+            Some(Err(e)) => Err(e.clone()),
+            None => Err("the task was not compiled".into()),
+        }
+    }
+}
+
 /// Replays one recorded episode. With `same_specs`, the task is the recorded
 /// one (not a `--task` stand-in), so a changed task file or few-shot prefix
 /// is itself a difference even when every event comes out the same.
@@ -158,7 +319,7 @@ pub fn replay(
     }
     let (events, outcome) = run_again(task, recorded, mode, seed)?;
     let fmt = &task.format.format;
-    let divergence = compare(fmt, recorded, &events, Some(&outcome), mode, &fmt.prefix)
+    let divergence = compare(fmt, recorded, &events, Some(&outcome), &fmt.prefix)
         .or_else(|| same_specs.then(|| spec_change(task, recorded)).flatten());
     Ok(Report {
         path: path.to_string(),
@@ -185,12 +346,18 @@ fn run_again(
     let mut human = RecordedHuman::new(recorded, task);
     let mut sink = Memory::default();
     let env: Option<crate::run::EnvMaker> = match mode {
-        EnvMode::Recorded => {
+        // The feedback as recorded; the world from a live env stepped
+        // alongside (not a process env's: its program may be gone).
+        EnvMode::Recorded => Some(Box::new(move |scene: &crate::env::scene::Scene| {
             let vocab = task.env.vocab.clone();
-            Some(Box::new(move |scene: &crate::env::scene::Scene| {
-                Box::new(RecordedEnv::new(recorded, scene.world(vocab))) as Box<dyn Environment>
-            }))
-        }
+            let env = if task.env.spec.backend == Backend::Process {
+                RecordedEnv::new(recorded, scene.world(vocab))
+            } else {
+                let live = crate::env::open(&task.env.spec, vocab, scene, seed, &task.env_params);
+                RecordedEnv::with_shadow(recorded, live)
+            };
+            Box::new(env) as Box<dyn Environment>
+        })),
         EnvMode::Live => None,
     };
     let setup = crate::run::Setup {
@@ -403,13 +570,13 @@ impl RunReport {
     }
 }
 
-/// Replays every transcript under a directory (tasks compiled once per task
-/// file and variant). Files that cannot be replayed are skipped and listed;
-/// `.partial` files (episodes still running, or killed) are not transcripts.
-pub fn replay_dir(dir: &Path, mode: EnvMode, task: Option<&Path>) -> Result<RunReport> {
+/// Replays every transcript under a directory against the files `against`
+/// says (tasks compiled once per task file, variant and inputs). Files
+/// that cannot be replayed are skipped and listed; `.partial` files
+/// (episodes still running, or killed) are not transcripts.
+pub fn replay_dir(dir: &Path, mode: EnvMode, against: &Against) -> Result<RunReport> {
     let files = crate::record::transcript_files(dir)?;
-    let mut c = Compiler::new();
-    let mut tasks: HashMap<String, std::result::Result<CompiledTask, String>> = HashMap::new();
+    let mut tasks = Tasks::new(against.clone());
     let mut reports = vec![];
     let mut skipped = vec![];
     for f in &files {
@@ -431,23 +598,9 @@ pub fn replay_dir(dir: &Path, mode: EnvMode, task: Option<&Path>) -> Result<RunR
                 continue;
             }
         };
-        let key = format!(
-            "{:?}|{:?}|{:?}",
-            t.header.task.as_ref().map(|x| &x.path),
-            f.parent(),
-            t.header.variant
-        );
-        let ct = tasks.entry(key).or_insert_with(|| {
-            task_of(&mut c, &t, Some(f), task).map_err(|e| {
-                e.to_string()
-                    .trim_start_matches("error: ")
-                    .trim()
-                    .to_string()
-            })
-        });
-        match ct {
-            Ok(ct) => reports.push(replay(ct, &t, mode, &shown, task.is_none())?),
-            Err(why) => skipped.push(skip(why.clone())),
+        match tasks.of(&t, f) {
+            Ok(ct) => reports.push(replay(ct, &t, mode, &shown, against.same_specs())?),
+            Err(why) => skipped.push(skip(why)),
         }
     }
     let mut groups: Vec<Group> = vec![];

@@ -69,9 +69,14 @@ impl Planner for RecordedPlanner {
     }
 }
 
-/// Feedback and action results from a recording.
+/// Feedback and action results from a recording. The world the goal and
+/// the flow read is a live env's (the shadow), stepped with the same
+/// actions from the same seed, when there is one: so a recorded replay
+/// recomputes the outcome; without one (a process env, whose program may
+/// be gone) it is the start world with the facts the recording reported.
 pub struct RecordedEnv {
     world: World,
+    shadow: Option<Box<dyn Environment>>,
     /// What the env reported at the start (a process env's task text).
     start: Map<String, Json>,
     feedback: HashMap<String, VecDeque<Map<String, Json>>>,
@@ -101,6 +106,7 @@ impl RecordedEnv {
         }
         RecordedEnv {
             world,
+            shadow: None,
             start: t.header.facts.clone().unwrap_or_default(),
             feedback,
             acts,
@@ -108,20 +114,40 @@ impl RecordedEnv {
     }
 }
 
+impl RecordedEnv {
+    /// The same, with a live env stepped alongside for the world.
+    pub fn with_shadow(t: &Transcript, shadow: Box<dyn Environment>) -> RecordedEnv {
+        let mut env = RecordedEnv::new(t, shadow.world().clone());
+        env.shadow = Some(shadow);
+        env
+    }
+}
+
 impl Environment for RecordedEnv {
     fn world(&self) -> &World {
-        &self.world
+        match &self.shadow {
+            Some(s) => s.world(),
+            None => &self.world,
+        }
     }
     fn world_mut(&mut self) -> &mut World {
-        &mut self.world
+        match &mut self.shadow {
+            Some(s) => s.world_mut(),
+            None => &mut self.world,
+        }
     }
-    fn execute(&mut self, _a: &Action) -> std::result::Result<ActResult, EnvError> {
+    fn execute(&mut self, a: &Action) -> std::result::Result<ActResult, EnvError> {
         let r = self
             .acts
             .pop_front()
             .ok_or_else(|| EnvError::Exhausted("the recording has no more actions".into()))?;
+        if let Some(s) = &mut self.shadow {
+            s.execute(a)?;
+        }
         for (k, v) in &r.facts {
-            self.world.names.insert(k.clone(), Value::from_json(v));
+            self.world_mut()
+                .names
+                .insert(k.clone(), Value::from_json(v));
         }
         Ok(r)
     }

@@ -2,7 +2,7 @@
 
 use super::chart;
 use super::load::{Episode, Run};
-use crate::compile::{CompiledTask, Compiler};
+use crate::compile::CompiledTask;
 use crate::error::{Error, Result};
 use crate::eval::{Row, Tally, row};
 use crate::prompt::format::Format;
@@ -12,6 +12,7 @@ use minijinja::{Environment, Value, context};
 use serde::Serialize;
 use serde_json::Value as Json;
 use std::collections::HashMap;
+use std::path::Path;
 
 pub const STYLE: &str = include_str!("templates/style.css");
 pub const SCRIPT: &str = include_str!("templates/report.js");
@@ -90,37 +91,25 @@ fn href(path: &str) -> String {
         .join("/")
 }
 
-/// The compiled task of every (task file, variant) in a run, compiled once.
+/// The compiled task of every recording of a run, compiled once per task
+/// file, variant and inputs, from the files the episodes were made from.
 pub struct Tasks {
     by_key: HashMap<String, std::result::Result<CompiledTask, String>>,
 }
 
-fn task_key(t: &Transcript) -> String {
-    let task = t
-        .header
-        .task
-        .as_ref()
-        .map(|f| f.sha256.as_str())
-        .unwrap_or("");
-    format!("{task}|{}", t.header.variant.clone().unwrap_or(Json::Null))
-}
-
 impl Tasks {
     pub fn compile(run: &Run) -> Tasks {
-        let mut c = Compiler::new();
-        let mut by_key = HashMap::new();
+        let mut tasks = crate::replay::Tasks::new(crate::replay::Against::Recorded);
         for ep in &run.episodes {
-            let key = task_key(&ep.transcript);
-            by_key.entry(key).or_insert_with(|| {
-                crate::replay::task_of(&mut c, &ep.transcript, Some(&ep.path), None)
-                    .map_err(|e| e.to_string().trim_start_matches("error: ").to_string())
-            });
+            let _ = tasks.of(&ep.transcript, &ep.path);
         }
-        Tasks { by_key }
+        Tasks {
+            by_key: tasks.into_compiled(),
+        }
     }
 
-    fn of(&self, t: &Transcript) -> std::result::Result<&CompiledTask, String> {
-        match self.by_key.get(&task_key(t)) {
+    fn of(&self, t: &Transcript, at: &Path) -> std::result::Result<&CompiledTask, String> {
+        match self.by_key.get(&crate::replay::Tasks::key(t, at)) {
             Some(Ok(task)) => Ok(task),
             Some(Err(e)) => Err(e.clone()),
             None => Err("the task was not compiled".into()),
@@ -509,7 +498,7 @@ fn steps(events: &[Event], pictures: &HashMap<u32, String>) -> Vec<Value> {
 pub fn episode(run: &Run, i: usize, tasks: &Tasks, base: &Base) -> (Value, Vec<(String, Vec<u8>)>) {
     let ep = &run.episodes[i];
     let t = &ep.transcript;
-    let task = tasks.of(t);
+    let task = tasks.of(t, &ep.path);
     let fmt = task.as_ref().ok().map(|t| &t.format.format);
     let mut drawn = vec![];
     let mut picture_of = HashMap::new();
@@ -715,7 +704,10 @@ pub fn episode_diff(run: &Run, other: &Run, f: &Flip, tasks: &Tasks, base: &Base
     let (a, b) = (read(run)?, read(other)?);
     let d = diff(&a, &b);
     let from = first_step(&d);
-    let fmt_a = tasks.of(&a).ok().map(|t| &t.format.format);
+    let fmt_a = tasks
+        .of(&a, &run.dir.join(&f.episode))
+        .ok()
+        .map(|t| &t.format.format);
     let since = |t: &Transcript| -> Vec<Event> {
         t.events
             .iter()

@@ -418,6 +418,14 @@ pub fn header(task: &CompiledTask, seed: u64, planner: Json, scene: &Scene) -> H
         scene: serde_json::to_value(scene).ok(),
         facts: None,
         source: None,
+        inputs: task
+            .inputs
+            .iter()
+            .map(|(p, h)| FileRef {
+                path: p.display().to_string(),
+                sha256: h.clone(),
+            })
+            .collect(),
     }
 }
 

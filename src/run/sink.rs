@@ -20,11 +20,13 @@ pub trait Sink {
 
 /// Writes a transcript file, flushing every record. Until the outcome is
 /// written the file is `NAME.partial`, so a file under its own name is
-/// always a whole episode.
+/// always a whole episode. A device or FIFO named as the transcript is
+/// written through; a link at either name is refused, never followed.
 pub struct Recorder {
     file: std::io::BufWriter<std::fs::File>,
     path: PathBuf,
-    partial: PathBuf,
+    /// The name written until the outcome (`None`: a device written through).
+    partial: Option<PathBuf>,
     live: bool,
     /// The first failure to print the live text (not a closed pipe).
     stdout_error: Option<std::io::Error>,
@@ -46,8 +48,27 @@ impl Recorder {
         {
             std::fs::create_dir_all(dir).map_err(|e| Error::io(dir.display(), e))?;
         }
-        let partial = partial_path(path);
-        let f = std::fs::File::create(&partial).map_err(|e| Error::io(partial.display(), e))?;
+        let (f, partial) = if crate::output::is_stream(path)? {
+            let f = std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .map_err(|e| Error::io(path.display(), e))?;
+            (f, None)
+        } else {
+            let partial = partial_path(path);
+            // A partial file left by a killed run is started again; a link
+            // or anything but a file there is refused.
+            crate::output::check_replaceable(&partial)?;
+            if partial.exists() {
+                std::fs::remove_file(&partial).map_err(|e| Error::io(partial.display(), e))?;
+            }
+            let f = std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&partial)
+                .map_err(|e| Error::io(partial.display(), e))?;
+            (f, Some(partial))
+        };
         Ok(Recorder {
             file: std::io::BufWriter::new(f),
             path: path.to_path_buf(),
@@ -73,21 +94,24 @@ impl Recorder {
     }
 
     fn write(&mut self, r: &Record) -> Result<()> {
+        let at = self.partial.as_ref().unwrap_or(&self.path);
         write_record(&mut self.file, r)
             .and_then(|_| self.file.flush())
-            .map_err(|e| Error::io(self.partial.display(), e))
+            .map_err(|e| Error::io(at.display(), e))
     }
 }
 
 impl Sink for Recorder {
-    /// The header, with the task's path made relative to the transcript's
-    /// directory, so a replay finds the task from any working directory.
+    /// The header, with the paths of the task and the inputs made relative
+    /// to the transcript's directory, so a replay finds them from any
+    /// working directory (and in a run directory moved elsewhere).
     fn header(&mut self, h: &Header) -> Result<()> {
         let mut h = h.clone();
-        if let Some(task) = h.task.as_mut()
-            && let Some(dir) = self.path.parent()
-        {
-            task.path = crate::record::relative_path(Path::new(&task.path), dir);
+        if let Some(dir) = self.path.parent() {
+            let files = h.task.iter_mut().chain(h.inputs.iter_mut());
+            for f in files {
+                f.path = crate::record::relative_path(Path::new(&f.path), dir);
+            }
         }
         self.write(&Record::Header(h))
     }
@@ -105,9 +129,13 @@ impl Sink for Recorder {
             self.print(b"\n");
         }
         self.write(&Record::Outcome(o.clone()))?;
+        let Some(partial) = &self.partial else {
+            return Ok(());
+        };
         // Flushed, not synced: a killed process loses nothing (the page cache
         // holds it); only a power cut could leave the renamed file short.
-        std::fs::rename(&self.partial, &self.path).map_err(|e| Error::io(self.path.display(), e))
+        crate::output::check_replaceable(&self.path)?;
+        std::fs::rename(partial, &self.path).map_err(|e| Error::io(self.path.display(), e))
     }
 }
 

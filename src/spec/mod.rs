@@ -2,6 +2,7 @@
 //! resolved relative to the file that wrote them, typed deserialization.
 
 pub mod de;
+pub mod inputs;
 pub mod types;
 pub mod yaml;
 
@@ -14,13 +15,22 @@ use crate::source::{FileId, MAX_SPEC_BYTES, ReadError, Sources, Span, read_text}
 use std::collections::{HashMap, HashSet};
 use std::path::{Component, Path, PathBuf};
 
-/// Loads spec files and keeps their sources for diagnostics.
+/// Loads spec files and keeps their sources for diagnostics. It knows
+/// every file it read and its hash, and which of them a piece of work (a
+/// task's compilation) used; with recorded inputs it reads files from
+/// those (by their hashes) instead of the disk.
 #[derive(Debug, Default)]
 pub struct Loader {
     /// Every file read so far.
     pub sources: Sources,
     nodes: HashMap<PathBuf, (FileId, Node)>,
     texts: HashMap<PathBuf, FileId>,
+    /// SHA-256 of every file read.
+    hashes: HashMap<PathBuf, String>,
+    /// The files each open piece of tracked work has used, innermost last.
+    frames: Vec<Vec<PathBuf>>,
+    /// Where files come from instead of their paths, when set.
+    recorded: Option<inputs::Recorded>,
 }
 
 /// A loaded spec: its typed value, its file and its resolved YAML.
@@ -81,6 +91,66 @@ impl Loader {
         Loader::default()
     }
 
+    /// A loader that reads the files of a recording: each path from its
+    /// recorded copy, and nothing that was not recorded.
+    pub fn with_recorded(recorded: inputs::Recorded) -> Loader {
+        Loader {
+            recorded: Some(recorded),
+            ..Loader::default()
+        }
+    }
+
+    /// Starts tracking the files the next piece of work reads.
+    pub fn track(&mut self) {
+        self.frames.push(vec![]);
+    }
+
+    /// Ends the innermost tracking: the files read since [`Loader::track`]
+    /// (each once, in first-read order) with their SHA-256.
+    pub fn tracked(&mut self) -> Vec<(PathBuf, String)> {
+        let files = self.frames.pop().unwrap_or_default();
+        files
+            .into_iter()
+            .filter_map(|p| self.hashes.get(&p).map(|h| (p, h.clone())))
+            .collect()
+    }
+
+    /// Counts files as read by every tracked piece of work (a cached
+    /// result that used them is reused).
+    pub fn touch(&mut self, paths: &[PathBuf]) {
+        for frame in &mut self.frames {
+            for p in paths {
+                if !frame.contains(p) {
+                    frame.push(p.clone());
+                }
+            }
+        }
+    }
+
+    /// Reads a file's text: from the recorded inputs when there are some
+    /// (checked against their hash), else from disk; remembers its hash.
+    fn fetch(&mut self, path: &Path, from: Option<Span>) -> Result<String> {
+        let text = match &self.recorded {
+            Some(r) => r
+                .read(path)
+                .map_err(|why| self.not_recorded(path, from, why))?,
+            None => read_text(path, MAX_SPEC_BYTES).map_err(|e| self.missing(path, from, e))?,
+        };
+        self.hashes.insert(
+            path.to_path_buf(),
+            crate::spec::inputs::sha256_hex(text.as_bytes()),
+        );
+        Ok(text)
+    }
+
+    fn not_recorded(&self, path: &Path, from: Option<Span>, why: String) -> Error {
+        let hint = "a recording is replayed with the files it was recorded with (paths relative to the transcript's directory, or the run directory's copies); pass --specs DIR or --task FILE to replay it against other files";
+        match from {
+            Some(span) => Error::spec(vec![self.diag(span, why).with_hint(hint)]),
+            None => Error::input(format!("{}: {why}\n  = hint: {hint}", path.display())),
+        }
+    }
+
     fn diag(&self, span: Span, msg: impl Into<String>) -> Diagnostic {
         Diagnostic::at(&self.sources, span, msg)
     }
@@ -88,10 +158,11 @@ impl Loader {
     /// Reads a text file (prefixes, templates) and returns its id.
     pub fn read_text(&mut self, path: &Path, from: Option<Span>) -> Result<FileId> {
         let path = normalize(path);
+        self.touch(std::slice::from_ref(&path));
         if let Some(&id) = self.texts.get(&path) {
             return Ok(id);
         }
-        let text = read_text(&path, MAX_SPEC_BYTES).map_err(|e| self.missing(&path, from, e))?;
+        let text = self.fetch(&path, from)?;
         let id = self.sources.add(path.clone(), text);
         self.texts.insert(path, id);
         Ok(id)
@@ -118,10 +189,11 @@ impl Loader {
     /// Reads and parses a YAML file, without resolving `extends:`.
     fn raw(&mut self, path: &Path, from: Option<Span>) -> Result<(FileId, Node)> {
         let path = normalize(path);
+        self.touch(std::slice::from_ref(&path));
         if let Some(hit) = self.nodes.get(&path) {
             return Ok(hit.clone());
         }
-        let text = read_text(&path, MAX_SPEC_BYTES).map_err(|e| self.missing(&path, from, e))?;
+        let text = self.fetch(&path, from)?;
         let id = self.sources.add(path.clone(), text);
         let node = yaml::parse(&self.sources, id).map_err(|d| Error::spec(vec![d]))?;
         if !matches!(node.value, NodeValue::Map(_)) && !node.is_null() {
