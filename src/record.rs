@@ -197,6 +197,19 @@ pub struct Outcome {
     /// Wall time of the episode, milliseconds.
     #[serde(default)]
     pub wall_ms: f64,
+    /// The goal's parts at the end (each conjunct, each item of an
+    /// `all`), and whether each held: why a failure failed.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub goal: Vec<GoalPart>,
+}
+
+/// A part of the goal and whether it held at the end.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoalPart {
+    /// The part as written (with the item it is about).
+    pub part: String,
+    pub holds: bool,
 }
 
 /// A whole transcript in memory.

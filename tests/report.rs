@@ -157,7 +157,8 @@ fn the_report_shows_the_run_in_a_browser() {
         assert_eq!(cell("family"), f["family"].as_str().unwrap());
         assert_eq!(cell("variant"), f["variant"].as_str().unwrap());
         assert_eq!(cell("successes"), f["successes"].to_string());
-        assert_eq!(cell("episodes"), f["episodes"].to_string());
+        assert_eq!(cell("failures"), f["failures"].to_string());
+        assert_eq!(cell("errors"), f["errors"].to_string());
         assert_eq!(
             cell("rate"),
             format!("{:.1}%", f["rate"].as_f64().unwrap() * 100.0)
@@ -372,4 +373,190 @@ fn against_another_run_the_flipped_episodes_are_side_by_side() {
     assert!(side.select(&sel("#side-a li.event")).next().is_some());
     assert!(side.select(&sel("#side-b li.event")).next().is_some());
     assert!(text(side.select(&sel("#diff-text")).next().unwrap()).len() > 10);
+}
+
+#[test]
+fn every_link_of_the_grid_shows_the_episodes_it_promises() {
+    let dir = tmp("report-links");
+    let profile = dir.join("profile");
+    let run = dir.join("sim");
+    // Variant names with `+` (object+success): the link must keep it.
+    eval("specs/suites/sim_paper.yaml", &run, &["--episodes", "2"]);
+    let site = dir.join("site");
+    report(&run, &site, None);
+    let index = dom(&profile, &site.join("index.html"), "");
+    let cells: Vec<_> = index.select(&sel("#grid td.cell")).collect();
+    assert_eq!(cells.len(), 8 * 3);
+    let rows: Vec<_> = index.select(&sel("#grid tbody tr")).collect();
+    let mut followed = 0;
+    for tr in rows {
+        let task = text(tr.select(&sel("td")).nth(1).unwrap());
+        for td in tr.select(&sel("td.cell")) {
+            let variant = td.value().attr("data-variant").unwrap().to_string();
+            let a = td.select(&sel("a")).next().unwrap();
+            let href = a.value().attr("href").unwrap();
+            let (page, fragment) = href.split_once('#').unwrap();
+            let list = dom(&profile, &site.join(page), &format!("#{fragment}"));
+            let shown: Vec<_> = list
+                .select(&sel("tr.episode"))
+                .filter(|r| r.value().attr("hidden").is_none())
+                .collect();
+            // 2 seeds of each task and variant.
+            assert_eq!(shown.len(), 2, "{href}: {task} / {variant}");
+            assert!(shown.iter().all(|r| {
+                r.value().attr("data-task") == Some(task.as_str())
+                    && r.value().attr("data-variant") == Some(variant.as_str())
+            }));
+            let promised = text(a);
+            let successes = shown
+                .iter()
+                .filter(|r| r.value().attr("data-outcome") == Some("success"))
+                .count();
+            assert!(
+                promised.starts_with(&format!("{successes}/")),
+                "{href}: {promised}"
+            );
+            followed += 1;
+        }
+    }
+    assert_eq!(followed, 24);
+    // Every episode link of the list names a page that exists.
+    let list = dom(&profile, &site.join("episodes.html"), "");
+    for a in list.select(&sel("a.episode-link")) {
+        let href = a.value().attr("href").unwrap();
+        let file = site.join(percent_decode(href));
+        assert!(file.is_file(), "{href}");
+    }
+}
+
+/// `%2B` -> `+` (what a browser does with a file URL's path).
+fn percent_decode(s: &str) -> String {
+    let mut out = vec![];
+    let b = s.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%'
+            && i + 2 < b.len()
+            && let Ok(v) = u8::from_str_radix(&s[i + 1..i + 3], 16)
+        {
+            out.push(v);
+            i += 3;
+            continue;
+        }
+        out.push(b[i]);
+        i += 1;
+    }
+    String::from_utf8(out).unwrap()
+}
+
+#[test]
+fn the_comparison_names_which_run_is_which_and_the_change_is_b_minus_a() {
+    let dir = tmp("report-ab");
+    let profile = dir.join("profile");
+    // A: a planner that stops at once (0%); B: the oracle (100%).
+    let (a, b) = (dir.join("a"), dir.join("b"));
+    eval(
+        "tests/fixtures/suite_small.yaml",
+        &a,
+        &["--planner", "tests/fixtures/give_up_planner.yaml"],
+    );
+    eval(
+        "tests/fixtures/suite_small.yaml",
+        &b,
+        &["--planner", "specs/planners/oracle.yaml"],
+    );
+    let site = dir.join("site");
+    report(&a, &site, Some(&b));
+    let page = dom(&profile, &site.join("diff.html"), "");
+    let which = text(page.select(&sel("#which")).next().unwrap());
+    assert!(
+        which.starts_with(&format!("A (this run): {}", a.display())),
+        "{which}"
+    );
+    assert!(
+        which.contains(&format!("B (the other run): {}", b.display())),
+        "{which}"
+    );
+    let rows: Vec<_> = page.select(&sel("#diff-summary tr.diff-row")).collect();
+    assert_eq!(rows.len(), 2);
+    for tr in rows {
+        let cell = |c: &str| text(tr.select(&sel(&format!("td.{c}"))).next().unwrap());
+        assert_eq!(cell("a-rate"), "0.0%");
+        assert_eq!(cell("b-rate"), "100.0%");
+        let delta = tr.select(&sel("td.delta")).next().unwrap();
+        assert_eq!(text(delta), "+100.0");
+        assert!(delta.value().classes().any(|c| c == "delta-up"));
+    }
+    let flips: Vec<_> = page.select(&sel("#flips tr.flip")).collect();
+    assert_eq!(flips.len(), 6);
+    for f in flips {
+        let outcomes: Vec<String> = f.select(&sel("td.outcome")).map(text).collect();
+        assert_eq!(outcomes, ["failure", "success"]);
+    }
+    // The same in the CLI's diff.
+    let d = monologue(&["diff", a.to_str().unwrap(), b.to_str().unwrap()]);
+    let said = String::from_utf8_lossy(&d.stdout).to_string();
+    assert!(
+        said.starts_with(&format!("A: {}\nB: {}\n", a.display(), b.display())),
+        "{said}"
+    );
+    assert!(said.contains("| 0.0% | 100.0% | +100.0 |"), "{said}");
+}
+
+#[test]
+fn a_failed_episode_says_why_and_feedback_that_says_no_is_not_green() {
+    let dir = tmp("report-why");
+    let profile = dir.join("profile");
+    let run = dir.join("bw");
+    eval("specs/suites/blocksworld.yaml", &run, &["--episodes", "4"]);
+    let site = dir.join("site");
+    report(&run, &site, None);
+    let list = dom(&profile, &site.join("episodes.html"), "#outcome=failure");
+    let failed: Vec<_> = list
+        .select(&sel("tr.episode"))
+        .filter(|r| r.value().attr("hidden").is_none())
+        .collect();
+    assert!(!failed.is_empty(), "no failure to explain");
+    for r in &failed {
+        let why = text(r.select(&sel("td.why")).next().unwrap());
+        assert!(why.starts_with("not: ") || !why.is_empty(), "{why}");
+    }
+    let href = failed[0]
+        .select(&sel("a.episode-link"))
+        .next()
+        .unwrap()
+        .value()
+        .attr("href")
+        .unwrap()
+        .to_string();
+    let page = dom(&profile, &site.join(percent_decode(&href)), "");
+    let parts: Vec<_> = page.select(&sel("#goal li.goal-part")).collect();
+    assert!(!parts.is_empty());
+    assert!(
+        parts
+            .iter()
+            .any(|p| p.value().classes().any(|c| c == "missed")),
+        "a failure with every part of its goal holding"
+    );
+    // A success-feedback event that says no is marked, not tinted green.
+    let all = dom(&profile, &site.join("episodes.html"), "");
+    let mut saw_no = false;
+    for a in all.select(&sel("a.episode-link")) {
+        let p = dom(
+            &profile,
+            &site.join(percent_decode(a.value().attr("href").unwrap())),
+            "",
+        );
+        for li in p.select(&sel("#events li.event.kind-success")) {
+            let says_no = li.value().classes().any(|c| c == "says-no");
+            let data = text(li);
+            let no = data.contains("[success: no]") || data.contains("false");
+            assert_eq!(says_no, no, "{data}");
+            saw_no |= says_no;
+        }
+        if saw_no {
+            break;
+        }
+    }
+    assert!(saw_no, "no success feedback said no in 24 episodes");
 }

@@ -125,6 +125,7 @@ fn a_transcript_is_partial_until_its_outcome() {
         planner_calls: 0,
         cache_hits: 0,
         wall_ms: 0.0,
+        goal: vec![],
     };
     rec.outcome(&o).unwrap();
     assert!(path.exists() && !partial_path(&path).exists());
@@ -176,6 +177,7 @@ fn an_interrupted_episode_is_an_error_not_a_failure() {
         planner_calls: 1,
         cache_hits: 0,
         wall_ms: 1.0,
+        goal: vec![],
     };
     let mut tallies = vec![Tally::default(); units.len()];
     use monologue::internals::record::EndReason;

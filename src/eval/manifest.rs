@@ -193,11 +193,14 @@ fn planner_name(p: &Json) -> String {
     format!("{name} ({}{model})", p["type"].as_str().unwrap_or("?"))
 }
 
-/// The hash of a planner record, without where its file was.
+/// The hash of a planner record, without where its file was and which
+/// server answered (the model is the planner; a resume may go to another
+/// server of it, as a retry of errors after a server came back does).
 pub fn planner_hash(record: &Json) -> String {
     let mut r = record.clone();
     if let Some(o) = r.as_object_mut() {
         o.remove("path");
+        o.remove("base_url");
     }
     sha256_hex(r.to_string().as_bytes())
 }

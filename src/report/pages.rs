@@ -80,7 +80,8 @@ fn href(path: &str) -> String {
         .map(|seg| {
             seg.bytes()
                 .map(|b| match b {
-                    b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'.' | b'_' | b'~' | b'-' | b'+' => {
+                    // `+` is encoded: in a URL's fragment it would read as a space.
+                    b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'.' | b'_' | b'~' | b'-' => {
                         (b as char).to_string()
                     }
                     _ => format!("%{b:02X}"),
@@ -215,7 +216,47 @@ fn family_rows(run: &Run, variants: &[String], families: &[String]) -> Vec<Row> 
     out
 }
 
-/// Where the transcripts and summary.json disagree, said once.
+/// Every episode of the run, counted.
+fn totals(run: &Run) -> Option<Row> {
+    let mut t = Tally::default();
+    for o in run
+        .episodes
+        .iter()
+        .filter_map(|e| e.transcript.outcome.as_ref())
+    {
+        t.add(o, false);
+    }
+    (t.episodes() > 0).then(|| row("total", "*", "*", &t, u64::from(t.episodes())))
+}
+
+/// Per task and variant, from the transcripts themselves.
+fn task_rows(run: &Run) -> Vec<Row> {
+    let mut keys: Vec<(String, String, String)> = vec![];
+    for e in &run.episodes {
+        let k = (e.family.clone(), e.task.clone(), e.variant.clone());
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    keys.iter()
+        .map(|(f, task, v)| {
+            let mut t = Tally::default();
+            for o in run
+                .episodes
+                .iter()
+                .filter(|e| &e.family == f && &e.task == task && &e.variant == v)
+                .filter_map(|e| e.transcript.outcome.as_ref())
+            {
+                t.add(o, false);
+            }
+            row(f, task, v, &t, u64::from(t.episodes()))
+        })
+        .collect()
+}
+
+/// Where the transcripts and summary.json disagree, said once: every row
+/// of it (per task and per family, each class of outcome) is checked
+/// against the transcripts, and every group of transcripts has its row.
 fn summary_note(run: &Run, rows: &[Row]) -> Option<String> {
     let Some(summary) = &run.summary else {
         return Some(
@@ -223,23 +264,77 @@ fn summary_note(run: &Run, rows: &[Row]) -> Option<String> {
                 .into(),
         );
     };
-    let theirs = summary.get("families").and_then(Json::as_array)?;
-    for r in rows {
-        let t = theirs.iter().find(|t| {
-            t["family"].as_str() == Some(&r.family) && t["variant"].as_str() == Some(&r.variant)
-        });
-        let same = t.is_some_and(|t| {
-            t["episodes"].as_u64() == Some(u64::from(r.episodes))
-                && t["successes"].as_u64() == Some(u64::from(r.successes))
-        });
-        if !same {
-            return Some(format!(
-                "summary.json disagrees with the transcripts for {} / {}: the table counts the transcripts ({}/{})",
-                r.family, r.variant, r.successes, r.episodes
-            ));
+    let counts = |r: &Row| [r.episodes, r.successes, r.failures, r.errors];
+    let theirs = |t: &Json| {
+        ["episodes", "successes", "failures", "errors"]
+            .map(|k| t.get(k).and_then(Json::as_u64).map(|n| n as u32))
+    };
+    let said = |r: &Row, t: Option<&Json>| -> Option<String> {
+        let ours = counts(r).map(Some);
+        let (what, name) = match r.task.as_str() {
+            "*" => ("family", r.family.as_str()),
+            t => ("task", t),
+        };
+        match t {
+            Some(t) if theirs(t) == ours => None,
+            Some(t) => Some(format!(
+                "summary.json disagrees with the transcripts for {what} {name} / {}: it says {} episodes ({} successes, {} failures, {} errors), the transcripts {} ({} successes, {} failures, {} errors); the tables count the transcripts",
+                r.variant,
+                show(theirs(t)[0]),
+                show(theirs(t)[1]),
+                show(theirs(t)[2]),
+                show(theirs(t)[3]),
+                r.episodes,
+                r.successes,
+                r.failures,
+                r.errors
+            )),
+            None if r.episodes == 0 => None,
+            None => Some(format!(
+                "summary.json has no row for {what} {name} / {}, which the transcripts have ({} episodes); the tables count the transcripts",
+                r.variant, r.episodes
+            )),
         }
-    }
-    None
+    };
+    let find = |list: &str, r: &Row| -> Option<&Json> {
+        summary
+            .get(list)
+            .and_then(Json::as_array)?
+            .iter()
+            .find(|t| {
+                t["family"].as_str() == Some(&r.family)
+                    && t["task"].as_str() == Some(&r.task)
+                    && t["variant"].as_str() == Some(&r.variant)
+            })
+    };
+    let tasks = task_rows(run);
+    rows.iter()
+        .filter_map(|r| said(r, find("families", r)))
+        .chain(tasks.iter().filter_map(|r| said(r, find("tasks", r))))
+        .next()
+        .or_else(|| {
+            // A row of summary.json with episodes the transcripts do not have.
+            let list = summary.get("tasks").and_then(Json::as_array)?;
+            list.iter().find_map(|t| {
+                let n = t.get("episodes").and_then(Json::as_u64)?;
+                let known = tasks.iter().any(|r| {
+                    t["family"].as_str() == Some(&r.family)
+                        && t["task"].as_str() == Some(&r.task)
+                        && t["variant"].as_str() == Some(&r.variant)
+                });
+                (n > 0 && !known).then(|| {
+                    format!(
+                        "summary.json counts {n} episodes of task {} / {} that no transcript here records",
+                        t["task"].as_str().unwrap_or("?"),
+                        t["variant"].as_str().unwrap_or("?")
+                    )
+                })
+            })
+        })
+}
+
+fn show(n: Option<u32>) -> String {
+    n.map_or("?".into(), |n| n.to_string())
 }
 
 fn problems(run: &Run) -> Vec<Value> {
@@ -323,6 +418,8 @@ pub fn index(run: &Run, base: &Base) -> Value {
         .as_ref()
         .map(|m| m.suite_name.clone())
         .unwrap_or_else(|| super::display_name(&run.dir));
+    let total = totals(run);
+    let total = total.as_ref();
     context! {
         title => title,
         manifest => manifest_view(run),
@@ -331,17 +428,72 @@ pub fn index(run: &Run, base: &Base) -> Value {
         chart => ser(chart::chart(&rows, &variants)),
         grid => context! { variants => variants, rows => grid_rows },
         problems => problems(run),
-        counts => context! { episodes => run.episodes.len(), transcripts => run.files },
+        counts => context! {
+            episodes => run.episodes.len(),
+            transcripts => run.files,
+            successes => total.map_or(0, |r| r.successes),
+            failures => total.map_or(0, |r| r.failures),
+            errors => total.map_or(0, |r| r.errors),
+            error_reasons => total.map(|r| r.error_reasons.iter().map(|(k, v)| format!("{k} {v}")).collect::<Vec<_>>().join(", ")),
+        },
         ..base.value()
     }
 }
 
 fn outcome_name(t: &Transcript) -> &'static str {
     match &t.outcome {
-        Some(o) if o.success => "success",
-        Some(_) => "failure",
+        Some(o) => o.class().name(),
         None => "incomplete",
     }
+}
+
+/// Why an episode did not succeed, in a line: the parts of the goal that
+/// did not hold, else the end reason's detail, else the last failed
+/// action's; empty for a success.
+fn why_text(t: &Transcript) -> String {
+    let Some(o) = &t.outcome else {
+        return "did not finish".into();
+    };
+    if o.class() == crate::record::OutcomeClass::Success {
+        return String::new();
+    }
+    let missed: Vec<&str> = o
+        .goal
+        .iter()
+        .filter(|p| !p.holds)
+        .map(|p| p.part.as_str())
+        .collect();
+    if o.class() == crate::record::OutcomeClass::Failure && !missed.is_empty() {
+        return format!("not: {}", missed.join("; "));
+    }
+    let detail = o
+        .detail
+        .clone()
+        .or_else(|| last_failure(t))
+        .unwrap_or_default();
+    match detail.is_empty() {
+        true => o.reason.name().to_string(),
+        false => format!("{}: {detail}", o.reason.name()),
+    }
+}
+
+/// The last failed action's detail (and what struck after it), if any.
+fn last_failure(t: &Transcript) -> Option<String> {
+    t.events
+        .iter()
+        .rev()
+        .filter(|e| e.kind == ACT)
+        .find_map(|e| {
+            let failed = e.data.get("ok").and_then(Json::as_bool) == Some(false);
+            let disturbance = e.data.get("disturbance").and_then(Json::as_str);
+            let detail = e.data.get("detail").and_then(Json::as_str);
+            match (failed, detail, disturbance) {
+                (true, Some(d), _) => Some(d.to_string()),
+                (true, None, _) => Some("an action failed".into()),
+                (false, _, Some(d)) => Some(d.to_string()),
+                _ => None,
+            }
+        })
 }
 
 fn sorted_unique(items: impl Iterator<Item = String>) -> Vec<String> {
@@ -365,6 +517,7 @@ pub fn episodes(run: &Run, base: &Base) -> Value {
                 variant => e.variant.clone(),
                 seed => e.seed,
                 outcome => outcome_name(&e.transcript),
+                why => why_text(&e.transcript),
                 reason => o.map(|o| o.reason.name()).unwrap_or("incomplete"),
                 steps => o.map(|o| o.steps).unwrap_or(0),
                 planner_calls => o.map(|o| o.planner_calls).unwrap_or(0),
@@ -451,12 +604,17 @@ fn event_views(events: &[Event], fmt: Option<&Format>) -> Vec<Value> {
                     attempts => p.attempts,
                 }
             });
+            // Feedback or an action result that says no (`[success: no]`,
+            // `ok: false`) is not tinted as the success kind is.
+            let says_no = matches!(css, "success" | "act")
+                && e.data.values().any(|v| v == &Json::Bool(false));
             context! {
                 step => e.step,
                 kind => e.kind.clone(),
                 form => e.form.clone(),
                 text => e.text.clone(),
                 css => css,
+                says_no => says_no,
                 color => color_of(css),
                 silent => e.silent,
                 plan => plan,
@@ -536,10 +694,18 @@ pub fn episode(run: &Run, i: usize, tasks: &Tasks, base: &Base) -> (Value, Vec<(
     };
     let o = t.outcome.as_ref();
     let outcome = o.map(|o| {
+        let parts: Vec<Value> = o
+            .goal
+            .iter()
+            .map(|p| context! { part => p.part.clone(), holds => p.holds })
+            .collect();
         context! {
             success => o.success,
+            class => o.class().name(),
             reason => o.reason.name(),
             detail => o.detail.clone(),
+            goal_parts => parts,
+            last_failure => last_failure(t),
             steps => o.steps,
             planner_calls => o.planner_calls,
             cache_hits => o.cache_hits,
@@ -561,6 +727,7 @@ pub fn episode(run: &Run, i: usize, tasks: &Tasks, base: &Base) -> (Value, Vec<(
         planner_name => planner_name,
         path => ep.rel.clone(),
         outcome => outcome,
+        goal => task.as_ref().ok().map(|t| t.goal_text.clone()),
         prefix_lines => prefix.lines().count(),
         prefix => prefix,
         prompt_tail => tail,

@@ -6,6 +6,7 @@
 //! the format. Every event goes to a [`sink::Sink`] as it is made, and every
 //! episode ends with a recorded reason.
 
+mod explain;
 pub mod human;
 mod plan;
 mod scope;
@@ -47,6 +48,8 @@ struct Episode<'t> {
     prev: Option<usize>,
     /// The goal now (a human may change it).
     goal: Expr,
+    /// The goal's source text.
+    goal_text: String,
     last_act: Option<ActResult>,
     /// Per node: iterations of the loop it heads.
     loops: Vec<u32>,
@@ -116,6 +119,7 @@ impl<'t> Episode<'t> {
             node: 0,
             prev: None,
             goal: task.goal.clone(),
+            goal_text: task.goal_text.clone(),
             last_act: None,
             loops: vec![0; task.graph.nodes.len()],
             stats: Stats::default(),
@@ -335,12 +339,13 @@ impl<'t> Episode<'t> {
         sink: &mut dyn Sink,
     ) -> Result<Step> {
         if let Some(r) = human.remark(self.step)? {
-            if let Some(g) = r
-                .goal
-                .and_then(|g| self.task.interjection_goals.get(g))
-                .and_then(|g| g.clone())
-            {
+            if let Some((g, text)) = r.goal.and_then(|k| {
+                let g = self.task.interjection_goals.get(k)?.clone()?;
+                let text = self.task.human.interjections.get(k)?.goal.as_ref()?;
+                Some((g, text.value.clone()))
+            }) {
                 self.goal = g;
+                self.goal_text = text;
             }
             let mut data = Data::new();
             data.insert("utterance".into(), r.say.into());
@@ -491,6 +496,7 @@ pub fn run_episode_with(
         }
     };
     let success = ep.goal_holds();
+    let goal = explain::goal_parts(&ep.goal, &ep.goal_text, ep.env.world_mut());
     let outcome = Outcome {
         success,
         reward: if success { 1.0 } else { 0.0 },
@@ -500,6 +506,7 @@ pub fn run_episode_with(
         planner_calls: ep.stats.calls,
         cache_hits: ep.stats.cache_hits,
         wall_ms: started.elapsed().as_secs_f64() * 1000.0,
+        goal,
     };
     sink.outcome(&outcome)?;
     Ok(outcome)

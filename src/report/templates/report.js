@@ -12,9 +12,10 @@
       var at = pair.indexOf("=");
       var key = at < 0 ? pair : pair.slice(0, at);
       var value = at < 0 ? "" : pair.slice(at + 1);
+      // A fragment is percent-encoded, not form-encoded: `+` is a plus.
       try {
-        key = decodeURIComponent(key.replace(/\+/g, " "));
-        value = decodeURIComponent(value.replace(/\+/g, " "));
+        key = decodeURIComponent(key);
+        value = decodeURIComponent(value);
       } catch (e) { return; }
       if (KEYS.indexOf(key) >= 0) wanted[key] = value;
     });
@@ -49,7 +50,7 @@
     }
 
     function apply() {
-      var want = values(), shown = 0, successes = 0, failures = 0;
+      var want = values(), shown = 0, successes = 0, failures = 0, errors = 0;
       rows.forEach(function (row) {
         var ok = KEYS.every(function (key) {
           return !want[key] || row.getAttribute("data-" + key) === want[key];
@@ -60,11 +61,13 @@
         var outcome = row.getAttribute("data-outcome");
         if (outcome === "success") successes += 1;
         else if (outcome === "failure") failures += 1;
+        else if (outcome === "error") errors += 1;
       });
       set("shown-count", shown);
       set("total-count", rows.length);
       set("shown-successes", successes);
       set("shown-failures", failures);
+      set("shown-errors", errors);
       return want;
     }
 
