@@ -196,3 +196,63 @@ fn every_subcommand_has_help() {
     }
     assert!(monologue(&["--help"]).status.success());
 }
+
+/// The README's test command on a machine without Java and Chromium, and
+/// without the rights to install them: it stops at once, before any build,
+/// with the one command to run.
+#[test]
+fn scripts_test_stops_at_once_with_the_install_command_when_it_cannot_install() {
+    let dir = common::tmp("scripts-test");
+    let bin = dir.join("bin");
+    std::fs::create_dir_all(&bin).unwrap();
+    // Only what the script needs to get that far: no java, chromium,
+    // apt-get or sudo on PATH.
+    for tool in ["bash", "env", "sed", "head", "id", "dirname", "cargo"] {
+        let found = std::env::split_paths(&std::env::var_os("PATH").unwrap())
+            .map(|d| d.join(tool))
+            .find(|p| p.is_file())
+            .unwrap_or_else(|| panic!("{tool} not on PATH"));
+        std::os::unix::fs::symlink(found, bin.join(tool)).unwrap();
+    }
+    let started = std::time::Instant::now();
+    let o = std::process::Command::new(bin.join("bash"))
+        .arg("scripts/test")
+        .arg("--setup-only")
+        .env_clear()
+        .env("PATH", &bin)
+        .env("HOME", &dir)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let said = stderr(&o);
+    assert!(
+        said.contains("missing: default-jre-headless chromium fonts-dejavu-core"),
+        "{said}"
+    );
+    assert!(
+        said.contains("sudo apt-get install --no-install-recommends default-jre-headless chromium fonts-dejavu-core"),
+        "{said}"
+    );
+    assert!(started.elapsed().as_secs() < 10, "not at once");
+    // With both on PATH (stand-ins), it goes past them to the venv.
+    std::fs::write(
+        bin.join("java"),
+        "#!/bin/sh\necho 'openjdk version \"17.0.2\" 2022-01-18' >&2\n",
+    )
+    .unwrap();
+    std::fs::write(bin.join("chromium"), "#!/bin/sh\n").unwrap();
+    for f in ["java", "chromium"] {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(bin.join(f), std::fs::Permissions::from_mode(0o755)).unwrap();
+    }
+    let o = std::process::Command::new(bin.join("bash"))
+        .arg("scripts/test")
+        .arg("--setup-only")
+        .env_clear()
+        .env("PATH", &bin)
+        .env("HOME", &dir)
+        .env("MONOLOGUE_VENV_DIR", dir.join("no-python-here"))
+        .output()
+        .unwrap();
+    assert!(!stderr(&o).contains("missing:"), "{}", stderr(&o));
+}
