@@ -743,7 +743,7 @@ fn scene(
         .and_then(|r| r.header.seed)
         .unwrap_or(seed);
     let bytes = picture_at(&t, seed, recorded.as_ref(), step)?;
-    std::fs::write(png, bytes).map_err(|e| Error::io(png.display(), e))?;
+    monologue::write_output(png, &bytes)?;
     outln!("{}", png.display());
     Ok(ExitCode::SUCCESS)
 }

@@ -288,7 +288,7 @@ impl Transcript {
         let mut out = Vec::new();
         self.write_to(&mut out)
             .map_err(|e| Error::io(path.display(), e))?;
-        std::fs::write(path, out).map_err(|e| Error::io(path.display(), e))
+        crate::output::write_file(path, &out)
     }
 
     /// Writes the transcript to any writer.

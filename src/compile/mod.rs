@@ -106,6 +106,40 @@ impl Compiler {
         self.lang_diag(s.span, &s.value, e)
     }
 
+    /// A name that becomes a folder of transcripts (`VARIANT/TASK/...`)
+    /// must be one path segment: `name` at `at` (or the key `name` of the
+    /// map there) is checked.
+    pub(crate) fn check_segment_name(
+        &self,
+        node: &Node,
+        at: &[&str],
+        what: &str,
+        name: &str,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let Err(why) = crate::output::check_segment(name) else {
+            return;
+        };
+        let span = node_at(node, at)
+            .map(|n| match &n.value {
+                crate::spec::yaml::NodeValue::Map(entries) => entries
+                    .iter()
+                    .find(|(k, _)| k.as_str() == Some(name))
+                    .map_or(n.span, |(k, _)| k.span),
+                _ => n.span,
+            })
+            .unwrap_or(node.span);
+        diags.push(
+            self.diag(
+                span,
+                format!("the {what} name {name:?} cannot name a folder of transcripts: {why}"),
+            )
+            .with_hint(format!(
+                "transcripts go to OUT/VARIANT/TASK/seed-N.jsonl: give the {what} a name of letters, digits, `_`, `-`, `+` or spaces"
+            )),
+        );
+    }
+
     /// Loads an env, with a task's `overrides:` node merged in.
     pub fn compile_env(
         &mut self,
@@ -354,6 +388,9 @@ impl Compiler {
         let mut tasks = vec![];
         // Every task under every variant: a variant may switch on a channel
         // whose flow or kinds do not compile.
+        for name in spec.variants.keys() {
+            self.check_segment_name(&loaded.node, &["variants"], "variant", name, &mut diags);
+        }
         let mut variants: Vec<VariantSpec> = spec.variants.values().cloned().collect();
         if variants.is_empty() {
             variants.push(VariantSpec::default());

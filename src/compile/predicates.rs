@@ -108,8 +108,9 @@ impl Compiler {
                 body,
             });
         }
+        let cyclic = cycles(&out);
         for p in &out {
-            if let Some(path) = cycle(p, &out) {
+            if let Some(path) = cyclic.get(&p.name) {
                 let def = &spec.predicates[&p.name].def;
                 diags.push(
                     self.diag(
@@ -173,7 +174,12 @@ fn calls<'a>(e: &'a Expr, out: &mut Vec<&'a str>) {
         }
         ExprKind::Var(n) => out.push(n),
         ExprKind::Lit(_) => {}
-        ExprKind::Field(b, _) | ExprKind::Not(b) => calls(b, out),
+        // `x.name` may call `name(x)`.
+        ExprKind::Field(b, n) => {
+            out.push(n);
+            calls(b, out);
+        }
+        ExprKind::Not(b) => calls(b, out),
         ExprKind::Index(a, b) | ExprKind::Cmp(_, a, b) | ExprKind::Arith(_, a, b) => {
             calls(a, out);
             calls(b, out);
@@ -188,29 +194,68 @@ fn calls<'a>(e: &'a Expr, out: &mut Vec<&'a str>) {
     }
 }
 
-/// A chain of calls from `p` back to itself, if there is one.
-fn cycle(p: &Predicate, all: &[Predicate]) -> Option<Vec<String>> {
-    let mut stack = vec![(p.name.as_str(), vec![p.name.clone()])];
-    let mut seen: Vec<&str> = vec![];
-    while let Some((at, path)) = stack.pop() {
-        let Some(q) = all.iter().find(|q| q.name == at) else {
+/// Every predicate on a cycle of calls, with one such cycle (`a -> b ->
+/// a`): one depth-first walk of the call graph, linear in its size.
+fn cycles(all: &[Predicate]) -> std::collections::HashMap<String, Vec<String>> {
+    use std::collections::HashMap;
+    let index: HashMap<&str, usize> = all
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (p.name.as_str(), i))
+        .collect();
+    let edges: Vec<Vec<usize>> = all
+        .iter()
+        .map(|p| {
+            let mut names = vec![];
+            calls(&p.body, &mut names);
+            let mut to: Vec<usize> = names.iter().filter_map(|n| index.get(n).copied()).collect();
+            to.sort_unstable();
+            to.dedup();
+            to
+        })
+        .collect();
+    // 0: unseen, 1: on the current path, 2: done.
+    let mut state = vec![0u8; all.len()];
+    let mut found: HashMap<String, Vec<String>> = HashMap::new();
+    for root in 0..all.len() {
+        if state[root] != 0 {
             continue;
-        };
-        let mut next = vec![];
-        calls(&q.body, &mut next);
-        for n in next {
-            if n == p.name {
-                let mut path = path.clone();
-                path.push(n.to_string());
-                return Some(path);
-            }
-            if all.iter().any(|q| q.name == n) && !seen.contains(&n) {
-                seen.push(n);
-                let mut path = path.clone();
-                path.push(n.to_string());
-                stack.push((n, path));
+        }
+        // (node, next edge to follow); the path is the stack's nodes.
+        let mut stack: Vec<(usize, usize)> = vec![(root, 0)];
+        state[root] = 1;
+        while let Some(&mut (at, ref mut next)) = stack.last_mut() {
+            if let Some(&to) = edges[at].get(*next) {
+                *next += 1;
+                match state[to] {
+                    0 => {
+                        state[to] = 1;
+                        stack.push((to, 0));
+                    }
+                    1 => {
+                        // A back edge: the path from `to` to here, and back.
+                        let from = stack.iter().position(|(n, _)| *n == to).unwrap_or(0);
+                        let mut path: Vec<String> =
+                            stack[from..].iter().map(|(n, _)| all[*n].name.clone()).collect();
+                        path.push(all[to].name.clone());
+                        for (n, _) in &stack[from..] {
+                            found.entry(all[*n].name.clone()).or_insert_with(|| {
+                                // The cycle as seen from this predicate.
+                                let k = path.iter().position(|x| *x == all[*n].name).unwrap_or(0);
+                                let mut p: Vec<String> = path[k..path.len() - 1].to_vec();
+                                p.extend_from_slice(&path[..k]);
+                                p.push(all[*n].name.clone());
+                                p
+                            });
+                        }
+                    }
+                    _ => {}
+                }
+            } else {
+                state[at] = 2;
+                stack.pop();
             }
         }
     }
-    None
+    found
 }

@@ -127,11 +127,15 @@ impl Compiler {
         let mut diags: Vec<Diagnostic> = vec![];
 
         let feedback = self.feedback_channels(&spec, &env, &mut diags);
+        self.check_segment_name(&node, &["name"], "task", &spec.name, &mut diags);
         self.check_ranges(&node, super::ranges::TASK, &mut diags);
         self.check_actions(&format, &env, &mut diags);
         self.check_relations(&format, &env, &mut diags);
         let vocab = env.vocab.clone();
         let (sampler, task_names, task_types) = self.sampler(&spec, &vocab, &mut diags);
+        if diags.is_empty() {
+            self.first_scene(&spec, &sampler, &vocab, &mut diags);
+        }
         let mut template_names = task_names.clone();
         if vocab.backend == crate::spec::types::Backend::Process {
             template_names.push("env_task".into());
@@ -360,6 +364,50 @@ impl Compiler {
             .cloned()
             .collect();
         (sampler, names, defined)
+    }
+
+    /// The scene of seed 0 can be made: a start that rests objects in a
+    /// circle, or a `require` no draw meets, is refused here rather than
+    /// at run time (other seeds may still fail; those episodes end as
+    /// `spec_error`).
+    fn first_scene(
+        &self,
+        spec: &TaskSpec,
+        sampler: &Sampler,
+        vocab: &std::sync::Arc<Vocab>,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        if sampler.draws.is_empty() && sampler.start.is_empty() && sampler.require.is_none() {
+            return;
+        }
+        let Err(e) = crate::env::scene::sample(sampler, vocab, 0) else {
+            return;
+        };
+        let at = if let Some(i) = e
+            .field
+            .strip_prefix("scene.start[")
+            .and_then(|r| r.trim_end_matches(']').parse::<usize>().ok())
+        {
+            spec.scene.start.get(i)
+        } else if e.field == "scene.start" {
+            spec.scene.start.first()
+        } else if e.field == "scene.require" {
+            spec.scene.require.as_ref()
+        } else if let Some(d) = e.field.strip_prefix("scene.draw.") {
+            spec.scene.draw.get(d)
+        } else if let Some(d) = e.field.strip_prefix("slots.") {
+            spec.slots.get(d)
+        } else {
+            None
+        };
+        let msg = format!("the scene of seed 0 cannot be made: {}", e.error.message);
+        match at {
+            Some(s) => diags.push(
+                self.lang_diag_s(s, LangError::new(msg, e.error.span))
+                    .with_hint("a check draws seed 0's scene; every seed's must be possible"),
+            ),
+            None => diags.push(self.diag(spec.goal.span, msg)),
+        }
     }
 
     /// The instruction template uses only the task's draws and slots, and

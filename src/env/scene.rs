@@ -280,6 +280,18 @@ pub fn sample(sampler: &Sampler, vocab: &Arc<Vocab>, seed: u64) -> Result<Scene,
             })?;
         }
         let Start { facts, conditions } = facts;
+        if let Some(cycle) = support_cycle(vocab, &facts) {
+            return Err(SampleError {
+                field: "scene.start".into(),
+                error: LangError::new(
+                    format!(
+                        "the start rests objects on each other in a circle ({}): nothing can rest on what rests on it",
+                        cycle.join(" on ")
+                    ),
+                    sampler.start.first().map(|e| e.span).unwrap_or((0, 0)),
+                ),
+            });
+        }
         if !conditions.is_empty() && !holds_at_start(vocab, &objects, &facts, &conditions) {
             continue;
         }
@@ -444,6 +456,45 @@ fn apply_fact(
             e.span,
         )),
     }
+}
+
+/// Objects the start facts rest on each other in a circle (`a on b`, `b on
+/// a`), as `[a, b, a]`, if any: each object rests where its last fact puts it.
+fn support_cycle(vocab: &Vocab, facts: &[Fact]) -> Option<Vec<String>> {
+    let mut on: IndexMap<&str, &str> = IndexMap::new();
+    for f in facts {
+        match f {
+            Fact::On(a, b) | Fact::In(a, b) | Fact::At(a, b) => {
+                if vocab.objects.contains_key(b.as_str()) {
+                    on.insert(a, b);
+                } else {
+                    on.shift_remove(a.as_str());
+                }
+            }
+            Fact::Holds(..) => {}
+        }
+    }
+    // Each chain is walked once: an object reached before from another
+    // start is known to end (linear in the number of facts).
+    let mut ends: std::collections::HashSet<&str> = std::collections::HashSet::new();
+    for start in on.keys() {
+        let mut path = vec![*start];
+        let mut at = *start;
+        while let Some(next) = on.get(at) {
+            if ends.contains(next) {
+                break;
+            }
+            if let Some(i) = path.iter().position(|p| p == next) {
+                let mut circle: Vec<String> = path[i..].iter().map(|s| s.to_string()).collect();
+                circle.push(next.to_string());
+                return Some(circle);
+            }
+            path.push(next);
+            at = next;
+        }
+        ends.extend(path);
+    }
+    None
 }
 
 impl Scene {

@@ -419,19 +419,81 @@ impl World {
 
     /// An env-defined predicate, evaluated on this world with its
     /// parameters bound (`None`: no predicate of that name and arity).
+    /// Within one outermost call, each predicate and arguments is
+    /// evaluated once (predicates that fan out into the same calls stay
+    /// linear), at most [`MAX_PREDICATE_CALLS`] calls are made and at
+    /// most [`MAX_PREDICATE_DEPTH`] are open at once.
     fn predicate(&self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
         let p = self.vocab.predicate(name, args.len())?;
+        let key = format!("{name}{args:?}");
+        let entered = PREDICATE_CALLS.with_borrow_mut(|c| c.enter(&key, name));
+        if let Some(known) = entered {
+            return Some(known);
+        }
         let locals: Vec<(String, Value)> = p
             .params
             .iter()
             .map(|(n, _)| n.clone())
             .zip(args.iter().cloned())
             .collect();
-        Some(
-            crate::lang::evaluator::eval_with(&p.body, &mut Reading(self), &locals)
-                .map(|v| Value::Bool(v.truthy()))
-                .map_err(|e| format!("in predicate `{name}`: {}", e.message)),
-        )
+        let v = crate::lang::evaluator::eval_with(&p.body, &mut Reading(self), &locals)
+            .map(|v| Value::Bool(v.truthy()))
+            .map_err(|e| format!("in predicate `{name}`: {}", e.message));
+        PREDICATE_CALLS.with_borrow_mut(|c| c.leave(key, &v));
+        Some(v)
+    }
+}
+
+/// The most predicate calls one outermost predicate call may make.
+pub const MAX_PREDICATE_CALLS: u64 = 1_000_000;
+/// The most predicate calls open at once (a check refuses recursion; this
+/// bounds what a definition nests).
+pub const MAX_PREDICATE_DEPTH: usize = 256;
+
+thread_local! {
+    static PREDICATE_CALLS: std::cell::RefCell<PredicateCalls> = Default::default();
+}
+
+/// The predicate calls of the outermost call in progress on this thread:
+/// what each gave (the world does not change while it runs), how many were
+/// made, how deep they are.
+#[derive(Default)]
+struct PredicateCalls {
+    depth: usize,
+    calls: u64,
+    known: std::collections::HashMap<String, Result<Value, String>>,
+}
+
+impl PredicateCalls {
+    /// Starts a call: `Some` when its value is known already or a bound is
+    /// reached, else `None` (evaluate it, then [`PredicateCalls::leave`]).
+    fn enter(&mut self, key: &str, name: &str) -> Option<Result<Value, String>> {
+        if let Some(v) = self.known.get(key) {
+            return Some(v.clone());
+        }
+        self.calls += 1;
+        if self.calls > MAX_PREDICATE_CALLS {
+            return Some(Err(format!(
+                "predicate `{name}` needs more than {MAX_PREDICATE_CALLS} predicate calls to evaluate"
+            )));
+        }
+        if self.depth >= MAX_PREDICATE_DEPTH {
+            return Some(Err(format!(
+                "predicate `{name}` nests more than {MAX_PREDICATE_DEPTH} predicate calls"
+            )));
+        }
+        self.depth += 1;
+        None
+    }
+
+    fn leave(&mut self, key: String, v: &Result<Value, String>) {
+        self.depth = self.depth.saturating_sub(1);
+        if self.depth == 0 {
+            self.known.clear();
+            self.calls = 0;
+        } else {
+            self.known.insert(key, v.clone());
+        }
     }
 }
 

@@ -166,17 +166,17 @@ impl Site {
     }
 
     fn dir(&self, rel: &str) -> Result<()> {
-        let p = self.out.join(rel);
-        std::fs::create_dir_all(&p).map_err(|e| Error::io(p.display().to_string(), e))
+        crate::output::create_dir_within(&self.out, &self.out.join(rel))
     }
 
+    /// Writes a file of the site (inside `--out`: real directories, no
+    /// link followed or replaced).
     fn file(&self, rel: &str, bytes: &[u8]) -> Result<()> {
         let p = self.out.join(rel);
         if let Some(parent) = p.parent() {
-            std::fs::create_dir_all(parent)
-                .map_err(|e| Error::io(parent.display().to_string(), e))?;
+            crate::output::create_dir_within(&self.out, parent)?;
         }
-        std::fs::write(&p, bytes).map_err(|e| Error::io(p.display().to_string(), e))
+        crate::output::write_file(&p, bytes)
     }
 
     fn page(&self, rel: &str, template: &str, ctx: minijinja::Value) -> Result<()> {

@@ -40,6 +40,9 @@ struct Episode<'t> {
     scene: Scene,
     env: Box<dyn Environment>,
     instruction: String,
+    /// Why the instruction could not be rendered from the start's names
+    /// (the episode ends at once, recorded with why).
+    instruction_error: Option<String>,
     events: Vec<Event>,
     text: TextBuilder<'t>,
     step: u32,
@@ -103,16 +106,21 @@ impl<'t> Episode<'t> {
                 &task.env_params,
             ),
         };
-        // An env that could not start still makes an episode: it ends at once.
-        let instruction = match env.failure() {
-            Some(_) => String::new(),
-            None => render_instruction(task, &env.world().names)?,
+        // An env that could not start, or a start the instruction cannot be
+        // made from, still makes an episode: it ends at once.
+        let (instruction, instruction_error) = match env.failure() {
+            Some(_) => (String::new(), None),
+            None => match render_instruction(task, &env.world().names) {
+                Ok(text) => (text, None),
+                Err(e) => (String::new(), Some(e.message().to_string())),
+            },
         };
         Ok(Episode {
             task,
             scene,
             env,
             instruction,
+            instruction_error,
             events: vec![],
             text: TextBuilder::new(&task.format.format),
             step: 0,
@@ -405,8 +413,23 @@ pub fn to_jinja(v: &Value) -> minijinja::Value {
     minijinja::Value::from(minijinja::value::Serde(v.to_json()))
 }
 
-/// The header of a run transcript.
-pub fn header(task: &CompiledTask, seed: u64, planner: Json, scene: &Scene) -> Header {
+/// The outcome of an episode that ended before its first step.
+fn unstarted(reason: EndReason, why: &str, started: Instant) -> Outcome {
+    Outcome {
+        success: false,
+        reward: 0.0,
+        steps: 0,
+        reason,
+        detail: Some(why.to_string()),
+        planner_calls: 0,
+        cache_hits: 0,
+        wall_ms: started.elapsed().as_secs_f64() * 1000.0,
+        goal: vec![],
+    }
+}
+
+/// The header of a run transcript (no scene when none could be drawn).
+pub fn header(task: &CompiledTask, seed: u64, planner: Json, scene: Option<&Scene>) -> Header {
     Header {
         schema: SCHEMA,
         monologue: env!("CARGO_PKG_VERSION").to_string(),
@@ -420,7 +443,7 @@ pub fn header(task: &CompiledTask, seed: u64, planner: Json, scene: &Scene) -> H
         feedback: task.feedback.clone(),
         variant: None,
         prefix_sha256: Some(sha256_hex(task.format.format.prefix.as_bytes())),
-        scene: serde_json::to_value(scene).ok(),
+        scene: scene.and_then(|s| serde_json::to_value(s).ok()),
         facts: None,
         source: None,
         inputs: task
@@ -471,10 +494,23 @@ pub fn run_episode_with(
     setup: Setup<'_>,
 ) -> Result<Outcome> {
     let started = Instant::now();
-    let mut ep = Episode::new(task, seed, setup.env)?;
+    let mut ep = match Episode::new(task, seed, setup.env) {
+        Ok(ep) => ep,
+        // No start could be made (a scene no draw satisfies): the episode
+        // is recorded as a spec error with why, and the run goes on.
+        Err(e) if e.kind() == crate::error::ErrorKind::Run => {
+            let mut h = header(task, seed, setup.planner_record, None);
+            h.variant = setup.variant;
+            sink.header(&h)?;
+            let o = unstarted(EndReason::SpecError, e.message(), started);
+            sink.outcome(&o)?;
+            return Ok(o);
+        }
+        Err(e) => return Err(e),
+    };
     planner.reset();
     human.reset();
-    let mut h = header(task, seed, setup.planner_record, &ep.scene);
+    let mut h = header(task, seed, setup.planner_record, Some(&ep.scene));
     h.variant = setup.variant;
     let facts = ep.env.start_facts();
     h.facts = (!facts.is_empty()).then_some(facts);
@@ -482,6 +518,15 @@ pub fn run_episode_with(
     let (reason, detail) = loop {
         if let Some(e) = ep.env.failure() {
             break (EndReason::EnvError, Some(e.to_string()));
+        }
+        if let Some(why) = ep.instruction_error.take() {
+            // From a process env's start, it is the env's answer that could
+            // not fill the instruction; else the task's own names.
+            let reason = match task.env.vocab.backend {
+                crate::spec::types::Backend::Process => EndReason::EnvError,
+                _ => EndReason::SpecError,
+            };
+            break (reason, Some(why));
         }
         // A spec's expression or template failing on this episode's values
         // ends the episode (recorded, with why); failing to record ends the run.
