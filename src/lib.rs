@@ -34,7 +34,7 @@ pub use constrain::{Line, MAX_CHOICES, Vocabulary};
 pub use env::process::close_idle as close_processes;
 pub use env::{ActResult, Action, EnvError};
 pub use error::{Diagnostic, Error, ErrorKind, Result, Severity};
-pub use eval::{EvalOptions, Summary, eval_suite};
+pub use eval::{EvalOptions, MAX_JOBS, Summary, eval_suite};
 pub use output::write_output;
 pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError, PlannerOptions};
 pub use record::{EndReason, Event, Header, Outcome, OutcomeClass, Transcript};

@@ -105,8 +105,8 @@ enum Command {
         /// Seeds per task and variant (default: the suite's).
         #[arg(long)]
         episodes: Option<u32>,
-        /// Worker threads (default: the number of cores).
-        #[arg(long)]
+        /// Worker threads, 1 to 1024 (default: the number of cores).
+        #[arg(long, value_parser = jobs_arg)]
         jobs: Option<usize>,
         /// The planner file (default: the suite's, else the oracle).
         #[arg(long)]
@@ -129,8 +129,8 @@ enum Command {
         /// Where the site goes (open OUT/index.html).
         #[arg(long)]
         out: PathBuf,
-        /// Worker threads (default: the number of cores).
-        #[arg(long)]
+        /// Worker threads, 1 to 1024 (default: the number of cores).
+        #[arg(long, value_parser = jobs_arg)]
         jobs: Option<usize>,
     },
     /// Draw the table of a tabletop task from above, at the start or at a step of a transcript.
@@ -337,6 +337,7 @@ impl From<KindArg> for SpecKind {
 }
 
 fn main() -> ExitCode {
+    ignore_file_size_signal();
     let cli = Cli::parse();
     match run(cli.command) {
         Ok(code) => code,
@@ -344,6 +345,18 @@ fn main() -> ExitCode {
             eprintln!("{}", e.to_string().trim_end());
             ExitCode::from(e.exit_code() as u8)
         }
+    }
+}
+
+/// A file-size limit (`ulimit -f`) makes a write fail with "File too
+/// large", reported like any write error, instead of killing the process
+/// with SIGXFSZ and no message.
+fn ignore_file_size_signal() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to SIG_IGN at startup, before
+    // any thread exists, has no preconditions.
+    unsafe {
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
     }
 }
 
@@ -692,6 +705,18 @@ struct ResumeArgs {
     /// Resume although input files changed since the run began (recorded in its manifest).
     #[arg(long)]
     force_resume: bool,
+}
+
+/// `--jobs`: 1 to 1024 worker threads.
+fn jobs_arg(s: &str) -> std::result::Result<usize, String> {
+    let n: usize = s
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of threads"))?;
+    if (1..=monologue::MAX_JOBS).contains(&n) {
+        Ok(n)
+    } else {
+        Err(format!("use 1 to {} worker threads", monologue::MAX_JOBS))
+    }
 }
 
 fn cores() -> usize {

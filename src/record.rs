@@ -111,6 +111,9 @@ pub struct Source {
     /// The file ended without a final newline.
     #[serde(default, skip_serializing_if = "is_false")]
     pub no_final_newline: bool,
+    /// The file's lines ended with CR LF (read as LF, written back as CR LF).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub crlf: bool,
 }
 
 fn is_false(b: &bool) -> bool {

@@ -29,12 +29,12 @@ kinds:
   holding:
     inline: true
     forms:
-      something:
-        pattern: '[holding: {object:object}]'
-        when: object != none
       nothing:
         pattern: '[holding: nothing]'
         when: object == none
+      something:
+        pattern: '[holding: {object:object}]'
+        when: object != none
 flow: |
   say instruction
   repeat at most max_steps {

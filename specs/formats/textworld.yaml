@@ -15,8 +15,8 @@ kinds:
   action:
     cue: '{step:int}.'
     forms:
-      command: '{command:action}'
       done: 'done.'
+      command: '{command:action}'
   observation:
     inline: true
     pattern: ' [{message:str}]'

@@ -75,6 +75,16 @@ struct KindOut {
     when_sources: Vec<Option<Spanned<String>>>,
 }
 
+/// A pattern that is one free slot (text, a word, a name, a list): it
+/// reads any line.
+fn matches_anything(p: &crate::lang::pattern::Pattern) -> bool {
+    use crate::lang::pattern::{Part, SlotType};
+    matches!(
+        p.parts.as_slice(),
+        [Part::Slot(s)] if matches!(s.ty, SlotType::Str | SlotType::Named(_) | SlotType::List { quote: None, .. })
+    )
+}
+
 impl Compiler {
     /// Compiles a format file (cached by path).
     pub fn compile_format(
@@ -354,7 +364,61 @@ impl Compiler {
             sources.push(PatternSource { span, text });
             whens.push(when);
         }
+        self.check_shadowed(name, &forms, &sources, diags);
         (forms, sources, whens)
+    }
+
+    /// No form is hidden by an earlier one: a line is read by the first
+    /// form that matches it, so a form after one that matches any text, or
+    /// a fixed text an earlier form matches, could never be read.
+    fn check_shadowed(
+        &self,
+        kind: &str,
+        forms: &[Form],
+        sources: &[PatternSource],
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let full = |p: &crate::lang::pattern::Pattern| {
+            let frag = crate::prompt::pattern::RegexBuilder::new().fragment(p, None);
+            regex::Regex::new(&format!("^(?:{frag})$")).ok()
+        };
+        let regexes: Vec<Option<regex::Regex>> = forms.iter().map(|f| full(&f.pattern)).collect();
+        for j in 1..forms.len() {
+            let later = &forms[j];
+            let text = later
+                .pattern
+                .is_constant()
+                .then(|| crate::prompt::pattern::render(&later.pattern, &Default::default()).ok())
+                .flatten();
+            let hides = (0..j).find(|&i| {
+                let earlier = &forms[i];
+                match &text {
+                    Some(t) => regexes[i].as_ref().is_some_and(|r| r.is_match(t)),
+                    None => matches_anything(&earlier.pattern),
+                }
+            });
+            let Some(i) = hides else { continue };
+            let what = match &text {
+                Some(t) => format!(
+                    "its text {t:?} is read by the earlier form `{}`",
+                    forms[i].name
+                ),
+                None => format!("the earlier form `{}` reads any text", forms[i].name),
+            };
+            diags.push(
+                self.diag(
+                    sources[j].span,
+                    format!(
+                        "form `{}` of `{kind}` can never be read: {what}",
+                        later.name
+                    ),
+                )
+                .with_hint(format!(
+                    "a line is read by the first form that matches it: put `{}` before `{}`",
+                    later.name, forms[i].name
+                )),
+            );
+        }
     }
 
     /// The index of the kind a format field names.

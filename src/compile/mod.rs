@@ -106,6 +106,79 @@ impl Compiler {
         self.lang_diag(s.span, &s.value, e)
     }
 
+    /// Every name a planner writes and feedback lists (objects, locations,
+    /// drawers, colors, kinds, categories) reads back as itself: one line
+    /// of plain text (no control characters, no space at either end) and
+    /// unlike every other name but for case (names compare without case).
+    fn check_vocabulary_names(
+        &self,
+        spec: &EnvSpec,
+        node: &Node,
+        vocab: &Vocab,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let voc = &spec.vocabulary;
+        // Each declared name with the YAML path of its key.
+        let mut declared: Vec<(&str, &str, [&str; 2])> = vec![];
+        for k in voc.colors.keys() {
+            declared.push((k, "color", ["vocabulary", "colors"]));
+        }
+        for k in voc.kinds.keys() {
+            declared.push((k, "object kind", ["vocabulary", "kinds"]));
+        }
+        for k in voc.objects.keys() {
+            declared.push((k, "object", ["vocabulary", "objects"]));
+        }
+        for k in voc.locations.keys() {
+            declared.push((k, "location", ["vocabulary", "locations"]));
+        }
+        let key_span = |path: [&str; 2], name: &str| {
+            node_at(node, &path)
+                .and_then(|n| match &n.value {
+                    crate::spec::yaml::NodeValue::Map(entries) => entries
+                        .iter()
+                        .find(|(k, _)| k.as_str() == Some(name))
+                        .map(|(k, _)| k.span),
+                    _ => None,
+                })
+                .unwrap_or(node.span)
+        };
+        for (name, what, path) in &declared {
+            if let Some(why) = unreadable(name) {
+                diags.push(
+                    self.diag(key_span(*path, name), format!("the {what} name {name:?} {why}"))
+                        .with_hint("a name is written by the planner and shown in feedback on one line: letters, digits, spaces inside, punctuation"),
+                );
+            }
+        }
+        // Names the planner writes, compared as the runtime does (no case).
+        let mut seen: HashMap<String, &str> = HashMap::new();
+        let written = vocab
+            .objects
+            .keys()
+            .map(String::as_str)
+            .chain(vocab.locations.keys().map(String::as_str))
+            .chain(vocab.drawers.iter().map(String::as_str));
+        for name in written {
+            if let Some(first) = seen.insert(name.to_lowercase(), name)
+                && first != name
+            {
+                let (span, what) = declared
+                    .iter()
+                    .find(|(n, _, _)| *n == name)
+                    .map(|(n, w, p)| (key_span(*p, n), *w))
+                    .unwrap_or((node.span, "name"));
+                diags.push(
+                    self.diag(
+                        span,
+                        format!("the {what} `{name}` and `{first}` differ only in case: names compare without case, so the planner could not tell them apart"),
+                    )
+                    .with_hint("rename one of them"),
+                );
+            }
+        }
+    }
+
     /// A name that becomes a folder of transcripts (`VARIANT/TASK/...`)
     /// must be one path segment: `name` at `at` (or the key `name` of the
     /// map there) is checked.
@@ -154,6 +227,7 @@ impl Compiler {
         spec.source_dir = normalize(path).parent().map(Path::to_path_buf);
         self.check_process(&spec, &loaded.node, &mut diags);
         let mut vocab = Vocab::new(&spec);
+        self.check_vocabulary_names(&spec, &loaded.node, &vocab, &mut diags);
         vocab.predicates = self.predicates(&spec, &loaded.node, &vocab, &mut diags);
         vocab.symbolic = self
             .symbolic_model(&spec, &loaded.node, &vocab, &mut diags)
@@ -491,6 +565,20 @@ impl Compiler {
         }
         Ok(kind)
     }
+}
+
+/// Why a vocabulary name cannot be written and read back on one line, if so.
+fn unreadable(name: &str) -> Option<&'static str> {
+    if name.trim().is_empty() {
+        return Some("is empty");
+    }
+    if name.chars().any(char::is_control) {
+        return Some("holds a control character (a newline, a tab, a NUL, an escape)");
+    }
+    if name.trim() != name {
+        return Some("begins or ends with a space");
+    }
+    None
 }
 
 /// The YAML spec files under the given paths (directories recursively, sorted).

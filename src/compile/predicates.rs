@@ -235,8 +235,10 @@ fn cycles(all: &[Predicate]) -> std::collections::HashMap<String, Vec<String>> {
                     1 => {
                         // A back edge: the path from `to` to here, and back.
                         let from = stack.iter().position(|(n, _)| *n == to).unwrap_or(0);
-                        let mut path: Vec<String> =
-                            stack[from..].iter().map(|(n, _)| all[*n].name.clone()).collect();
+                        let mut path: Vec<String> = stack[from..]
+                            .iter()
+                            .map(|(n, _)| all[*n].name.clone())
+                            .collect();
                         path.push(all[to].name.clone());
                         for (n, _) in &stack[from..] {
                             found.entry(all[*n].name.clone()).or_insert_with(|| {

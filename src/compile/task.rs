@@ -18,7 +18,7 @@ use crate::graph::{Graph, Op};
 use crate::lang::LangError;
 use crate::lang::expr::{self, Expr};
 use crate::lang::flow;
-use crate::lang::pattern::SlotType;
+use crate::lang::pattern::{Part, SlotType};
 use crate::prompt::format::Matcher;
 use crate::record::{ACT, sha256_hex};
 use crate::source::{FileId, Span};
@@ -130,6 +130,7 @@ impl Compiler {
         self.check_segment_name(&node, &["name"], "task", &spec.name, &mut diags);
         self.check_ranges(&node, super::ranges::TASK, &mut diags);
         self.check_actions(&format, &env, &mut diags);
+        self.check_names_read_back(&spec, &format, &env, &mut diags);
         self.check_relations(&format, &env, &mut diags);
         let vocab = env.vocab.clone();
         let (sampler, task_names, task_types) = self.sampler(&spec, &vocab, &mut diags);
@@ -364,6 +365,74 @@ impl Compiler {
             .cloned()
             .collect();
         (sampler, names, defined)
+    }
+
+    /// Every name of the env reads back in the format's lines: none holds
+    /// the separator of a list slot (`salt, pepper` would come back as two
+    /// names) or the text an inline kind begins with (`[success: no` would
+    /// end the line's action early).
+    fn check_names_read_back(
+        &self,
+        spec: &TaskSpec,
+        format: &CompiledFormat,
+        env: &CompiledEnv,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let fmt = &format.format;
+        let mut seps: Vec<(String, String, &str)> = vec![];
+        let mut marks: Vec<(String, String)> = vec![];
+        for k in &fmt.kinds {
+            for f in &k.forms {
+                for slot in f.pattern.slots() {
+                    if let SlotType::List { sep, .. } = &slot.ty
+                        && !sep.trim().is_empty()
+                    {
+                        seps.push((k.name.clone(), slot.name.clone(), sep.as_str()));
+                    }
+                }
+                if k.layout.inline
+                    && let Some(Part::Lit(lit)) = f.pattern.parts.first()
+                {
+                    let lit = lit.trim();
+                    if !lit.is_empty() {
+                        marks.push((k.name.clone(), lit.to_string()));
+                    }
+                }
+            }
+        }
+        if seps.is_empty() && marks.is_empty() {
+            return;
+        }
+        let v = &env.vocab;
+        let names = v
+            .objects
+            .keys()
+            .chain(v.locations.keys())
+            .chain(v.drawers.iter())
+            .chain(v.colors.keys());
+        let mut found = 0;
+        for name in names {
+            let why = seps
+                .iter()
+                .find(|(_, _, sep)| name.contains(sep.trim()))
+                .map(|(k, slot, sep)| {
+                    format!("holds {sep:?}, the separator of the list `{slot}` of `{k}`: a list of names would read it back as more than one")
+                })
+                .or_else(|| {
+                    marks.iter().find(|(_, m)| name.contains(m.as_str())).map(|(k, m)| {
+                        format!("holds {m:?}, which begins the inline `{k}` feedback: a line would read back cut there")
+                    })
+                });
+            if let Some(why) = why {
+                found += 1;
+                if found <= 5 {
+                    diags.push(
+                        self.diag(spec.env.span, format!("the env's name {name:?} {why}"))
+                            .with_hint("rename it in the env's vocabulary, or give the format another separator"),
+                    );
+                }
+            }
+        }
     }
 
     /// The scene of seed 0 can be made: a start that rests objects in a

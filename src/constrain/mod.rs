@@ -344,7 +344,7 @@ fn regex_of(l: &Lang) -> String {
         Lang::Opt(x) => format!("(?:{})?", regex_of(x)),
         Lang::Text { no_space: false } => r"[^\n]+".into(),
         Lang::Text { no_space: true } => r"[^\s]+".into(),
-        Lang::Int => "(?:0|-?[1-9][0-9]*)".into(),
+        Lang::Int => "(?:0|-?[1-9][0-9]{0,17})".into(),
         Lang::List { quote: None, .. } => r"[^\n]*".into(),
         Lang::List {
             sep,

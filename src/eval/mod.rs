@@ -22,6 +22,9 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::Instant;
 
+/// The most worker threads an eval runs (`--jobs`).
+pub const MAX_JOBS: usize = 1024;
+
 /// The most seeds a suite or `--episodes` may ask for per task and variant.
 pub const MAX_SEEDS: u32 = 1_000_000;
 
@@ -181,7 +184,12 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
     let failure: Mutex<Option<Error>> = Mutex::new(None);
     let (errors_kept, retried) = (AtomicU64::new(0), AtomicU64::new(0));
     let record = opts.planner.record();
-    let workers = opts.planner.workers(opts.jobs).min(total.max(1) as usize);
+    let workers = opts
+        .planner
+        .workers(opts.jobs.min(MAX_JOBS))
+        .min(total.max(1) as usize);
+    let started_workers = AtomicU64::new(0);
+    let spawn_error: Mutex<Option<std::io::Error>> = Mutex::new(None);
     let fail = |e: Error| {
         stop.store(true, Ordering::SeqCst);
         if let Ok(mut f) = failure.lock() {
@@ -190,7 +198,9 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
     };
     std::thread::scope(|s| {
         for _ in 0..workers {
-            s.spawn(|| {
+            // A thread the system will not give (a memory limit) leaves
+            // the work to the workers that started.
+            let spawned = std::thread::Builder::new().spawn_scoped(s, || {
                 // A worker's process envs are closed when it is done.
                 let _close = CloseIdle;
                 let mut planner = match opts.planner.open() {
@@ -231,16 +241,41 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
                             bar.inc(1);
                         }
                         Err(e) => {
-                            return fail(Error::run(format!("{}: {e}", path.display())));
+                            return fail(Error::run(format!(
+                                "{}: {}",
+                                path.display(),
+                                e.message()
+                            )));
                         }
                     }
                 }
             });
+            match spawned {
+                Ok(_) => {
+                    started_workers.fetch_add(1, Ordering::SeqCst);
+                }
+                Err(e) => {
+                    if let Ok(mut slot) = spawn_error.lock() {
+                        slot.get_or_insert(e);
+                    }
+                    break;
+                }
+            }
         }
     });
     bar.finish_and_clear();
     if let Some(e) = failure.into_inner().ok().flatten() {
         return Err(e);
+    }
+    if started_workers.into_inner() == 0 {
+        let why = spawn_error
+            .into_inner()
+            .ok()
+            .flatten()
+            .map_or("no reason given".to_string(), |e| e.to_string());
+        return Err(Error::run(format!(
+            "could not start a worker thread ({why}); try fewer --jobs"
+        )));
     }
     let tallies = tallies
         .into_inner()

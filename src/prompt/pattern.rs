@@ -84,7 +84,9 @@ fn slot_regex(ty: &SlotType) -> String {
     match ty {
         SlotType::Str | SlotType::Named(_) => r"[^\n]+?".into(),
         SlotType::Word => r"[^\s]+?".into(),
-        SlotType::Int => "0|-?[1-9][0-9]*".into(),
+        // At most 18 digits: every such number is an i64, so a number too
+        // large to record leaves its line unparsed (kept as written).
+        SlotType::Int => "0|-?[1-9][0-9]{0,17}".into(),
         SlotType::Bool { yes, no } => format!("{}|{}", regex::escape(yes), regex::escape(no)),
         SlotType::Choice(alts) => alts
             .iter()

@@ -23,6 +23,14 @@ pub struct ImportReport {
 /// format and nothing is written, unless `lenient`.
 pub fn import(fmt: &Format, input: &Path, out: &Path, lenient: bool) -> Result<ImportReport> {
     let text = read_text(input, MAX_TRANSCRIPT_BYTES).map_err(|e| Error::read(input, &e))?;
+    // Lines that all end with CR LF are read as LF and written back as they
+    // were; a file that mixes the two keeps its CRs in the lines.
+    let crlf = text.contains("\r\n") && text.matches('\n').count() == text.matches("\r\n").count();
+    let text = if crlf {
+        text.replace("\r\n", "\n")
+    } else {
+        text
+    };
     let parsed = parse_text(fmt, &text);
     let lines = text.lines().filter(|l| !l.trim().is_empty()).count();
     if !lenient && lines > 0 && parsed.unparsed.len() * 2 > lines {
@@ -46,6 +54,7 @@ pub fn import(fmt: &Format, input: &Path, out: &Path, lenient: bool) -> Result<I
     for ep in parsed.episodes {
         let mut source = ep.source;
         source.path = input.display().to_string();
+        source.crlf = crlf;
         let t = Transcript {
             header: Header {
                 schema: record::SCHEMA,
@@ -131,7 +140,12 @@ pub fn export(fmt: &Format, dir: &Path) -> Result<Exported> {
             .iter()
             .map(|(t, s)| (t.events.as_slice(), s))
             .collect();
-        out.push_str(&render_text(fmt, &eps).map_err(Error::input)?);
+        let text = render_text(fmt, &eps).map_err(Error::input)?;
+        if items.first().is_some_and(|(_, s)| s.crlf) {
+            out.push_str(&text.replace('\n', "\r\n"));
+        } else {
+            out.push_str(&text);
+        }
     }
     Ok(Exported { text: out, skipped })
 }

@@ -8,8 +8,8 @@ kinds:
   action:
     cue: 'Robot {step:int}:'
     forms:
-      command: '{command:action}'
       done: 'done.'
+      command: '{command:action}'
   observation:
     inline: true
     pattern: ' ({message:str})'
