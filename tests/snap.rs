@@ -304,3 +304,76 @@ fn snapshots_of_removed_tasks_are_orphans_and_pruned() {
     assert!(out(&prune).contains("3 pruned"), "{}", out(&prune));
     assert_eq!(snap(&dir, &["--check"]).status.code(), Some(0));
 }
+
+#[test]
+fn broken_snapshots_are_reported_and_accept_writes_them_again() {
+    let dir = project("snap-repair");
+    assert_eq!(snap(&dir, &["--accept"]).status.code(), Some(0));
+    let snaps = dir.join("snapshots");
+    // What an accept killed while writing leaves: an empty file, a cut one.
+    let empty = snaps.join("tasks__kitchen__pick_up_soda@episode.snap");
+    let cut = snaps.join("tasks__kitchen__spilled_coke@prompt.snap");
+    std::fs::write(&empty, "").unwrap();
+    let whole = std::fs::read_to_string(&cut).unwrap();
+    std::fs::write(&cut, &whole[..20]).unwrap();
+    let check = snap(&dir, &["--check"]);
+    assert_eq!(check.status.code(), Some(2), "{}", out(&check));
+    let report = out(&check);
+    assert!(
+        report.contains("pick_up_soda@episode.snap: a broken snapshot: the file is empty (a write that was cut off?) (`--accept` writes it again)"),
+        "{report}"
+    );
+    assert!(
+        report.contains("spilled_coke@prompt.snap: not a snapshot file: its header is not closed by a `---` line (`--accept` writes it again)"),
+        "{report}"
+    );
+    assert!(report.contains("10 same"), "{report}");
+    assert_eq!(
+        std::fs::metadata(&empty).unwrap().len(),
+        0,
+        "--check writes nothing"
+    );
+    let accept = snap(&dir, &["--accept"]);
+    assert_eq!(accept.status.code(), Some(0), "{}", out(&accept));
+    assert!(
+        out(&accept).contains("2 accepted (2 of them broken before)"),
+        "{}",
+        out(&accept)
+    );
+    assert_eq!(std::fs::read_to_string(&cut).unwrap(), whole);
+    let check = snap(&dir, &["--check"]);
+    assert_eq!(check.status.code(), Some(0), "{}", out(&check));
+    assert!(out(&check).contains("12 same"), "{}", out(&check));
+}
+
+#[test]
+fn accept_replaces_a_snapshot_whole_never_in_place() {
+    let dir = project("snap-rename");
+    assert_eq!(snap(&dir, &["--accept"]).status.code(), Some(0));
+    let file = dir.join("snapshots/tasks__kitchen__pick_up_soda@prompt.snap");
+    let before = std::fs::read_to_string(&file).unwrap();
+    // A reader holding the old file (here: a second name for it) sees
+    // the old snapshot whole, not one rewritten under it.
+    let reader = dir.join("held.snap");
+    std::fs::hard_link(&file, &reader).unwrap();
+    edit(
+        &dir.join("specs/tasks/kitchen/pick_up_soda.yaml"),
+        "instruction: \"pick up a soda\"",
+        "instruction: \"pick up a soda, please\"",
+    );
+    let accept = snap(&dir, &["--accept"]);
+    assert_eq!(accept.status.code(), Some(0), "{}", out(&accept));
+    assert_ne!(
+        std::fs::read_to_string(&file).unwrap(),
+        before,
+        "{}",
+        out(&accept)
+    );
+    assert_eq!(std::fs::read_to_string(&reader).unwrap(), before);
+    // No temporary file is left beside the snapshots.
+    let names: Vec<String> = std::fs::read_dir(dir.join("snapshots"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    assert!(names.iter().all(|n| n.ends_with(".snap")), "{names:?}");
+}

@@ -13,8 +13,8 @@ each seed a reset and the expert's actions until done, then the first seed
 again (with seeding, the same seed must give the same start), then close
 (the program must exit within a second). Every answer is checked: one JSON
 object per line, the right op, the fields the protocol names with the right
-types, every channel hello declared, the expert's action among the valid
-actions. Prints one summary line per game (expert success rate, mean steps,
+types, every channel hello declared (each text in it one line, not empty),
+the expert's action among the valid actions. Prints one summary line per game (expert success rate, mean steps,
 seconds per act) and exits 1 on any protocol violation.
 
 The expert must be reproducible: each seed is played --expert-runs times
@@ -217,6 +217,14 @@ def check_step(answer, op, caps, channels):
                 raise Violation("%s: channel %r lacks field %r" % (op, name, field))
             if field == "message" and not isinstance(obs[name][field], str):
                 raise Violation("%s: %s.text is not a string" % (op, name))
+        for field, value in obs[name].items():
+            # A text becomes part of a transcript line that must read back.
+            if isinstance(value, str) and not value:
+                raise Violation("%s: channel %r field %r is empty: a text must hold some text "
+                                "(for nothing, words that say so)" % (op, name, field))
+            if isinstance(value, str) and ("\n" in value or "\r" in value):
+                raise Violation("%s: channel %r field %r holds a line break: a text is one line"
+                                % (op, name, field))
     for key in ("done", "success"):
         need(answer, key, (bool,), op)
     for key in ("score", "reward"):

@@ -103,6 +103,10 @@ def log(*parts):
     print("[textworld_express_env]", *parts, file=sys.stderr, flush=True)
 
 
+# What an observation says when the game says nothing (docs/process-env.md).
+NOTHING = "(nothing)"
+
+
 def one_line(text):
     """Collapse newlines and runs of whitespace to single spaces."""
     if text is None:
@@ -331,10 +335,12 @@ class Adapter:
 
     @staticmethod
     def observations(obs, infos):
+        # A text is never empty (the protocol's rule: the transcript shows
+        # it and reads it back); simonsays has no look or inventory text.
         return {
-            "observation": {"message": one_line(obs)},
-            "look": {"message": one_line(infos.get("look"))},
-            "inventory": {"message": one_line(infos.get("inventory"))},
+            "observation": {"message": one_line(obs) or NOTHING},
+            "look": {"message": one_line(infos.get("look")) or NOTHING},
+            "inventory": {"message": one_line(infos.get("inventory")) or NOTHING},
         }
 
 

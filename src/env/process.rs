@@ -1,11 +1,21 @@
 //! An external simulator as a child process speaking JSON Lines (the
 //! protocol of docs/process-env.md): hello, reset with the episode's seed
 //! and parameters, act with the parsed action and its text, close. Each
-//! message has a timeout; a crash, a hang or a line that is not a JSON
-//! object ends the episode as `env_error` with the tail of the program's
-//! stderr. One process per thread serves its episodes one after the other
-//! (an eval worker keeps its process across episodes); a failed one is
-//! dropped and the next episode starts another.
+//! message has a timeout; a crash, a hang, a line that is not a JSON
+//! object (or longer than [`MAX_LINE`]), an exit that leaves stdout to a
+//! process the program started, or an observation text the transcript
+//! cannot show (empty, or with a line break) ends the episode as
+//! `env_error` with the tail of the program's stderr (its last
+//! [`STDERR_TAIL`] bytes, read in chunks). One process per thread serves
+//! its episodes one after the other (an eval worker keeps its process
+//! across episodes); a failed one is dropped and the next episode starts
+//! another.
+//!
+//! Each program is a process group of its own, killed whole whenever the
+//! program is closed, dropped or fails; on Linux it also gets a
+//! parent-death signal, so it dies with monologue. Programs are started
+//! from one long-lived thread, since that signal comes when the thread
+//! that started a program ends.
 
 use super::world::World;
 use super::{ActResult, Action, EnvError, Environment, ObserveContext, Vocab};
@@ -15,34 +25,170 @@ use crate::spec::types::{EnvSpec, ProcessSpec};
 use serde_json::{Map, Value as Json, json};
 use std::cell::RefCell;
 use std::collections::{HashMap, VecDeque};
-use std::io::{BufRead, BufReader, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 use std::path::Path;
 use std::process::{Child, ChildStdin, Command, Stdio};
 use std::sync::mpsc::{Receiver, RecvTimeoutError};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 /// The protocol version this side speaks.
 pub const PROTOCOL: u64 = 1;
-/// Lines of stderr kept for messages.
-const STDERR_TAIL: usize = 20;
+/// Bytes of stderr kept for messages (the last ones).
+const STDERR_TAIL: usize = 8 << 10;
 /// Longest line read from the program, bytes.
 const MAX_LINE: usize = 16 << 20;
+/// How long lines may still come after the program exited, and how long
+/// a program that closed its stdout has to exit.
+const GRACE: Duration = Duration::from_millis(250);
 
 /// A running program, after a successful hello.
 struct Program {
     child: Child,
     stdin: ChildStdin,
     lines: Receiver<Result<String, String>>,
-    stderr: Arc<Mutex<VecDeque<String>>>,
+    stderr: Arc<Mutex<Tail>>,
+    /// Says when the stderr reader is done (the pipe closed).
+    stderr_done: Receiver<()>,
+    /// Whether the process group was killed (it is, once).
+    ended: bool,
     timeout: Duration,
     /// What hello answered.
     capabilities: Map<String, Json>,
 }
 
+/// The last [`STDERR_TAIL`] bytes a program wrote to stderr.
+#[derive(Default)]
+struct Tail {
+    bytes: VecDeque<u8>,
+    /// Whether earlier bytes were dropped.
+    cut: bool,
+}
+
+impl Tail {
+    fn push(&mut self, chunk: &[u8]) {
+        let chunk = &chunk[chunk.len().saturating_sub(STDERR_TAIL)..];
+        let over = (self.bytes.len() + chunk.len()).saturating_sub(STDERR_TAIL);
+        if over > 0 {
+            self.bytes.drain(..over);
+            self.cut = true;
+        }
+        self.bytes.extend(chunk);
+    }
+
+    /// The tail as text: from a line start (or a character boundary) when
+    /// cut, invalid UTF-8 and control characters (but newlines and tabs)
+    /// replaced, trailing blank space trimmed.
+    fn text(&self) -> String {
+        let bytes: Vec<u8> = self.bytes.iter().copied().collect();
+        let mut from = 0;
+        if self.cut {
+            // Continuation bytes of a character cut in two.
+            from = bytes
+                .iter()
+                .take(3)
+                .take_while(|&&b| b & 0xC0 == 0x80)
+                .count();
+            // A line cut in two, when a line starts soon after.
+            if let Some(i) = bytes[from..].iter().take(1024).position(|&b| b == b'\n')
+                && from + i + 1 < bytes.len()
+            {
+                from += i + 1;
+            }
+        }
+        let text: String = String::from_utf8_lossy(&bytes[from..])
+            .chars()
+            .map(|c| {
+                if c.is_control() && c != '\n' && c != '\t' {
+                    '\u{FFFD}'
+                } else {
+                    c
+                }
+            })
+            .collect();
+        let text = text.trim_end();
+        if self.cut && !text.is_empty() {
+            format!("[...]\n{text}")
+        } else {
+            text.to_string()
+        }
+    }
+}
+
 thread_local! {
     /// This thread's programs, by command line, waiting for their next episode.
     static IDLE: RefCell<HashMap<String, Program>> = RefCell::new(HashMap::new());
+}
+
+/// A program's command in a process group of its own (so that it and
+/// whatever it starts are ended together) that, on Linux, is killed when
+/// monologue dies (the parent-death signal).
+fn own_group(cmd: &mut Command) {
+    #[cfg(unix)]
+    {
+        use std::os::unix::process::CommandExt;
+        cmd.process_group(0);
+        #[cfg(target_os = "linux")]
+        {
+            let parent = std::process::id() as libc::pid_t;
+            // SAFETY: between fork and exec the closure only calls prctl and
+            // getppid (async-signal-safe) and allocates nothing.
+            unsafe {
+                cmd.pre_exec(move || {
+                    let kill = libc::SIGKILL as libc::c_ulong;
+                    if libc::prctl(libc::PR_SET_PDEATHSIG, kill, 0, 0, 0) != 0 {
+                        return Err(std::io::Error::last_os_error());
+                    }
+                    // monologue died before the signal was set.
+                    if libc::getppid() != parent {
+                        return Err(std::io::Error::from_raw_os_error(libc::ESRCH));
+                    }
+                    Ok(())
+                });
+            }
+        }
+    }
+    #[cfg(not(unix))]
+    let _ = cmd;
+}
+
+/// A spawn request for the spawner thread and where its answer goes.
+type SpawnJob = (Command, std::sync::mpsc::Sender<std::io::Result<Child>>);
+
+/// Starts a command from one thread that lives as long as monologue.
+/// Linux sends the parent-death signal when the *thread* that started a
+/// program ends, not the process: started from an eval worker (a scoped
+/// thread that ends after its episodes) a program would be killed with
+/// its worker, and one handed to another thread could die under it.
+fn spawn(cmd: Command) -> std::io::Result<Child> {
+    static SPAWNER: OnceLock<Option<std::sync::mpsc::Sender<SpawnJob>>> = OnceLock::new();
+    let spawner = SPAWNER.get_or_init(|| {
+        let (tx, rx) = std::sync::mpsc::channel::<SpawnJob>();
+        std::thread::Builder::new()
+            .name("monologue-spawner".into())
+            .spawn(move || {
+                for (mut cmd, reply) in rx {
+                    let _ = reply.send(cmd.spawn());
+                }
+            })
+            .ok()
+            .map(|_| tx)
+    });
+    let Some(spawner) = spawner else {
+        // No thread could be started: from this one (the signal then
+        // comes when this thread ends).
+        let mut cmd = cmd;
+        return cmd.spawn();
+    };
+    let (tx, rx) = std::sync::mpsc::channel();
+    if let Err(std::sync::mpsc::SendError((mut cmd, _))) = spawner.send((cmd, tx)) {
+        return cmd.spawn();
+    }
+    rx.recv().unwrap_or_else(|_| {
+        Err(std::io::Error::other(
+            "the thread that starts programs is gone",
+        ))
+    })
 }
 
 impl Program {
@@ -51,8 +197,8 @@ impl Program {
         let (exe, args) = argv
             .split_first()
             .ok_or_else(|| EnvError::Backend("the process env has an empty command".into()))?;
-        let mut child = Command::new(exe)
-            .args(args)
+        let mut cmd = Command::new(exe);
+        cmd.args(args)
             .current_dir(if base.as_os_str().is_empty() {
                 Path::new(".")
             } else {
@@ -60,19 +206,23 @@ impl Program {
             })
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .map_err(|e| EnvError::Backend(format!("cannot start `{key}`: {e}")))?;
+            .stderr(Stdio::piped());
+        own_group(&mut cmd);
+        let mut child =
+            spawn(cmd).map_err(|e| EnvError::Backend(format!("cannot start `{key}`: {e}")))?;
         let (stdin, stdout, stderr) =
             match (child.stdin.take(), child.stdout.take(), child.stderr.take()) {
                 (Some(i), Some(o), Some(e)) => (i, o, e),
                 _ => {
+                    kill_group(&mut child);
                     return Err(EnvError::Backend(format!(
                         "`{key}`: no pipes to the process"
                     )));
                 }
             };
-        let (tx, lines) = std::sync::mpsc::channel();
+        // Room for one line: a program that writes more than it is asked
+        // for waits (its pipe fills) instead of filling monologue's memory.
+        let (tx, lines) = std::sync::mpsc::sync_channel(1);
         std::thread::spawn(move || {
             let mut r = BufReader::new(stdout);
             loop {
@@ -91,23 +241,33 @@ impl Program {
                 }
             }
         });
-        let tail = Arc::new(Mutex::new(VecDeque::new()));
+        let tail = Arc::new(Mutex::new(Tail::default()));
         let sink = tail.clone();
+        let (done, stderr_done) = std::sync::mpsc::channel();
         std::thread::spawn(move || {
-            for line in BufReader::new(stderr).lines().map_while(Result::ok) {
-                if let Ok(mut t) = sink.lock() {
-                    if t.len() == STDERR_TAIL {
-                        t.pop_front();
+            let mut stderr = stderr;
+            let mut chunk = [0u8; 4096];
+            loop {
+                match stderr.read(&mut chunk) {
+                    Ok(0) => break,
+                    Ok(n) => {
+                        if let Ok(mut t) = sink.lock() {
+                            t.push(&chunk[..n]);
+                        }
                     }
-                    t.push_back(line);
+                    Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                    Err(_) => break,
                 }
             }
+            let _ = done.send(());
         });
         let mut p = Program {
             child,
             stdin,
             lines,
             stderr: tail,
+            stderr_done,
+            ended: false,
             timeout: Duration::try_from_secs_f64(spec.timeout_s.clamp(0.01, 86_400.0))
                 .unwrap_or(Duration::from_secs(30)),
             capabilities: Map::new(),
@@ -140,6 +300,8 @@ impl Program {
             return Err(self.fail(format!("writing `{op}` to the process failed: {e}")));
         }
         let until = Instant::now() + self.timeout;
+        // When the program was first seen to have exited.
+        let mut exited: Option<Instant> = None;
         let text = loop {
             if interrupted() {
                 return Err(self.fail("interrupted by the user".into()));
@@ -151,13 +313,34 @@ impl Program {
                     self.timeout.as_secs_f64()
                 )));
             }
+            if exited.is_none() && self.has_exited() {
+                exited = Some(Instant::now());
+            }
+            if exited.is_some_and(|t| t.elapsed() >= GRACE) {
+                // Its stdout is still open: something it started holds it.
+                let status = self.status();
+                return Err(self.fail(format!(
+                    "the process exited ({status}) but a process it started still holds its stdout; \
+                     no answer to `{op}` can come (a program must answer itself, and exit only after `close`)"
+                )));
+            }
             match self.lines.recv_timeout(left.min(Duration::from_millis(50))) {
                 Ok(Ok(t)) if t.trim().is_empty() => continue,
                 Ok(Ok(t)) => break t,
                 Ok(Err(why)) => return Err(self.fail(format!("the process wrote {why}"))),
                 Err(RecvTimeoutError::Timeout) => continue,
                 Err(RecvTimeoutError::Disconnected) => {
-                    let status = self.child.wait().map(|s| s.to_string()).unwrap_or_default();
+                    // Its stdout is closed; it is exiting, or it closed it.
+                    let until = Instant::now() + GRACE;
+                    while !self.has_exited() && Instant::now() < until {
+                        std::thread::sleep(Duration::from_millis(5));
+                    }
+                    if !self.has_exited() {
+                        return Err(self.fail(format!(
+                            "the process closed its stdout before answering `{op}`"
+                        )));
+                    }
+                    let status = self.status();
                     return Err(self.fail(format!(
                         "the process ended ({status}) before answering `{op}`"
                     )));
@@ -186,48 +369,84 @@ impl Program {
         }
     }
 
-    /// An error with the tail of the program's stderr; the program is killed.
+    /// Whether the program itself has exited. On Linux it is not reaped
+    /// (its pid, the group's id, stays taken until [`Program::end`]).
+    fn has_exited(&mut self) -> bool {
+        #[cfg(target_os = "linux")]
+        {
+            let pid: libc::id_t = self.child.id();
+            // SAFETY: waitid fills `info`, a plain C struct zeroed here.
+            let mut info: libc::siginfo_t = unsafe { std::mem::zeroed() };
+            let flags = libc::WEXITED | libc::WNOHANG | libc::WNOWAIT;
+            let r = unsafe { libc::waitid(libc::P_PID, pid, &mut info, flags) };
+            // SAFETY: for a child that exited, waitid set si_pid.
+            r == 0 && unsafe { info.si_pid() } != 0
+        }
+        #[cfg(not(target_os = "linux"))]
+        {
+            matches!(self.child.try_wait(), Ok(Some(_)))
+        }
+    }
+
+    /// The program's exit status, once it exited (it is reaped, and the
+    /// rest of its group ended).
+    fn status(&mut self) -> String {
+        self.end()
+            .map(|s| s.to_string())
+            .unwrap_or_else(|| "status unknown".into())
+    }
+
+    /// Ends the program and everything in its process group, and reaps it.
+    fn end(&mut self) -> Option<std::process::ExitStatus> {
+        if !self.ended {
+            self.ended = true;
+            kill_group(&mut self.child);
+        }
+        self.child.wait().ok()
+    }
+
+    /// An error with the tail of the program's stderr; the program is ended.
     fn fail(&mut self, why: String) -> EnvError {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-        std::thread::sleep(Duration::from_millis(20));
-        let tail: Vec<String> = self
-            .stderr
-            .lock()
-            .map(|t| t.iter().cloned().collect())
-            .unwrap_or_default();
+        self.end();
+        // Its stderr closes when the group is gone (unless a process that
+        // left the group holds it): what it wrote last is then all read.
+        let _ = self.stderr_done.recv_timeout(Duration::from_millis(500));
+        let tail = self.stderr.lock().map(|t| t.text()).unwrap_or_default();
         if tail.is_empty() {
             EnvError::Backend(why)
         } else {
-            EnvError::Backend(format!(
-                "{why}; its stderr ended with:\n{}",
-                tail.join("\n")
-            ))
+            EnvError::Backend(format!("{why}; its stderr ended with:\n{tail}"))
         }
     }
 
     fn close(mut self) {
-        // Drop kills what has not exited by the deadline.
+        // Drop ends what has not exited by the deadline.
         let _ = self.stdin.write_all(b"{\"op\":\"close\"}\n");
         let _ = self.stdin.flush();
         let until = Instant::now() + Duration::from_secs(1);
-        while Instant::now() < until {
-            if let Ok(Some(_)) = self.child.try_wait() {
-                return;
-            }
+        while Instant::now() < until && !self.has_exited() {
             std::thread::sleep(Duration::from_millis(10));
         }
-        let _ = self.child.kill();
-        let _ = self.child.wait();
     }
+}
+
+/// Kills a program's process group (the program and all it started that
+/// stayed in it), before the program is reaped so that the group's id is
+/// still its own.
+fn kill_group(child: &mut Child) {
+    #[cfg(unix)]
+    if let Ok(pgid) = libc::pid_t::try_from(child.id()) {
+        // SAFETY: a plain system call; the group is the child's own (setpgid at spawn).
+        unsafe {
+            libc::killpg(pgid, libc::SIGKILL);
+        }
+    }
+    let _ = child.kill();
 }
 
 impl Drop for Program {
     fn drop(&mut self) {
-        if let Ok(None) = self.child.try_wait() {
-            let _ = self.child.kill();
-            let _ = self.child.wait();
-        }
+        self.end();
     }
 }
 
@@ -254,6 +473,30 @@ fn check_channels(
     Ok(())
 }
 
+/// Why an observation's fields cannot be shown, if they cannot: a text
+/// becomes part of a line of the transcript, which must parse back into
+/// the same text, so it is not empty (nothing would be there to read
+/// back) and holds no line break.
+fn unshowable(channel: &str, fields: &Map<String, Json>) -> Option<String> {
+    for (name, v) in fields {
+        let Json::String(text) = v else { continue };
+        if text.is_empty() {
+            return Some(format!(
+                "the process's `{channel}` observation has an empty `{name}`: a text field must \
+                 hold some text, which the transcript shows and reads back; for nothing, send \
+                 words that say so (\"nothing\", \"You see nothing special.\"; docs/process-env.md)"
+            ));
+        }
+        if text.contains(['\n', '\r']) {
+            return Some(format!(
+                "the process's `{channel}` observation's `{name}` holds a line break: a text \
+                 field is one line of the transcript; join its lines with spaces (docs/process-env.md)"
+            ));
+        }
+    }
+    None
+}
+
 /// Reads one line of at most [`MAX_LINE`] bytes (without its newline).
 fn read_line_capped(r: &mut impl BufRead, buf: &mut Vec<u8>) -> Result<usize, String> {
     loop {
@@ -274,7 +517,10 @@ fn read_line_capped(r: &mut impl BufRead, buf: &mut Vec<u8>) -> Result<usize, St
                 buf.extend_from_slice(chunk);
                 r.consume(n);
                 if buf.len() > MAX_LINE {
-                    return Err(format!("a line longer than {} MiB", MAX_LINE >> 20));
+                    return Err(format!(
+                        "a line longer than {} MiB to stdout (an answer is one JSON object on one line)",
+                        MAX_LINE >> 20
+                    ));
                 }
             }
         }
@@ -507,7 +753,13 @@ impl Environment for ProcessEnv {
     ) -> Result<Map<String, Json>, EnvError> {
         self.program()?;
         match self.observations.get(channel) {
-            Some(Json::Object(fields)) => Ok(fields.clone()),
+            Some(Json::Object(fields)) => {
+                // The episode ends; the program stays fit for the next one.
+                if let Some(why) = unshowable(channel, fields) {
+                    return Err(EnvError::Backend(why));
+                }
+                Ok(fields.clone())
+            }
             Some(other) => Err(EnvError::Backend(format!(
                 "the process's `{channel}` observation is {other}, not an object of fields"
             ))),

@@ -319,8 +319,18 @@ pub fn replay(
     }
     let (events, outcome) = run_again(task, recorded, mode, seed)?;
     let fmt = &task.format.format;
-    let divergence = compare(fmt, recorded, &events, Some(&outcome), &fmt.prefix)
+    let mut divergence = compare(fmt, recorded, &events, Some(&outcome), &fmt.prefix)
         .or_else(|| same_specs.then(|| spec_change(task, recorded)).flatten());
+    if let Some(d) = divergence.as_mut()
+        && mode == EnvMode::Live
+        && d.what == What::Feedback
+        && task.env.spec.backend == Backend::Process
+    {
+        d.message.push_str(
+            "\nhint: a process env must answer the same seed and the same actions the same way \
+             (docs/process-env.md); this one answered differently now than when it was recorded",
+        );
+    }
     Ok(Report {
         path: path.to_string(),
         env: if mode == EnvMode::Live {

@@ -8,6 +8,17 @@ use std::path::Path;
 /// Written as `source:` so that snap knows its own files among others.
 pub const SOURCE: &str = "monologue snap";
 
+/// What a `.snap` file holds.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Found {
+    /// A snapshot of ours.
+    Ours(SnapFile),
+    /// A `.snap` of another tool (insta's own).
+    Other,
+    /// Nothing that can be read as a snapshot, and why.
+    Broken(String),
+}
+
 /// One snapshot file.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SnapFile {
@@ -33,12 +44,25 @@ impl SnapFile {
         s
     }
 
-    /// Reads a snapshot file; `Ok(None)` for a `.snap` of another tool.
-    pub fn read(path: &Path) -> Result<Option<SnapFile>> {
-        let text = crate::source::read_text(path, crate::source::MAX_TRANSCRIPT_BYTES)
-            .map_err(|e| Error::read(path, &e))?;
-        SnapFile::parse(&text)
-            .map_err(|why| Error::input(format!("{}: not a snapshot file: {why}", path.display())))
+    /// Reads a `.snap` file: one of ours, another tool's, or broken (empty,
+    /// cut off, not text, too large, not a snapshot: what `--accept` writes
+    /// again). An error for a file that cannot be read at all.
+    pub fn load(path: &Path) -> Result<Found> {
+        use crate::source::ReadError;
+        match crate::source::read_text(path, crate::source::MAX_TRANSCRIPT_BYTES) {
+            Ok(text) if text.is_empty() => Ok(Found::Broken(
+                "a broken snapshot: the file is empty (a write that was cut off?)".into(),
+            )),
+            Ok(text) => Ok(match SnapFile::parse(&text) {
+                Ok(Some(f)) => Found::Ours(f),
+                Ok(None) => Found::Other,
+                Err(why) => Found::Broken(format!("not a snapshot file: {why}")),
+            }),
+            Err(e @ (ReadError::NotText | ReadError::TooLarge(_))) => {
+                Ok(Found::Broken(format!("a broken snapshot: {e}")))
+            }
+            Err(e) => Err(Error::read(path, &e)),
+        }
     }
 
     /// Parses a snapshot's text: its header, then its content.

@@ -11,7 +11,7 @@
 
 mod file;
 
-pub use file::SnapFile;
+pub use file::{Found, SnapFile};
 
 use crate::compile::{CompiledTask, Compiler, spec_files};
 use crate::error::{Error, Result};
@@ -19,9 +19,9 @@ use crate::planner::PlannerConfig;
 use crate::record::relative_path;
 use crate::run::human::Scripted;
 use crate::run::sink::Memory;
-use crate::spec::types::{SpecKind, VariantSpec};
+use crate::spec::types::{Backend, SpecKind, VariantSpec};
 use serde::Serialize;
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -132,6 +132,9 @@ pub struct SnapReport {
     pub accepted: usize,
     /// Snapshot files removed now.
     pub pruned: usize,
+    /// Broken snapshot files (empty, cut off, unreadable as snapshots)
+    /// written again now (counted in `accepted` too).
+    pub repaired: usize,
 }
 
 impl SnapReport {
@@ -187,6 +190,9 @@ impl SnapReport {
         ));
         if self.accepted > 0 {
             s.push_str(&format!(", {} accepted", self.accepted));
+        }
+        if self.repaired > 0 {
+            s.push_str(&format!(" ({} of them broken before)", self.repaired));
         }
         if self.pruned > 0 {
             s.push_str(&format!(", {} pruned", self.pruned));
@@ -334,9 +340,23 @@ fn snapshots_of(
             }
             Artefact::Graph => (format!("episode graph{of}"), task.graph.to_dot(&task.name)),
             Artefact::Episode => {
+                // A process env's program may not answer the same way
+                // twice: its episodes are made twice, and must agree.
+                let twice = task.env.spec.backend == Backend::Process;
                 let mut s = String::new();
                 for seed in seeds.clone() {
-                    s.push_str(&section(seed, &episode_text(&task, seed)?));
+                    let text = episode_text(&task, seed)?;
+                    if twice {
+                        let again = episode_text(&task, seed)?;
+                        if let Some(why) = first_difference(&text, &again) {
+                            return Err(Error::run(format!(
+                                "not reproducible: its process env gave another oracle episode at seed {seed} when run again ({why}); \
+                                 a process env must answer the same seed and the same actions the same way (docs/process-env.md), \
+                                 so no snapshot of it is written"
+                            )));
+                        }
+                    }
+                    s.push_str(&section(seed, &text));
                 }
                 (format!("episode with the oracle{of}, {}", shown(seeds)), s)
             }
@@ -353,6 +373,29 @@ fn snapshots_of(
         });
     }
     Ok(out)
+}
+
+/// Where two texts first differ, in words: the line and both versions.
+fn first_difference(a: &str, b: &str) -> Option<String> {
+    if a == b {
+        return None;
+    }
+    let short = |l: Option<&str>| match l {
+        None => "(no line)".to_string(),
+        Some(l) if l.chars().count() > 120 => {
+            format!("{:?}...", l.chars().take(120).collect::<String>())
+        }
+        Some(l) => format!("{l:?}"),
+    };
+    let (mut la, mut lb) = (a.lines(), b.lines());
+    let mut n = 0;
+    loop {
+        n += 1;
+        let (x, y) = (la.next(), lb.next());
+        if x != y || (x.is_none() && y.is_none()) {
+            return Some(format!("line {n} was {}, then {}", short(x), short(y)));
+        }
+    }
 }
 
 /// The marker line that opens a seed's part of a snapshot.
@@ -458,9 +501,11 @@ pub fn run(
         paths.iter().any(|q| p.starts_with(absolute(q)))
     };
     // Existing snapshot files of ours: orphans, and the broken ones.
+    let mut found: BTreeMap<PathBuf, Found> = BTreeMap::new();
+    let mut broken: BTreeMap<PathBuf, String> = BTreeMap::new();
     for (name, path) in existing(&dir)? {
-        match SnapFile::read(&path) {
-            Ok(Some(f)) if !made_names.contains(&name) && in_scope(&f.input_file) => {
+        match SnapFile::load(&path) {
+            Ok(Found::Ours(f)) if !made_names.contains(&name) && in_scope(&f.input_file) => {
                 // A task that failed now is not gone: its snapshots (also
                 // those made under a suite's variants) are not orphans.
                 let root = specs_root(
@@ -479,82 +524,90 @@ pub fn run(
                     report.orphaned.push(path.display().to_string());
                 }
             }
-            Ok(_) => {}
+            Ok(Found::Broken(why)) => {
+                broken.insert(path.clone(), why);
+            }
+            Ok(f) => {
+                found.insert(path.clone(), f);
+            }
             Err(e) => report
                 .problems
                 .push((path.display().to_string(), first_line(&e))),
         }
     }
-    let broken: BTreeSet<String> = report.problems.iter().map(|(p, _)| p.clone()).collect();
     for s in &made {
         let path = dir.join(format!("{}.snap", s.name));
-        if broken.contains(&path.display().to_string()) {
-            continue;
-        }
-        let old = if path.exists() {
-            match SnapFile::read(&path) {
-                Ok(Some(f)) => Some(f),
-                Ok(None) => {
-                    report.problems.push((
-                        path.display().to_string(),
-                        "a .snap file of another tool has this name".into(),
-                    ));
-                    continue;
-                }
-                Err(e) => {
-                    report
-                        .problems
-                        .push((path.display().to_string(), first_line(&e)));
-                    continue;
-                }
+        let shown = path.display().to_string();
+        // A broken snapshot is one to write again: --accept repairs it;
+        // until then it is a problem.
+        let broken_why = broken.remove(&path);
+        let old = match found.get(&path) {
+            Some(Found::Ours(f)) => Some(f),
+            Some(_) => {
+                report
+                    .problems
+                    .push((shown, "a .snap file of another tool has this name".into()));
+                continue;
             }
-        } else {
-            None
+            None if broken_why.is_none() && report.problems.iter().any(|(p, _)| p == &shown) => {
+                continue;
+            }
+            None => None,
         };
         let pending = pending_path(&path);
-        if old.as_ref() == Some(&s.file) {
+        if old == Some(&s.file) {
             report.same += 1;
             if opts.mode != Mode::Check && pending.exists() {
                 let _ = std::fs::remove_file(&pending);
             }
             continue;
         }
-        let old_content = old.as_ref().map(|f| f.content.as_str()).unwrap_or("");
+        let old_content = old.map(|f| f.content.as_str()).unwrap_or("");
         let d = Difference {
-            path: path.display().to_string(),
+            path: shown.clone(),
             task: s.task.clone(),
             artefact: s.artefact,
             seeds: seeds_differing(old_content, &s.file.content),
             new: old.is_none(),
             diff: unified(old_content, &s.file.content),
         };
-        match opts.mode {
-            Mode::Check => report.different.push(d),
+        let accepted = match opts.mode {
+            Mode::Check => false,
             Mode::Pending => {
                 write(&pending, &s.file)?;
-                report.different.push(d);
+                false
             }
-            Mode::Accept => {
-                write(&path, &s.file)?;
-                let _ = std::fs::remove_file(&pending);
-                report.accepted += 1;
-            }
+            Mode::Accept => true,
             Mode::Review => {
                 write(&pending, &s.file)?;
                 match review(&d)? {
-                    'a' => {
-                        write(&path, &s.file)?;
-                        let _ = std::fs::remove_file(&pending);
-                        report.accepted += 1;
-                    }
+                    'a' => true,
                     'r' => {
                         let _ = std::fs::remove_file(&pending);
-                        report.different.push(d);
+                        false
                     }
-                    _ => report.different.push(d),
+                    _ => false,
                 }
             }
+        };
+        if accepted {
+            write(&path, &s.file)?;
+            let _ = std::fs::remove_file(&pending);
+            report.accepted += 1;
+            if broken_why.is_some() {
+                report.repaired += 1;
+            }
+        } else if let Some(why) = broken_why {
+            report
+                .problems
+                .push((shown, format!("{why} (`--accept` writes it again)")));
+        } else {
+            report.different.push(d);
         }
+    }
+    // Broken files of no snapshot made now.
+    for (path, why) in broken {
+        report.problems.push((path.display().to_string(), why));
     }
     if opts.prune {
         for o in std::mem::take(&mut report.orphaned) {
@@ -627,11 +680,13 @@ fn pending_path(path: &Path) -> PathBuf {
     path.with_file_name(name)
 }
 
+/// Writes a snapshot whole, by rename: a reader (or an accept cut off)
+/// never sees a part of one.
 fn write(path: &Path, f: &SnapFile) -> Result<()> {
-    if let Some(d) = path.parent() {
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(d).map_err(|e| Error::io(d.display(), e))?;
     }
-    std::fs::write(path, f.render()).map_err(|e| Error::io(path.display(), e))
+    crate::output::write_file(path, f.render().as_bytes())
 }
 
 /// The `.snap` files of a directory: (name without `.snap`, path).
