@@ -338,7 +338,11 @@ impl From<KindArg> for SpecKind {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match run(cli.command) {
+    let result = run(cli.command);
+    // This thread's process envs (run, replay --env live): closed, with
+    // whatever they started, before monologue exits.
+    monologue::close_processes();
+    match result {
         Ok(code) => code,
         Err(e) => {
             eprintln!("{}", e.to_string().trim_end());

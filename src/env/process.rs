@@ -215,6 +215,7 @@ impl Program {
                 (Some(i), Some(o), Some(e)) => (i, o, e),
                 _ => {
                     kill_group(&mut child);
+                    let _ = child.wait();
                     return Err(EnvError::Backend(format!(
                         "`{key}`: no pipes to the process"
                     )));
@@ -799,5 +800,37 @@ impl Environment for ProcessEnv {
 
     fn failure(&self) -> Option<EnvError> {
         self.broken.clone()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_stderr_tail_is_bounded_and_cut_where_text_can_start() {
+        let mut t = Tail::default();
+        t.push(b"first line\n");
+        t.push(b"\x1b[31mred\x1b[0m\n");
+        assert_eq!(t.text(), "first line\n\u{FFFD}[31mred\u{FFFD}[0m");
+        // Three-byte characters without end: kept whole, the last 8 KiB.
+        let mut t = Tail::default();
+        for _ in 0..10_000 {
+            t.push("€€€€€€€".as_bytes());
+        }
+        assert_eq!(t.bytes.len(), STDERR_TAIL);
+        let text = t.text();
+        let body = text
+            .strip_prefix("[...]\n")
+            .unwrap_or_else(|| panic!("{text:.40}"));
+        assert!(body.chars().all(|c| c == '€'), "{body:.40}");
+        assert!(body.len() > STDERR_TAIL - 3);
+        t.push(b"\nlast words\n");
+        assert!(t.text().ends_with("\nlast words"));
+        // A line cut in two is left out when a whole one starts soon after.
+        let mut t = Tail::default();
+        t.push(b"a partial line\n");
+        t.push(&[b'y'; STDERR_TAIL - 12]);
+        assert_eq!(t.text(), format!("[...]\n{}", "y".repeat(STDERR_TAIL - 12)));
     }
 }
