@@ -22,6 +22,9 @@ pub const UNPARSED: &str = "unparsed";
 pub const RESERVED_KINDS: &[&str] = &[ACT, INVALID, UNPARSED];
 
 /// One line of a transcript file.
+// Records are read and written one at a time, and one header per file: the
+// size of the largest variant costs nothing worth a box.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum Record {

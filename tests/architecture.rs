@@ -97,8 +97,10 @@ fn code_only(src: &str) -> String {
                 out.push_str("' '");
                 i += 3;
             }
+            // Non-ASCII bytes (in comments or strings) become spaces: the
+            // scan below walks bytes and slices at any of them.
             c => {
-                out.push(c as char);
+                out.push(if c.is_ascii() { c as char } else { ' ' });
                 i += 1;
             }
         }

@@ -171,7 +171,7 @@ impl Compiler {
                 diags.push(
                     self.diag(
                         span,
-                        format!("the {what} `{name}` and `{first}` differ only in case: names compare without case, so the planner could not tell them apart"),
+                        format!("the names `{name}` ({what}) and `{first}` differ only in case: names compare without case, so the planner could not tell them apart"),
                     )
                     .with_hint("rename one of them"),
                 );
@@ -224,7 +224,12 @@ impl Compiler {
         let mut diags = vec![];
         self.check_ranges(&loaded.node, ranges::ENV, &mut diags);
         let mut spec = loaded.spec;
-        spec.source_dir = normalize(path).parent().map(Path::to_path_buf);
+        // Relative paths of the command are the business of the file that
+        // wrote it (an env extending another keeps its base's command).
+        let command_file = node_at(&loaded.node, &["process", "command"])
+            .map(|n| normalize(&self.loader.sources.file(n.span.file).path))
+            .unwrap_or_else(|| normalize(path));
+        spec.source_dir = command_file.parent().map(Path::to_path_buf);
         self.check_process(&spec, &loaded.node, &mut diags);
         let mut vocab = Vocab::new(&spec);
         self.check_vocabulary_names(&spec, &loaded.node, &vocab, &mut diags);
@@ -329,6 +334,39 @@ impl Compiler {
         })
     }
 
+    /// Every `./` or `../` argument of a process command names a file that
+    /// exists, relative to the file that wrote the command.
+    fn check_command_paths(&self, spec: &EnvSpec, node: &Node, diags: &mut Vec<Diagnostic>) {
+        let (Some(p), Some(base)) = (&spec.process, &spec.source_dir) else {
+            return;
+        };
+        let args = node_at(node, &["process", "command"]);
+        for (i, arg) in p.command.iter().enumerate() {
+            let relative = arg.starts_with("./") || arg.starts_with("../");
+            if !relative || arg.contains("${") || base.join(arg).exists() {
+                continue;
+            }
+            let span = args
+                .and_then(|n| match &n.value {
+                    crate::spec::yaml::NodeValue::Seq(items) => items.get(i).map(|x| x.span),
+                    _ => None,
+                })
+                .unwrap_or(node.span);
+            diags.push(
+                self.diag(
+                    span,
+                    format!(
+                        "the command's `{arg}` does not exist: {} has no such file",
+                        base.display()
+                    ),
+                )
+                .with_hint(
+                    "a relative path in `process.command` is relative to the file that wrote it",
+                ),
+            );
+        }
+    }
+
     /// A process env names a program and declares its channels; other
     /// backends have neither.
     fn check_process(&self, spec: &EnvSpec, node: &Node, diags: &mut Vec<Diagnostic>) {
@@ -345,6 +383,7 @@ impl Compiler {
                 if p.command.is_empty() {
                     diags.push(self.diag(at("process"), "the process env's command is empty"));
                 }
+                self.check_command_paths(spec, node, diags);
                 if !(0.01..=86_400.0).contains(&p.timeout_s) {
                     diags.push(
                         self.diag(

@@ -121,8 +121,80 @@ impl Compiler {
                 );
             }
         }
+        if cyclic.is_empty() {
+            let limit = crate::env::world::MAX_PREDICATE_DEPTH;
+            if let Some(chain) = deepest_chain(&out).filter(|c| c.len() > limit) {
+                let def = &spec.predicates[&chain[0]].def;
+                diags.push(
+                    self.diag(
+                        def.span,
+                        format!(
+                            "predicate `{}` opens a chain of {} predicate calls ({} -> ... -> {}): at most {limit} may be open at once",
+                            chain[0],
+                            chain.len(),
+                            chain[0],
+                            chain[chain.len() - 1]
+                        ),
+                    )
+                    .with_hint("define the deep predicates directly, without going through the chain"),
+                );
+            }
+        }
         out
     }
+}
+
+/// The longest chain of calls among predicates that do not recurse: the
+/// most calls that can be open at once while one is evaluated.
+fn deepest_chain(all: &[Predicate]) -> Option<Vec<String>> {
+    use std::collections::HashMap;
+    let index: HashMap<&str, usize> = all
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (p.name.as_str(), i))
+        .collect();
+    let edges: Vec<Vec<usize>> = all
+        .iter()
+        .map(|p| {
+            let mut names = vec![];
+            calls(&p.body, &mut names);
+            names.iter().filter_map(|n| index.get(n).copied()).collect()
+        })
+        .collect();
+    // Longest chain from each predicate (itself included) and its next
+    // link, filled in post-order by an explicit stack (no recursion).
+    let mut best: Vec<Option<(usize, Option<usize>)>> = vec![None; all.len()];
+    for root in 0..all.len() {
+        let mut stack = vec![(root, false)];
+        while let Some((at, children_done)) = stack.pop() {
+            if best[at].is_some() {
+                continue;
+            }
+            if children_done {
+                let next = edges[at]
+                    .iter()
+                    .filter_map(|&to| best[to].map(|(len, _)| (len, to)))
+                    .max_by_key(|&(len, _)| len);
+                best[at] = Some((1 + next.map_or(0, |(len, _)| len), next.map(|(_, to)| to)));
+            } else {
+                stack.push((at, true));
+                stack.extend(
+                    edges[at]
+                        .iter()
+                        .filter(|&&to| best[to].is_none())
+                        .map(|&to| (to, false)),
+                );
+            }
+        }
+    }
+    let start = (0..all.len()).max_by_key(|&i| best[i].map_or(0, |(len, _)| len))?;
+    let mut chain = vec![all[start].name.clone()];
+    let mut at = start;
+    while let Some((_, Some(next))) = best[at] {
+        chain.push(all[next].name.clone());
+        at = next;
+    }
+    Some(chain)
 }
 
 /// Why a predicate name cannot be used, if it cannot.

@@ -414,7 +414,7 @@ impl Compiler {
         for name in names {
             let why = seps
                 .iter()
-                .find(|(_, _, sep)| name.contains(sep.trim()))
+                .find(|(_, _, sep)| name.contains(*sep))
                 .map(|(k, slot, sep)| {
                     format!("holds {sep:?}, the separator of the list `{slot}` of `{k}`: a list of names would read it back as more than one")
                 })
@@ -427,7 +427,7 @@ impl Compiler {
                 found += 1;
                 if found <= 5 {
                     diags.push(
-                        self.diag(spec.env.span, format!("the env's name {name:?} {why}"))
+                        self.diag(spec.env.span, format!("the env names {name:?}, which {why}"))
                             .with_hint("rename it in the env's vocabulary, or give the format another separator"),
                     );
                 }

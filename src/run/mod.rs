@@ -150,12 +150,13 @@ impl<'t> Episode<'t> {
             .map_err(|err| Error::run(format!("evaluating a condition: {}", err.message)))
     }
 
-    /// Does the goal hold now?
-    fn goal_holds(&mut self) -> bool {
+    /// Does the goal hold now? An evaluation that fails (a predicate past
+    /// its bounds) is the spec's error, never a false goal.
+    fn goal_holds(&mut self) -> std::result::Result<bool, String> {
         let goal = self.goal.clone();
         evaluator::eval(&goal, self.env.world_mut())
             .map(|v| v.truthy())
-            .unwrap_or(false)
+            .map_err(|e| format!("evaluating the goal: {}", e.message))
     }
 
     /// Renders an event, appends it, and passes it to the sink with the text it added.
@@ -540,7 +541,11 @@ pub fn run_episode_with(
             },
         }
     };
-    let success = ep.goal_holds();
+    let (success, reason, detail) = match ep.goal_holds() {
+        Ok(success) => (success, reason, detail),
+        Err(why) if !reason.is_error() => (false, EndReason::SpecError, Some(why)),
+        Err(_) => (false, reason, detail),
+    };
     let goal = explain::goal_parts(&ep.goal, &ep.goal_text, ep.env.world_mut());
     let outcome = Outcome {
         success,
