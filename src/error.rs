@@ -8,7 +8,8 @@ use crate::source::{Sources, Span};
 use std::fmt;
 
 /// How bad a diagnostic is.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Severity {
     /// The spec cannot run.
     #[default]
@@ -18,7 +19,7 @@ pub enum Severity {
 }
 
 /// A located, human-readable problem in user input.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Diagnostic {
     pub severity: Severity,
     /// Where it is, if it has a place in a file.
@@ -30,7 +31,7 @@ pub struct Diagnostic {
 }
 
 /// A resolved position in a file.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Location {
     /// Path as shown to the user.
     pub path: String,

@@ -45,6 +45,179 @@ fn emit(args: std::fmt::Arguments) -> Result<()> {
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Print only results, warnings and errors: no progress bar, no notes.
+    #[arg(long, short, global = true)]
+    quiet: bool,
+    /// Colour diffs and diagnostics: auto (on a terminal, unless NO_COLOR
+    /// is set), always or never.
+    #[arg(long, value_enum, default_value_t = style::When::Auto, global = true)]
+    color: style::When,
+}
+
+/// How the CLI prints: quiet or not, coloured or not (set once, at start).
+mod style {
+    use std::io::IsTerminal;
+    use std::sync::OnceLock;
+
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+    pub enum When {
+        Auto,
+        Always,
+        Never,
+    }
+
+    struct Style {
+        quiet: bool,
+        color: When,
+    }
+
+    static STYLE: OnceLock<Style> = OnceLock::new();
+
+    pub fn set(quiet: bool, color: When) {
+        let _ = STYLE.set(Style { quiet, color });
+    }
+
+    pub fn quiet() -> bool {
+        STYLE.get().is_some_and(|s| s.quiet)
+    }
+
+    /// Colour for a stream: `always`, or `auto` on a terminal without
+    /// NO_COLOR set (to anything non-empty).
+    fn color(terminal: bool) -> bool {
+        match STYLE.get().map_or(When::Auto, |s| s.color) {
+            When::Always => true,
+            When::Never => false,
+            When::Auto => terminal && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()),
+        }
+    }
+
+    const RED: &str = "\x1b[31m";
+    const GREEN: &str = "\x1b[32m";
+    const YELLOW: &str = "\x1b[33m";
+    const CYAN: &str = "\x1b[36m";
+    const BOLD_RED: &str = "\x1b[1;31m";
+    const RESET: &str = "\x1b[0m";
+
+    fn paint_lines(text: &str, pick: impl Fn(&str) -> Option<&'static str>) -> String {
+        let mut out = String::with_capacity(text.len());
+        for line in text.split_inclusive('\n') {
+            let (body, end) = match line.strip_suffix('\n') {
+                Some(b) => (b, "\n"),
+                None => (line, ""),
+            };
+            match pick(body) {
+                Some(c) => out.push_str(&format!("{c}{body}{RESET}{end}")),
+                None => out.push_str(line),
+            }
+        }
+        out
+    }
+
+    /// A result for stdout, its diff lines coloured (added green, removed
+    /// red, hunk heads cyan) when stdout takes colour.
+    pub fn result(text: &str) -> String {
+        if !color(std::io::stdout().is_terminal()) {
+            return text.to_string();
+        }
+        paint_lines(text, diff_color)
+    }
+
+    fn diff_color(line: &str) -> Option<&'static str> {
+        if line.starts_with("@@") {
+            Some(CYAN)
+        } else if line.starts_with('+') && !line.starts_with("+++") {
+            Some(GREEN)
+        } else if line.starts_with('-') && !line.starts_with("---") {
+            Some(RED)
+        } else {
+            None
+        }
+    }
+
+    /// A message for stderr: `error:` lines red, `warning:` yellow, diff
+    /// lines as in [`result`], when stderr takes colour.
+    pub fn message(text: &str) -> String {
+        if !color(std::io::stderr().is_terminal()) {
+            return text.to_string();
+        }
+        paint_lines(text, |l| {
+            if l.starts_with("error") || l.contains(": error: ") {
+                Some(BOLD_RED)
+            } else if l.contains("warning: ") {
+                Some(YELLOW)
+            } else {
+                diff_color(l)
+            }
+        })
+    }
+}
+
+/// One key from stdin, without Enter on a terminal (newlines and spaces
+/// are skipped); `None` at the end of input.
+fn read_key() -> std::io::Result<Option<u8>> {
+    use std::io::Read;
+    #[cfg(unix)]
+    let saved = raw_terminal();
+    let mut stdin = std::io::stdin().lock();
+    let mut b = [0u8; 1];
+    let key = loop {
+        match stdin.read(&mut b) {
+            Ok(0) => break Ok(None),
+            Ok(_) if b[0].is_ascii_whitespace() => continue,
+            Ok(_) => break Ok(Some(b[0])),
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => break Err(e),
+        }
+    };
+    #[cfg(unix)]
+    if let Some(old) = saved {
+        // SAFETY: restores the settings read from this same descriptor.
+        unsafe {
+            libc::tcsetattr(0, libc::TCSANOW, &old);
+        }
+    }
+    key
+}
+
+/// Puts a terminal stdin in non-canonical mode without echo (keys arrive
+/// one at a time); the settings to restore, or `None` if not a terminal.
+#[cfg(unix)]
+fn raw_terminal() -> Option<libc::termios> {
+    // SAFETY: termios is plain data; tcgetattr fills it or fails, and the
+    // descriptor is this process's stdin.
+    unsafe {
+        if libc::isatty(0) != 1 {
+            return None;
+        }
+        let mut old: libc::termios = std::mem::zeroed();
+        if libc::tcgetattr(0, &mut old) != 0 {
+            return None;
+        }
+        let mut raw = old;
+        raw.c_lflag &= !(libc::ICANON | libc::ECHO);
+        raw.c_cc[libc::VMIN] = 1;
+        raw.c_cc[libc::VTIME] = 0;
+        if libc::tcsetattr(0, libc::TCSANOW, &raw) != 0 {
+            return None;
+        }
+        Some(old)
+    }
+}
+
+/// `eprintln!` of a note (what was done, where it went), silent with `--quiet`.
+macro_rules! note {
+    ($($t:tt)*) => {
+        if !style::quiet() {
+            eprintln!("{}", style::message(&format!($($t)*)));
+        }
+    };
+}
+
+/// `eprintln!` of a warning or error, coloured as [`style::message`].
+macro_rules! warn {
+    ($($t:tt)*) => {
+        eprintln!("{}", style::message(&format!($($t)*)))
+    };
 }
 
 #[derive(Subcommand)]
@@ -53,6 +226,12 @@ enum Command {
     Check {
         /// Spec files or directories (default: specs/).
         paths: Vec<PathBuf>,
+        /// Print the report as JSON (every file, its errors, the warnings).
+        #[arg(long)]
+        json: bool,
+        /// Also write JUnit XML to FILE: a test case per spec file.
+        #[arg(long, value_name = "FILE")]
+        junit: Option<PathBuf>,
     },
     /// Print the exact prompt the planner sees at the first planning step.
     Render {
@@ -118,6 +297,10 @@ enum Command {
         resume: ResumeArgs,
         #[command(flatten)]
         llm: LlmArgs,
+        /// Also write JUnit XML to FILE: a test case per episode of the run
+        /// (failures as failures, errors as errors).
+        #[arg(long, value_name = "FILE")]
+        junit: Option<PathBuf>,
     },
     /// A run as a static HTML site: summary, episodes, episode pages, and a comparison with another run.
     Report {
@@ -231,7 +414,7 @@ enum Command {
         /// The snapshot folder (default: snapshots/ beside the specs).
         #[arg(long)]
         dir: Option<PathBuf>,
-        /// Compare only, write nothing; exit 1 on any difference (the default when CI is set).
+        /// Compare only, write nothing; exit 1 on any difference (the default when CI is set, but not to `0`, `false` or empty).
         #[arg(long, conflicts_with_all = ["accept", "review"])]
         check: bool,
         /// Accept every new and changed snapshot.
@@ -246,6 +429,9 @@ enum Command {
         /// Print JSON.
         #[arg(long)]
         json: bool,
+        /// Also write JUnit XML to FILE: a test case per snapshot.
+        #[arg(long, value_name = "FILE")]
+        junit: Option<PathBuf>,
     },
     /// Print the JSON Schema of spec files (for editor completion and checking).
     Schema {
@@ -253,6 +439,14 @@ enum Command {
         #[arg(value_enum)]
         kind: Option<KindArg>,
     },
+    /// Print a shell completion script (e.g. `monologue completions bash > ~/.local/share/bash-completion/completions/monologue`).
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the man page, in roff (`monologue man > monologue.1; man ./monologue.1`).
+    Man,
 }
 
 /// Options of LLM planners.
@@ -339,6 +533,7 @@ impl From<KindArg> for SpecKind {
 fn main() -> ExitCode {
     ignore_file_size_signal();
     let cli = Cli::parse();
+    style::set(cli.quiet, cli.color);
     let result = run(cli.command);
     // This thread's process envs (run, replay --env live): closed, with
     // whatever they started, before monologue exits.
@@ -346,7 +541,7 @@ fn main() -> ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("{}", e.to_string().trim_end());
+            warn!("{}", e.to_string().trim_end());
             ExitCode::from(e.exit_code() as u8)
         }
     }
@@ -387,7 +582,7 @@ fn print_report(json: bool, report: &impl serde::Serialize, text: String) -> Res
         let body = serde_json::to_string_pretty(report).map_err(|e| Error::run(e.to_string()))?;
         outln!("{body}");
     } else {
-        out!("{text}");
+        out!("{}", style::result(&text));
     }
     Ok(())
 }
@@ -399,6 +594,13 @@ fn verdict(held: bool) -> ExitCode {
     } else {
         ExitCode::from(1)
     }
+}
+
+/// Running in CI: `CI` is set to anything but empty, `0` or `false`
+/// (insta's rule).
+fn in_ci() -> bool {
+    std::env::var("CI")
+        .is_ok_and(|v| !matches!(v.trim().to_ascii_lowercase().as_str(), "" | "0" | "false"))
 }
 
 fn on_ctrl_c() {
@@ -422,7 +624,23 @@ fn format_path(arg: &str) -> Result<PathBuf> {
 
 fn run(cmd: Command) -> Result<ExitCode> {
     match cmd {
-        Command::Check { paths } => check(paths),
+        Command::Check { paths, json, junit } => check(paths, json, junit.as_deref()),
+        Command::Completions { shell } => {
+            use clap::CommandFactory;
+            let mut buf = vec![];
+            clap_complete::generate(shell, &mut Cli::command(), "monologue", &mut buf);
+            out!("{}", String::from_utf8_lossy(&buf));
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Man => {
+            use clap::CommandFactory;
+            let mut buf = vec![];
+            clap_mangen::Man::new(Cli::command())
+                .render(&mut buf)
+                .map_err(|e| Error::io("the man page", e))?;
+            out!("{}", String::from_utf8_lossy(&buf));
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Render { task, seed } => render(&task, seed),
         Command::Grammar { task, seed, form } => grammar(&task, seed, form),
         Command::Run {
@@ -451,7 +669,18 @@ fn run(cmd: Command) -> Result<ExitCode> {
             report,
             resume,
             llm,
-        } => eval(&suite, out, episodes, jobs, planner, report, resume, &llm),
+            junit,
+        } => eval(
+            &suite,
+            out,
+            episodes,
+            jobs,
+            planner,
+            report,
+            resume,
+            &llm,
+            junit.as_deref(),
+        ),
         Command::Report {
             run,
             against,
@@ -505,8 +734,9 @@ fn run(cmd: Command) -> Result<ExitCode> {
             review,
             prune,
             json,
+            junit,
         } => {
-            let mode = if check || (!accept && !review && std::env::var_os("CI").is_some()) {
+            let mode = if check || (!accept && !review && in_ci()) {
                 SnapMode::Check
             } else if accept {
                 SnapMode::Accept
@@ -515,13 +745,13 @@ fn run(cmd: Command) -> Result<ExitCode> {
             } else {
                 SnapMode::Pending
             };
-            snap(paths, seeds, dir, mode, prune, json)
+            snap(paths, seeds, dir, mode, prune, json, junit.as_deref())
         }
         Command::Schema { kind } => schema(kind),
     }
 }
 
-fn check(paths: Vec<PathBuf>) -> Result<ExitCode> {
+fn check(paths: Vec<PathBuf>, json: bool, junit: Option<&Path>) -> Result<ExitCode> {
     let paths = if paths.is_empty() {
         vec![monologue::project_specs().ok_or_else(|| {
             Error::input(
@@ -532,8 +762,19 @@ fn check(paths: Vec<PathBuf>) -> Result<ExitCode> {
         paths
     };
     let report = check_paths(&paths)?;
+    if let Some(file) = junit {
+        monologue::write_output(file, monologue::junit_of_check(&report)?.as_bytes())?;
+    }
+    if json {
+        print_report(true, &report, String::new())?;
+        return Ok(if report.errors.is_empty() {
+            ExitCode::SUCCESS
+        } else {
+            ExitCode::from(2)
+        });
+    }
     for d in report.warnings.iter().chain(&report.errors) {
-        eprintln!("{d}\n");
+        warn!("{d}\n");
     }
     let plural = |n: usize, what: &str| format!("{n} {what}{}", if n == 1 { "" } else { "s" });
     let mut summary = format!("{} specs ok", report.ok);
@@ -547,7 +788,7 @@ fn check(paths: Vec<PathBuf>) -> Result<ExitCode> {
         outln!("{summary}");
         Ok(ExitCode::SUCCESS)
     } else {
-        eprintln!("{summary}");
+        warn!("{summary}");
         Ok(ExitCode::from(2))
     }
 }
@@ -619,7 +860,7 @@ fn run_one(
             std::io::Error::new(e.kind(), e.to_string()),
         ));
     }
-    eprintln!(
+    note!(
         "{}: {} after {} steps ({}{}); {} planner calls, {} cached -> {}",
         t.name,
         o.class().name(),
@@ -651,6 +892,7 @@ fn eval(
     with_report: bool,
     resume: ResumeArgs,
     llm: &LlmArgs,
+    junit: Option<&Path>,
 ) -> Result<ExitCode> {
     let mut c = Compiler::new();
     let s = c.compile_suite(suite)?;
@@ -662,16 +904,16 @@ fn eval(
         jobs,
         episodes,
         planner: config,
-        progress: true,
+        progress: !style::quiet(),
         retry_errors: resume.retry_errors,
         force_resume: resume.force_resume,
     };
     on_ctrl_c();
     let summary = eval_suite(&mut c, &s, &opts)?;
     out!("{}", summary.markdown());
-    eprintln!("summaries in {}/summary.md, .json, .csv", out.display());
+    note!("summaries in {}/summary.md, .json, .csv", out.display());
     if summary.errors_kept > 0 && !resume.retry_errors {
-        eprintln!(
+        warn!(
             "kept {} episodes recorded with an error outcome; to run them again: monologue eval {} --out {} --retry-errors",
             summary.errors_kept,
             suite.display(),
@@ -681,10 +923,14 @@ fn eval(
     if with_report && !interrupted() {
         report(out.clone(), None, out.join("report"), Some(jobs))?;
     }
+    if let Some(file) = junit {
+        monologue::write_output(file, monologue::junit_of_run(&out)?.as_bytes())?;
+        note!("JUnit XML in {}", file.display());
+    }
     Ok(if interrupted() {
         ExitCode::from(130)
     } else if summary.errors > 0 && !resume.allow_errors {
-        eprintln!(
+        warn!(
             "{} episodes ended in an error (exit {EXIT_ERRORS}; --allow-errors exits 0)",
             summary.errors
         );
@@ -742,7 +988,7 @@ fn report(
         out: out.clone(),
         jobs: jobs.unwrap_or_else(cores),
     })?;
-    eprintln!(
+    note!(
         "report: {} episodes, {} pictures, {} problem files{} in {:.1} s -> {}",
         stats.episodes,
         stats.pictures,
@@ -782,7 +1028,7 @@ fn replay(episode: &Path, env: EnvArg, against: &Against, json: bool) -> Result<
         EnvArg::Recorded => EnvMode::Recorded,
         EnvArg::Live => EnvMode::Live,
     };
-    eprintln!("replaying {} {}", episode.display(), against.describe());
+    note!("replaying {} {}", episode.display(), against.describe());
     if episode.is_dir() {
         let r = monologue::replay_dir(episode, mode, against)?;
         print_report(json, &r, r.text())?;
@@ -812,7 +1058,7 @@ fn fork(
     let mut rec = Recorder::create(out, true)?;
     on_ctrl_c();
     let o = monologue::fork(&t, &recorded, k, p.as_mut(), config.record(), &mut rec)?;
-    eprintln!(
+    note!(
         "forked at step {k}: {} after {} steps ({}) -> {}",
         o.class().name(),
         o.steps,
@@ -823,6 +1069,14 @@ fn fork(
 }
 
 fn diff(a: &Path, b: &Path, json: bool) -> Result<ExitCode> {
+    for p in [a, b] {
+        if std::fs::symlink_metadata(p).is_err() {
+            return Err(Error::input(format!(
+                "{}: no such file or directory (diff compares two transcripts or two run directories)",
+                p.display()
+            )));
+        }
+    }
     if a.is_dir() != b.is_dir() {
         let kind = |p: &Path| if p.is_dir() { "directory" } else { "file" };
         return Err(Error::input(format!(
@@ -858,14 +1112,14 @@ fn import(format: &str, input: &Path, out: &Path, strict: bool, lenient: bool) -
     let report = monologue::import(&f.format, input, out, lenient)?;
     const SHOWN: usize = 20;
     for line in report.unparsed.iter().take(SHOWN) {
-        eprintln!(
+        warn!(
             "{}:{line}: warning: no pattern of format `{}` matches this line; kept as an `unparsed` event",
             input.display(),
             f.format.name
         );
     }
     if report.unparsed.len() > SHOWN {
-        eprintln!(
+        warn!(
             "{}: warning: {} more lines match no pattern",
             input.display(),
             report.unparsed.len() - SHOWN
@@ -891,7 +1145,7 @@ fn export(format: &str, dir: &Path) -> Result<ExitCode> {
     let exported = monologue::export(&f.format, dir)?;
     out!("{}", exported.text);
     for k in &exported.skipped {
-        eprintln!("skipped {}: {}", k.path, k.reason);
+        warn!("skipped {}: {}", k.path, k.reason);
     }
     Ok(verdict(exported.skipped.is_empty()))
 }
@@ -920,6 +1174,7 @@ fn snap(
     mode: SnapMode,
     prune: bool,
     json: bool,
+    junit: Option<&Path>,
 ) -> Result<ExitCode> {
     let paths = if paths.is_empty() {
         vec![monologue::project_specs().ok_or_else(|| {
@@ -934,8 +1189,13 @@ fn snap(
         mode,
         prune,
     };
+    // After "accept all", "reject all" or "quit", the rest get that answer.
+    let mut rest: Option<char> = None;
     let mut ask = |d: &Difference| -> Result<char> {
-        use std::io::{BufRead, Write};
+        use std::io::Write;
+        if let Some(answer) = rest {
+            return Ok(answer);
+        }
         let mut err = std::io::stderr().lock();
         let _ = writeln!(
             err,
@@ -944,28 +1204,41 @@ fn snap(
             d.task,
             d.artefact.name(),
             d.path,
-            d.diff
+            style::message(&d.diff)
         );
         loop {
-            let _ = write!(err, "accept (a), reject (r), skip (s)? ");
+            let _ = write!(
+                err,
+                "accept (a), reject (r), skip (s), accept all (A), reject all (R), quit (q)? "
+            );
             let _ = err.flush();
-            let mut line = String::new();
-            let n = std::io::stdin()
-                .lock()
-                .read_line(&mut line)
-                .map_err(|e| Error::io("stdin", e))?;
-            if n == 0 {
-                return Ok('s');
-            }
-            match line.trim() {
-                "a" | "A" => return Ok('a'),
-                "r" | "R" => return Ok('r'),
-                "s" | "S" | "" => return Ok('s'),
+            let key = read_key().map_err(|e| Error::io("stdin", e))?;
+            let _ = writeln!(err, "{}", key.map(char::from).unwrap_or(' '));
+            match key {
+                None => return Ok('s'),
+                Some(b'a') => return Ok('a'),
+                Some(b'r') => return Ok('r'),
+                Some(b's') => return Ok('s'),
+                Some(b'A') => {
+                    rest = Some('a');
+                    return Ok('a');
+                }
+                Some(b'R') => {
+                    rest = Some('r');
+                    return Ok('r');
+                }
+                Some(b'q') => {
+                    rest = Some('s');
+                    return Ok('s');
+                }
                 _ => {}
             }
         }
     };
     let report = monologue::snap(&paths, &opts, &mut ask)?;
+    if let Some(file) = junit {
+        monologue::write_output(file, monologue::junit_of_snap(&report)?.as_bytes())?;
+    }
     let text = if mode == SnapMode::Review {
         report
             .text()

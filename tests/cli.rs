@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::monologue;
+use common::{bin, monologue, tmp};
 
 use std::process::Output;
 
@@ -255,4 +255,138 @@ fn scripts_test_stops_at_once_with_the_install_command_when_it_cannot_install() 
         .output()
         .unwrap();
     assert!(!stderr(&o).contains("missing:"), "{}", stderr(&o));
+}
+
+#[test]
+fn completions_and_man_page_come_from_the_cli() {
+    let o = monologue(&["completions", "bash"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let dir = tmp("completions");
+    let script = dir.join("monologue.bash");
+    std::fs::write(&script, &o.stdout).unwrap();
+    // Sourced in bash, it completes subcommands: `monologue re<TAB>`.
+    let probe = format!(
+        "source '{}'; COMP_WORDS=(monologue re); COMP_CWORD=1; _monologue monologue re monologue; printf '%s\\n' \"${{COMPREPLY[@]}}\"",
+        script.display()
+    );
+    let b = std::process::Command::new("bash")
+        .args(["-c", &probe])
+        .output()
+        .unwrap();
+    let words = stdout(&b);
+    for w in ["render", "replay", "report"] {
+        assert!(
+            words.lines().any(|l| l == w),
+            "{w} not offered: {words}{}",
+            stderr(&b)
+        );
+    }
+    let o = monologue(&["man"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let page = dir.join("monologue.1");
+    std::fs::write(&page, &o.stdout).unwrap();
+    let m = std::process::Command::new("man")
+        .arg(&page)
+        .env("MANPAGER", "cat")
+        .env("MANWIDTH", "80")
+        .output()
+        .unwrap();
+    assert!(m.status.success(), "{}", stderr(&m));
+    let text = stdout(&m);
+    assert!(
+        text.contains("NAME") && text.contains("monologue"),
+        "{text}"
+    );
+    assert!(text.contains("eval"), "{text}");
+}
+
+#[test]
+fn check_speaks_json_and_junit_and_works_from_inside_specs() {
+    let dir = tmp("check-formats");
+    let xml = dir.join("check.xml");
+    let o = monologue(&[
+        "check",
+        "--json",
+        "--junit",
+        xml.to_str().unwrap(),
+        "specs/tasks/kitchen/pick_up_soda.yaml",
+        "tests/bad/vocab_name_case.yaml",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(report["ok"], 1, "{report}");
+    assert_eq!(report["files"].as_array().unwrap().len(), 2, "{report}");
+    let e = &report["files"][1]["errors"][0];
+    assert_eq!(e["location"]["line"], 8, "{report}");
+    assert!(
+        e["message"]
+            .as_str()
+            .unwrap()
+            .contains("differ only in case"),
+        "{report}"
+    );
+    let xml = std::fs::read_to_string(&xml).unwrap();
+    assert!(
+        xml.contains("tests=\"2\" skipped=\"0\" failures=\"1\" errors=\"0\""),
+        "{xml}"
+    );
+    assert!(
+        xml.contains("<testcase name=\"tests/bad/vocab_name_case.yaml\" classname=\"check\">"),
+        "{xml}"
+    );
+    // From inside specs/ the default is `.`, not an empty path.
+    let o = bin().arg("check").current_dir("specs").output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("specs ok"), "{}", stdout(&o));
+}
+
+#[test]
+fn quiet_color_and_plain_messages() {
+    let dir = tmp("quiet-color");
+    let t = dir.join("a.jsonl");
+    let o = monologue(&[
+        "run",
+        "tests/fixtures/tasks/kitchen_coke.yaml",
+        "--out",
+        t.to_str().unwrap(),
+    ]);
+    assert!(
+        stderr(&o).contains("kitchen_coke: success"),
+        "{}",
+        stderr(&o)
+    );
+    let o = monologue(&[
+        "--quiet",
+        "run",
+        "tests/fixtures/tasks/kitchen_coke.yaml",
+        "--out",
+        t.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).is_empty(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("pick up the coke"), "{}", stdout(&o));
+    // Colour: never when not a terminal (auto), always when asked, never with --color never.
+    let o = monologue(&["check", "tests/bad/vocab_name_case.yaml"]);
+    assert!(!stderr(&o).contains('\x1b'), "{}", stderr(&o));
+    let o = monologue(&[
+        "--color",
+        "always",
+        "check",
+        "tests/bad/vocab_name_case.yaml",
+    ]);
+    assert!(stderr(&o).contains("\x1b[1;31m"), "{}", stderr(&o));
+    let o = bin()
+        .args(["--color", "auto", "check", "tests/bad/vocab_name_case.yaml"])
+        .env("NO_COLOR", "1")
+        .output()
+        .unwrap();
+    assert!(!stderr(&o).contains('\x1b'), "{}", stderr(&o));
+    // A path that does not exist is said so.
+    let o = monologue(&["diff", "/no/such/run", dir.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("/no/such/run: no such file or directory"),
+        "{}",
+        stderr(&o)
+    );
 }

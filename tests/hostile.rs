@@ -256,6 +256,7 @@ fn predicates_that_chain_or_fan_out_stay_bounded_and_honest() {
 fn an_episode_that_cannot_start_is_recorded_and_the_eval_goes_on() {
     let dir = tmp("hostile-starts");
     let out = dir.join("out");
+    let xml = dir.join("eval.xml");
     let o = run(&[
         "eval",
         "tests/fixtures/hostile/suite.yaml",
@@ -263,6 +264,8 @@ fn an_episode_that_cannot_start_is_recorded_and_the_eval_goes_on() {
         s(&out),
         "--jobs",
         "1",
+        "--junit",
+        s(&xml),
     ]);
     // The env answers `task: 42`: those two episodes are errors (exit 3),
     // the other task's two still run and succeed.
@@ -293,6 +296,12 @@ fn an_episode_that_cannot_start_is_recorded_and_the_eval_goes_on() {
         outcomes.iter().filter(|o| o["success"] == true).count(),
         2,
         "{outcomes:?}"
+    );
+    // JUnit shows the errors as errors, not failures.
+    let xml = std::fs::read_to_string(&xml).unwrap();
+    assert!(
+        xml.contains("<testsuites name=\"monologue eval\" tests=\"4\" skipped=\"0\" failures=\"0\" errors=\"2\">"),
+        "{xml}"
     );
 }
 

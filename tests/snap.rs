@@ -238,7 +238,9 @@ fn review_through_a_terminal_accepts_one_and_rejects_one() {
     let o = child.wait_with_output().unwrap();
     let shown = out(&o);
     assert!(
-        shown.contains("accept (a), reject (r), skip (s)?"),
+        shown.contains(
+            "accept (a), reject (r), skip (s), accept all (A), reject all (R), quit (q)?"
+        ),
         "{shown}"
     );
     let soda_now = before(soda);
@@ -376,4 +378,59 @@ fn accept_replaces_a_snapshot_whole_never_in_place() {
         .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
         .collect();
     assert!(names.iter().all(|n| n.ends_with(".snap")), "{names:?}");
+}
+
+#[test]
+fn ci_false_is_not_ci_and_junit_lists_every_snapshot() {
+    let dir = project("snap-ci");
+    let pending = |dir: &Path| {
+        std::fs::read_dir(dir.join("snapshots"))
+            .map(|d| {
+                d.flatten()
+                    .filter(|e| e.file_name().to_string_lossy().ends_with(".snap.new"))
+                    .count()
+            })
+            .unwrap_or(0)
+    };
+    // CI set to true: compare only, nothing written.
+    let o = bin()
+        .arg("snap")
+        .current_dir(&dir)
+        .env("CI", "true")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1), "{}", out(&o));
+    assert_eq!(pending(&dir), 0);
+    // CI=false, CI=0 and an empty CI are not CI (insta's rule): pending
+    // snapshots are written.
+    for v in ["false", "0", ""] {
+        let _ = std::fs::remove_dir_all(dir.join("snapshots"));
+        let o = bin()
+            .arg("snap")
+            .current_dir(&dir)
+            .env("CI", v)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(1), "CI={v:?}: {}", out(&o));
+        assert_eq!(pending(&dir), 12, "CI={v:?}: {}", out(&o));
+    }
+    // Accepting counts what it accepted in the total.
+    let o = snap(&dir, &["--accept"]);
+    assert!(
+        out(&o).contains("12 snapshots: 0 same, 0 changed, 0 new, 0 orphaned, 12 accepted"),
+        "{}",
+        out(&o)
+    );
+    // JUnit: one passing case per snapshot; a changed one fails with its diff.
+    edit(
+        &dir.join("specs/tasks/kitchen/pick_up_soda.yaml"),
+        "instruction: \"pick up a soda\"",
+        "instruction: \"pick up a soda please\"",
+    );
+    let xml = dir.join("snap.xml");
+    let o = snap(&dir, &["--check", "--junit", xml.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", out(&o));
+    let xml = std::fs::read_to_string(&xml).unwrap();
+    assert!(xml.contains("<testsuites name=\"monologue snap\" tests=\"12\" skipped=\"0\" failures=\"2\" errors=\"0\">"), "{xml}");
+    assert!(xml.contains("pick up a soda please"), "{xml}");
 }

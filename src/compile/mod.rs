@@ -657,12 +657,22 @@ pub fn spec_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
 }
 
 /// What `check` found.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize)]
 pub struct CheckReport {
     /// Files that compiled.
     pub ok: usize,
+    /// Every error, once (a shared file's error is in each file that uses it below).
     pub errors: Vec<Diagnostic>,
     pub warnings: Vec<Diagnostic>,
+    /// Each file checked, with its errors.
+    pub files: Vec<FileCheck>,
+}
+
+/// One file `check` compiled, and what was wrong with it.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct FileCheck {
+    pub path: String,
+    pub errors: Vec<Diagnostic>,
 }
 
 /// Checks every spec under `paths`.
@@ -671,19 +681,25 @@ pub fn check_paths(paths: &[PathBuf]) -> Result<CheckReport> {
     let mut c = Compiler::new();
     let mut report = CheckReport::default();
     for f in &files {
-        match c.check_file(f) {
-            Ok(_) => report.ok += 1,
-            Err(e) if e.diagnostics().is_empty() => report.errors.push(Diagnostic::plain(
+        let errors = match c.check_file(f) {
+            Ok(_) => {
+                report.ok += 1;
+                vec![]
+            }
+            Err(e) if e.diagnostics().is_empty() => vec![Diagnostic::plain(
                 e.to_string().trim_start_matches("error: ").to_string(),
-            )),
-            Err(e) => {
-                for d in e.diagnostics() {
-                    if !report.errors.contains(d) {
-                        report.errors.push(d.clone());
-                    }
-                }
+            )],
+            Err(e) => e.diagnostics().to_vec(),
+        };
+        for d in &errors {
+            if !report.errors.contains(d) {
+                report.errors.push(d.clone());
             }
         }
+        report.files.push(FileCheck {
+            path: f.display().to_string(),
+            errors,
+        });
     }
     report.warnings = c.warnings;
     Ok(report)

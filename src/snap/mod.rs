@@ -122,6 +122,9 @@ pub struct SnapReport {
     pub dir: String,
     /// Snapshots that match.
     pub same: usize,
+    /// Their files.
+    #[serde(skip)]
+    pub same_files: Vec<String>,
     /// New or changed, not accepted.
     pub different: Vec<Difference>,
     /// Snapshot files of tasks that no longer exist (removed with `--prune`).
@@ -182,7 +185,7 @@ impl SnapReport {
         let changed = self.different.iter().filter(|d| !d.new).count();
         s.push_str(&format!(
             "{} snapshots: {} same, {} changed, {} new, {} orphaned",
-            self.same + self.different.len(),
+            self.same + self.different.len() + self.accepted,
             self.same,
             changed,
             self.different.len() - changed,
@@ -557,6 +560,7 @@ pub fn run(
         let pending = pending_path(&path);
         if old == Some(&s.file) {
             report.same += 1;
+            report.same_files.push(shown.clone());
             if opts.mode != Mode::Check && pending.exists() {
                 let _ = std::fs::remove_file(&pending);
             }

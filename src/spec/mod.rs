@@ -57,6 +57,8 @@ pub fn project_specs() -> Option<PathBuf> {
                 .any(|k| s.join(k).is_dir())
         })
         .map(|s| match s.strip_prefix(&cwd) {
+            // Run from inside specs/ itself: that is `.`, not an empty path.
+            Ok(rel) if rel.as_os_str().is_empty() => PathBuf::from("."),
             Ok(rel) => rel.to_path_buf(),
             Err(_) => s,
         })
