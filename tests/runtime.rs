@@ -390,3 +390,33 @@ fn a_human_at_the_terminal_can_interject() {
             .any(|e| e.kind == "interjection" && e.data["utterance"] == "please hurry")
     );
 }
+
+/// `ask human` and `listen human` write the kinds that play the `answer`
+/// and `interjection` roles, whatever their names (`roles:`).
+#[test]
+fn ask_and_listen_follow_the_roles() {
+    let dir = common::tmp("roles-renamed");
+    let out = dir.join("r.jsonl");
+    let o = common::monologue(&[
+        "run",
+        "tests/fixtures/roles/reply_task.yaml",
+        "--planner",
+        "tests/fixtures/roles/asking_planner.yaml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        o.status.code().is_some_and(|c| c <= 1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let t = monologue::Transcript::read(&out).unwrap();
+    let kinds: Vec<&str> = t.events.iter().map(|e| e.kind.as_str()).collect();
+    assert!(kinds.contains(&"reply"), "{kinds:?}");
+    assert!(kinds.contains(&"remark"), "{kinds:?}");
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(
+        text.contains("which drawer? Human: Yes, the top one., Human: the coke is on the counter"),
+        "{text}"
+    );
+}

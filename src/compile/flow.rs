@@ -425,16 +425,31 @@ impl Lowerer<'_> {
         if !self.feedback.iter().any(|f| f == HUMAN_CHANNEL) {
             return None;
         }
-        let (stmt, kname, field) = if ask {
-            ("ask human", "answer", "answer")
+        // The kind playing the role (`roles:`, else the conventional name).
+        let roles = &self.fmt.format.roles;
+        let (stmt, role, kind, field) = if ask {
+            ("ask human", "answer", roles.answer, "answer")
         } else {
-            ("listen human", "interjection", "utterance")
+            (
+                "listen human",
+                "interjection",
+                roles.interjection,
+                "utterance",
+            )
         };
-        let n = Name {
-            name: kname.into(),
-            span: at,
+        let Some(k) = kind else {
+            self.err(
+                at,
+                format!(
+                    "`{stmt}` writes the `{role}` role's kind, and format `{}` has none",
+                    self.fmt.format.name
+                ),
+                &format!(
+                    "add a kind named `{role}`, or name the kind with `roles: {{{role}: KIND}}`"
+                ),
+            );
+            return None;
         };
-        let k = self.kind(&n, &format!("`{stmt}` writes"))?;
         self.check_bound(k, &[field], stmt, at);
         let op = if ask {
             Op::AskHuman { kind: k }
