@@ -34,6 +34,7 @@ pub use env::process::close_idle as close_processes;
 pub use env::{ActResult, Action, EnvError};
 pub use error::{Diagnostic, Error, ErrorKind, Result, Severity};
 pub use eval::{EvalOptions, Summary, eval_suite};
+pub use planner::once::{PlanReport, plan_task};
 pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError, PlannerOptions};
 pub use record::{EndReason, Event, Header, Outcome, OutcomeClass, Transcript};
 pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};

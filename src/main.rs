@@ -185,6 +185,22 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Plan once from a task's start on the env's model and print the plan
+    /// (the format's action lines) and what the search took; exits 1 when
+    /// the search gives up.
+    Plan {
+        /// The task file.
+        task: PathBuf,
+        /// Scene seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// A planner file whose `search:` to use (default: the built-in search).
+        #[arg(long)]
+        planner: Option<PathBuf>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Print a task's compiled episode graph.
     Graph {
         /// The task file.
@@ -461,6 +477,12 @@ fn run(cmd: Command) -> Result<ExitCode> {
             _ => replay(&episode, env, task.as_deref(), json),
         },
         Command::Diff { a, b, json } => diff(&a, &b, json),
+        Command::Plan {
+            task,
+            seed,
+            planner,
+            json,
+        } => plan(&task, seed, planner.as_deref(), json),
         Command::Graph { task, format } => graph(&task, format),
         Command::Import {
             format,
@@ -552,6 +574,47 @@ fn grammar(task: &Path, seed: u64, form: GrammarAs) -> Result<ExitCode> {
     };
     out!("{text}");
     Ok(ExitCode::SUCCESS)
+}
+
+fn plan(task: &Path, seed: u64, planner: Option<&Path>, json: bool) -> Result<ExitCode> {
+    let mut c = Compiler::new();
+    let t = c.compile_task(task)?;
+    let search = match planner {
+        Some(p) => c.load_planner(p, None)?.search,
+        None => Default::default(),
+    };
+    let r = monologue::plan_task(&t, seed, &search)?;
+    if json {
+        out!(
+            "{}",
+            json_text(&serde_json::to_value(&r).unwrap_or_default())
+        );
+    } else {
+        for (i, s) in r.plan.iter().enumerate() {
+            outln!("{}. {}", i + 1, s.line);
+        }
+        let st = &r.stats;
+        let how = match &r.gave_up {
+            Some(why) => why.clone(),
+            None => format!("{} actions", r.length),
+        };
+        outln!(
+            "plan: {how}; {} search: {} ground actions, {} variables; {:.2} ms grounding, {:.2} ms search; {} states, {} expanded, {} evaluations",
+            st.planner,
+            st.ground_actions,
+            st.variables,
+            st.ground_ms,
+            st.search_ms,
+            st.states,
+            st.expanded,
+            st.evaluations
+        );
+    }
+    Ok(if r.solved {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 fn json_text(v: &serde_json::Value) -> String {

@@ -34,6 +34,9 @@ pub(super) const PLANNER: &[Range] = &[
     r(&["score_max_tokens"], 0.0, 16.0, "tokens"),
     r(&["temperature"], 0.0, 2.0, ""),
     r(&["max_parallel"], 1.0, 1024.0, "episodes at once"),
+    r(&["search", "budget_states"], 1.0, 1e9, "states"),
+    r(&["search", "budget_s"], 0.001, 86_400.0, "seconds"),
+    r(&["search", "budget_mb"], 1.0, 1_048_576.0, "megabytes"),
 ];
 
 /// Env files (and a task's overrides merged into them).

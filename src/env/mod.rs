@@ -423,6 +423,14 @@ pub fn implemented_skills(
 /// The channel that `ask human` and `listen human` need.
 pub const HUMAN_CHANNEL: &str = "human";
 
+/// A declared model and the skills the env offers of it.
+#[derive(Clone, Debug)]
+pub struct Declared {
+    pub model: std::sync::Arc<symbolic::Model>,
+    /// The skills planners may use (those of the model the env's file lists).
+    pub skills: Vec<String>,
+}
+
 /// A typed action: a skill and its arguments, as the planner wrote them.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Action {
@@ -547,6 +555,12 @@ pub trait Environment: Send {
     fn model(&self, world: &world::World, action: &Action) -> Result<world::World, EnvError>;
     /// SayCan-style affordance of an action now (1: feasible, 0: not).
     fn affordance(&self, action: &Action) -> f64;
+    /// The model of the skills as declarations a planner can ground (a
+    /// symbolic env's `actions:`, the tabletop's pick-and-place), when the
+    /// env has one; it must agree with [`Environment::model`].
+    fn declared(&self) -> Option<Declared> {
+        None
+    }
     /// The actions possible now, when the env lists them (a process env's
     /// valid actions, as lines).
     fn valid_actions(&self) -> Option<Vec<String>> {

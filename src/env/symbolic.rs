@@ -90,7 +90,7 @@ impl ActionModel {
 }
 
 /// The names an expression reads that no quantifier inside it binds.
-fn free_names(e: &Expr, bound: &mut Vec<String>, out: &mut Vec<String>) {
+pub fn free_names(e: &Expr, bound: &mut Vec<String>, out: &mut Vec<String>) {
     match &e.kind {
         ExprKind::Var(n) if !bound.contains(n) => out.push(n.clone()),
         ExprKind::Var(_) | ExprKind::Lit(_) => {}
@@ -572,6 +572,13 @@ impl Environment for SymbolicEnv {
 
     fn model(&self, w: &World, a: &Action) -> Result<World, EnvError> {
         self.model_step(w, a)
+    }
+
+    fn declared(&self) -> Option<super::Declared> {
+        Some(super::Declared {
+            model: self.model.clone(),
+            skills: self.spec.skills.keys().cloned().collect(),
+        })
     }
 
     fn affordance(&self, a: &Action) -> f64 {

@@ -158,6 +158,67 @@ pub fn successors(w: &World) -> Vec<(Action, World)> {
     out
 }
 
+/// Pick-and-place as declarations ([`apply`] and [`successors`] in the
+/// language of symbolic envs), for planners that ground a model: the pick
+/// is movable and nothing rests on it; the place is not the pick, not round,
+/// and a container, a location or an object nothing rests on; a container
+/// takes it in, anything else on top. (`apply` puts it on the top of the
+/// stack on the place; with nothing on the place that is the place itself.)
+pub fn declared_model(vocab: &Vocab) -> Option<super::symbolic::Model> {
+    use super::symbolic::{ActionModel, Model};
+    use crate::spec::types::ArgType;
+    let kind = |name: &str| {
+        vocab
+            .objects
+            .get(name)
+            .and_then(|o| o.kind.as_ref())
+            .and_then(|k| vocab.kinds.get(k))
+    };
+    let list = |keep: &dyn Fn(&str) -> bool| -> String {
+        let items: Vec<String> = vocab
+            .objects
+            .keys()
+            .filter(|n| keep(n))
+            .map(|n| format!("'{}'", n.replace('\\', "\\\\").replace('\'', "\\'")))
+            .collect();
+        format!("[{}]", items.join(", "))
+    };
+    let container =
+        |n: &str| kind(n).is_some_and(|k| matches!(k.shape, Some(Shape::Bowl | Shape::Plate)));
+    let containers = list(&container);
+    let unpickable = list(&|n: &str| container(n) || kind(n).is_some_and(|k| k.fixed));
+    let round = list(&|n: &str| {
+        kind(n).is_some_and(|k| matches!(k.shape, Some(Shape::Sphere | Shape::Cylinder)))
+    });
+    let pre = format!(
+        "not (pick in {unpickable}) and not (any o in objects: on(o, pick)) and place != pick \
+         and not (place in {round}) and (place in {containers} or place in locations \
+         or not (any o in objects: on(o, place)))"
+    );
+    let pre = crate::lang::expr::parse(&pre).ok()?;
+    let effects = [
+        format!("when place in {containers}: put pick in place"),
+        format!("when not (place in {containers}): put pick on place"),
+    ]
+    .iter()
+    .map(|e| crate::lang::effect::parse(e).ok())
+    .collect::<Option<Vec<_>>>()?;
+    let mut m = Model::default();
+    m.actions.insert(
+        "pick_place".into(),
+        ActionModel::new(
+            vec![
+                ("pick".into(), ArgType::Object),
+                ("place".into(), ArgType::Place),
+            ],
+            Some(pre),
+            effects,
+            vec![],
+        ),
+    );
+    Some(m)
+}
+
 /// A place is at a named location if it is this close to it (x-y), metres.
 pub const LOCATION_RADIUS: f64 = 0.08;
 /// The paper's success rule: within this x-y distance of what it is on, metres.
@@ -225,6 +286,8 @@ pub struct PhysicsTabletop {
     memory: Memory,
     camera: Camera,
     last: Option<LastPlace>,
+    /// Pick-and-place as declarations, for planners.
+    declared: Option<Arc<super::symbolic::Model>>,
 }
 
 impl PhysicsTabletop {
@@ -362,6 +425,7 @@ impl PhysicsTabletop {
             memory: Memory::default(),
             camera: Camera::above(centre),
             last: None,
+            declared: declared_model(&vocab).map(Arc::new),
         };
         env.derive_world();
         env
@@ -850,6 +914,19 @@ impl Environment for PhysicsTabletop {
 
     fn model(&self, w: &World, a: &Action) -> Result<World, EnvError> {
         apply(w, a)
+    }
+
+    fn declared(&self) -> Option<super::Declared> {
+        Some(super::Declared {
+            model: self.declared.clone()?,
+            skills: self
+                .spec
+                .skills
+                .keys()
+                .filter(|s| s.as_str() == "pick_place")
+                .cloned()
+                .collect(),
+        })
     }
 
     fn affordance(&self, a: &Action) -> f64 {

@@ -112,7 +112,8 @@ impl Value {
         }
     }
 
-    fn same(&self, other: &Value) -> bool {
+    /// Equality as `==` decides: numbers by value, names without case.
+    pub fn same(&self, other: &Value) -> bool {
         match (self, other) {
             (Value::Int(a), Value::Float(b)) | (Value::Float(b), Value::Int(a)) => {
                 (*a as f64) == *b
@@ -124,7 +125,8 @@ impl Value {
         }
     }
 
-    fn number(&self) -> Option<f64> {
+    /// An integer or a number as a float.
+    pub fn number(&self) -> Option<f64> {
         match self {
             Value::Int(i) => Some(*i as f64),
             Value::Float(f) => Some(*f),
@@ -320,74 +322,12 @@ impl Evaluator<'_> {
             ExprKind::Cmp(op, a, b) => {
                 let x = self.eval(a)?;
                 let y = self.eval(b)?;
-                Value::Bool(match op {
-                    CmpOp::Eq => x.same(&y),
-                    CmpOp::Ne => !x.same(&y),
-                    CmpOp::In | CmpOp::NotIn => {
-                        let found = match &y {
-                            Value::List(l) => l.iter().any(|v| v.same(&x)),
-                            Value::Str(s) => x.as_name().is_some_and(|n| s.contains(n)),
-                            Value::None => false,
-                            other => {
-                                return Err(err(format!(
-                                    "`in` needs a list on the right, found {}",
-                                    other.type_name()
-                                )));
-                            }
-                        };
-                        found == (*op == CmpOp::In)
-                    }
-                    _ => {
-                        let (Some(p), Some(q)) = (x.number(), y.number()) else {
-                            return Err(err(format!(
-                                "cannot order {} and {}",
-                                x.type_name(),
-                                y.type_name()
-                            )));
-                        };
-                        match op {
-                            CmpOp::Lt => p < q,
-                            CmpOp::Le => p <= q,
-                            CmpOp::Gt => p > q,
-                            _ => p >= q,
-                        }
-                    }
-                })
+                Value::Bool(compare(*op, &x, &y).map_err(err)?)
             }
             ExprKind::Arith(op, a, b) => {
                 let x = self.eval(a)?;
                 let y = self.eval(b)?;
-                match (op, &x, &y) {
-                    (ArithOp::Add, Value::List(p), Value::List(q)) => {
-                        Value::List(p.iter().chain(q).cloned().collect())
-                    }
-                    (ArithOp::Sub, Value::List(p), Value::List(q)) => Value::List(
-                        p.iter()
-                            .filter(|v| !q.iter().any(|w| w.same(v)))
-                            .cloned()
-                            .collect(),
-                    ),
-                    (ArithOp::Sub, Value::List(p), other) => {
-                        Value::List(p.iter().filter(|v| !v.same(other)).cloned().collect())
-                    }
-                    (_, Value::Int(p), Value::Int(q)) => Value::Int(if *op == ArithOp::Add {
-                        p.saturating_add(*q)
-                    } else {
-                        p.saturating_sub(*q)
-                    }),
-                    _ => match (x.number(), y.number()) {
-                        (Some(p), Some(q)) => {
-                            Value::Float(if *op == ArithOp::Add { p + q } else { p - q })
-                        }
-                        _ => {
-                            return Err(err(format!(
-                                "cannot combine {} and {}",
-                                x.type_name(),
-                                y.type_name()
-                            )));
-                        }
-                    },
-                }
+                combine(*op, &x, &y).map_err(err)?
             }
             ExprKind::Quant {
                 all,
@@ -417,10 +357,81 @@ impl Evaluator<'_> {
     }
 }
 
+/// A comparison of two values, as `a op b` decides it.
+pub fn compare(op: CmpOp, x: &Value, y: &Value) -> Result<bool, String> {
+    Ok(match op {
+        CmpOp::Eq => x.same(y),
+        CmpOp::Ne => !x.same(y),
+        CmpOp::In | CmpOp::NotIn => {
+            let found = match y {
+                Value::List(l) => l.iter().any(|v| v.same(x)),
+                Value::Str(s) => x.as_name().is_some_and(|n| s.contains(n)),
+                Value::None => false,
+                other => {
+                    return Err(format!(
+                        "`in` needs a list on the right, found {}",
+                        other.type_name()
+                    ));
+                }
+            };
+            found == (op == CmpOp::In)
+        }
+        _ => {
+            let (Some(p), Some(q)) = (x.number(), y.number()) else {
+                return Err(format!(
+                    "cannot order {} and {}",
+                    x.type_name(),
+                    y.type_name()
+                ));
+            };
+            match op {
+                CmpOp::Lt => p < q,
+                CmpOp::Le => p <= q,
+                CmpOp::Gt => p > q,
+                _ => p >= q,
+            }
+        }
+    })
+}
+
+/// `a + b` or `a - b` on two values.
+pub fn combine(op: ArithOp, x: &Value, y: &Value) -> Result<Value, String> {
+    Ok(match (op, x, y) {
+        (ArithOp::Add, Value::List(p), Value::List(q)) => {
+            Value::List(p.iter().chain(q).cloned().collect())
+        }
+        (ArithOp::Sub, Value::List(p), Value::List(q)) => Value::List(
+            p.iter()
+                .filter(|v| !q.iter().any(|w| w.same(v)))
+                .cloned()
+                .collect(),
+        ),
+        (ArithOp::Sub, Value::List(p), other) => {
+            Value::List(p.iter().filter(|v| !v.same(other)).cloned().collect())
+        }
+        (_, Value::Int(p), Value::Int(q)) => Value::Int(if op == ArithOp::Add {
+            p.saturating_add(*q)
+        } else {
+            p.saturating_sub(*q)
+        }),
+        _ => match (x.number(), y.number()) {
+            (Some(p), Some(q)) => Value::Float(if op == ArithOp::Add { p + q } else { p - q }),
+            _ => {
+                return Err(format!(
+                    "cannot combine {} and {}",
+                    x.type_name(),
+                    y.type_name()
+                ));
+            }
+        },
+    })
+}
+
 /// Functions every scope has: `len`, `distinct`, `name`.
 pub const BUILTINS: &[(&str, usize)] = &[("len", 1), ("distinct", 1), ("name", 1)];
 
-fn builtin(name: &str, args: &[Value]) -> Option<Result<Value, String>> {
+/// A builtin function's value (`None`: no builtin of that name takes these arguments).
+pub fn builtin(name: &str, args: &[Value]) -> Option<Result<Value, String>> {
     Some(match (name, args) {
         ("len", [Value::List(l)]) => Ok(Value::Int(l.len() as i64)),
         ("len", [Value::Str(s)]) => Ok(Value::Int(s.chars().count() as i64)),

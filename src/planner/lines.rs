@@ -10,6 +10,7 @@ use crate::env::{Action, Environment};
 use crate::lang::expr::Expr;
 use crate::lang::pattern::SlotType;
 use crate::prompt::pattern::{Data, render};
+use crate::spec::types::SearchSpec;
 
 /// Sub-goal sentences for the supports that changed between two worlds
 /// (with `negated`, each saying it does not hold yet).
@@ -45,10 +46,11 @@ pub fn other_text(
     goal: &Expr,
     start: &World,
     model: &dyn Environment,
+    search: &SearchSpec,
 ) -> Result<String, GiveUp> {
     let fmt = &task.format.format;
     let k = &fmt.kinds[kind];
-    let planned = Some(plan(model, belief, goal)?.1);
+    let planned = Some(plan(model, belief, goal, search)?.1);
     for f in &k.forms {
         let slots: Vec<_> = f.pattern.slots().collect();
         let text = match slots.as_slice() {
@@ -102,7 +104,7 @@ pub fn next_text(
 ) -> Result<String, GiveUp> {
     let (task, kind, model, goal) = (req.task, req.kind, req.env, req.goal);
     if task.format.format.roles.action != Some(kind) {
-        return other_text(task, kind, belief, goal, start, model);
+        return other_text(task, kind, belief, goal, start, model, &cache.search);
     }
     let action = match cache.next(model, belief, goal)? {
         Some(a) => a,

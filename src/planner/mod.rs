@@ -4,7 +4,9 @@
 
 pub mod cache;
 mod chat;
+pub mod grounded;
 pub mod lines;
+pub mod once;
 pub mod openai;
 pub mod oracle;
 pub mod scripted;
@@ -110,8 +112,10 @@ pub enum GiveUpReason {
     Time(f64),
     /// Every reachable state was searched: no plan exists from here.
     NoPlan,
-    /// Every state within the depth bound was searched.
-    Depth(usize),
+    /// The memory budget ran out (megabytes).
+    Memory(f64),
+    /// Grounding the model made more actions than the budget allows.
+    Grounding(usize),
     /// A recorded give-up played back: its detail as recorded.
     Recorded(String),
 }
@@ -135,7 +139,10 @@ impl std::fmt::Display for GiveUp {
             GiveUpReason::States(n) => format!("its budget of {n} states ran out"),
             GiveUpReason::Time(s) => format!("its time budget of {s} s ran out"),
             GiveUpReason::NoPlan => "no plan reaches the goal from this state".to_string(),
-            GiveUpReason::Depth(d) => format!("no plan of at most {d} actions reaches the goal"),
+            GiveUpReason::Memory(mb) => format!("its memory budget of {mb} MB ran out"),
+            GiveUpReason::Grounding(n) => {
+                format!("grounding the model made more than {n} actions")
+            }
         };
         write!(
             f,
@@ -234,6 +241,7 @@ impl PlannerConfig {
                 file: None,
                 score_max_tokens: 0,
                 max_parallel: None,
+                search: Default::default(),
             },
             path: None,
             options: PlannerOptions::default(),
@@ -291,8 +299,10 @@ impl PlannerConfig {
     /// Opens a planner for one worker (each holds its own HTTP client and cache connection).
     pub fn open(&self) -> Result<Box<dyn Planner>> {
         Ok(match self.spec.planner {
-            PlannerType::Oracle => Box::new(oracle::Oracle::default()),
-            PlannerType::TextFeedback => Box::new(text_feedback::TextFeedback::default()),
+            PlannerType::Oracle => Box::new(oracle::Oracle::new(&self.spec.search)),
+            PlannerType::TextFeedback => {
+                Box::new(text_feedback::TextFeedback::new(&self.spec.search))
+            }
             PlannerType::Scripted => {
                 Box::new(scripted::Scripted::new(&self.spec, self.path.as_deref())?)
             }

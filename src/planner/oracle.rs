@@ -7,12 +7,21 @@ use super::lines::next_text;
 use super::search::PlanCache;
 use super::{Completion, PlanRequest, Planner, PlannerError};
 use crate::env::Action;
-use crate::spec::types::ArgType;
+use crate::spec::types::{ArgType, SearchSpec};
 
 /// The oracle planner (it follows its last plan while the world goes as planned).
 #[derive(Default)]
 pub struct Oracle {
     cache: PlanCache,
+}
+
+impl Oracle {
+    /// An oracle whose searches follow the planner file's `search:`.
+    pub fn new(search: &SearchSpec) -> Oracle {
+        Oracle {
+            cache: PlanCache::new(search),
+        }
+    }
 }
 
 impl Planner for Oracle {

@@ -1,6 +1,11 @@
-//! Planning on the env's noise-free model: weighted A* from a world state to
-//! one where the goal holds, guided by how much of the goal a state satisfies.
+//! Planning on the env's noise-free model. An env that declares its model
+//! (a symbolic env, the tabletop) is grounded and searched with a heuristic
+//! planner ([`super::grounded`]); any other is searched on its worlds with
+//! weighted A* guided by how much of the goal a state satisfies. Both stop
+//! at the planner file's budget (`search:`), and a search that ends without
+//! a plan says why ([`GiveUp`]).
 
+use super::grounded::{self, BuildError};
 use super::{GiveUp, GiveUpReason};
 use crate::env::world::{Reading, Support, World};
 use crate::env::{Action, Environment};
@@ -8,14 +13,10 @@ use crate::lang::evaluator;
 use crate::lang::evaluator::Value;
 use crate::lang::expr::Expr;
 use crate::lang::expr::ExprKind;
+use crate::spec::types::{SearchMode, SearchSpec};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashSet};
-use std::time::Instant;
-
-/// Most actions a plan may take.
-pub const MAX_DEPTH: usize = 30;
-/// Most world states a search may visit.
-pub const MAX_STATES: usize = 50_000;
+use std::time::{Duration, Instant};
 
 /// Does the goal hold in this world?
 pub fn holds(goal: &Expr, world: &World) -> bool {
@@ -26,8 +27,8 @@ pub fn holds(goal: &Expr, world: &World) -> bool {
 
 /// A canonical key of a world state: a hash of what rests on what, where
 /// the robot is, what it holds, which drawers are open and which declared
-/// facts hold (64 bits: among
-/// the at most 50,000 states of a search, a collision is about 1 in 10^10).
+/// facts hold (64 bits: among a million states, a collision is about 1 in
+/// 4 x 10^7).
 fn key(w: &World) -> u64 {
     use std::hash::{Hash, Hasher};
     let mut parts: Vec<(&str, &Support)> = w
@@ -133,9 +134,19 @@ fn tower_height(w: &World, name: &str, set: &[String]) -> usize {
 pub struct PlanCache {
     goal: String,
     steps: Vec<(u64, Action)>,
+    /// How searches go.
+    pub search: SearchSpec,
 }
 
 impl PlanCache {
+    /// An empty cache whose searches follow `search`.
+    pub fn new(search: &SearchSpec) -> PlanCache {
+        PlanCache {
+            search: search.clone(),
+            ..PlanCache::default()
+        }
+    }
+
     /// The next action towards `goal` from `world`: the cached plan's, if
     /// the world is where it expected to be, else a new plan's; `None` when
     /// the goal holds already, an error when no plan was found.
@@ -155,7 +166,7 @@ impl PlanCache {
         }
         self.goal = goal_key;
         self.steps.clear();
-        let (actions, _) = plan(model, world, goal)?;
+        let (actions, _) = plan(model, world, goal, &self.search)?;
         let mut w = world.clone();
         for a in actions {
             let k = key(&w);
@@ -167,19 +178,164 @@ impl PlanCache {
     }
 }
 
+/// What a search may spend, from the planner file's numbers.
+struct Limits {
+    started: Instant,
+    deadline: Option<Instant>,
+    states: usize,
+    bytes: usize,
+}
+
+impl Limits {
+    fn new(spec: &SearchSpec) -> Limits {
+        let started = Instant::now();
+        Limits {
+            started,
+            deadline: Duration::try_from_secs_f64(spec.budget_s)
+                .ok()
+                .and_then(|d| started.checked_add(d)),
+            states: usize::try_from(spec.budget_states).unwrap_or(usize::MAX),
+            bytes: (spec.budget_mb.max(1.0) * 1024.0 * 1024.0) as usize,
+        }
+    }
+
+    fn ms(&self) -> f64 {
+        self.started.elapsed().as_secs_f64() * 1000.0
+    }
+}
+
+/// What one planning call did, for `monologue plan` and the benchmarks.
+#[derive(Clone, Debug, Default, serde::Serialize)]
+pub struct PlanStats {
+    /// `grounded` (the declared model, grounded) or `worlds` (the env's
+    /// successors).
+    pub planner: &'static str,
+    /// Ground actions and state variables of the grounded task.
+    pub ground_actions: usize,
+    pub variables: usize,
+    /// Time to ground, and to search, milliseconds.
+    pub ground_ms: f64,
+    pub search_ms: f64,
+    /// Distinct states seen, states expanded, heuristic evaluations.
+    pub states: usize,
+    pub expanded: usize,
+    pub evaluations: usize,
+    /// The first plan's length (before it was shortened).
+    pub first_length: Option<usize>,
+    /// Nodes of the relaxed graph.
+    pub graph_nodes: usize,
+}
+
 /// A short action sequence from `start` to a world where `goal` holds, and
-/// the world it ends in: weighted A* with the goal's [`progress`] as the
-/// heuristic (shortest first among equally promising states). Without a
-/// plan, says why the search gave up.
+/// the world it ends in; without a plan, why the search gave up.
 pub fn plan(
     model: &dyn Environment,
     start: &World,
     goal: &Expr,
+    spec: &SearchSpec,
 ) -> Result<(Vec<Action>, World), GiveUp> {
-    let started = Instant::now();
+    plan_stats(model, start, goal, spec).0
+}
+
+/// [`plan`], and what it took.
+pub fn plan_stats(
+    model: &dyn Environment,
+    start: &World,
+    goal: &Expr,
+    spec: &SearchSpec,
+) -> (Result<(Vec<Action>, World), GiveUp>, PlanStats) {
+    let limits = Limits::new(spec);
+    let mut st = PlanStats::default();
     if holds(goal, start) {
-        return Ok((vec![], start.clone()));
+        st.planner = "none";
+        return (Ok((vec![], start.clone())), st);
     }
+    if let Some(d) = model.declared() {
+        let ground = grounded::Limits {
+            // A ground action takes a few hundred bytes; a quarter of the
+            // memory budget for them.
+            actions: (limits.bytes / 4 / 512).max(1_000),
+            deadline: limits.deadline,
+            started: limits.started,
+        };
+        match grounded::build(&d.model, &d.skills, start, goal, ground) {
+            Ok(task) => {
+                st.planner = "grounded";
+                st.ground_actions = task.actions.len();
+                st.variables = task.vars.len();
+                st.ground_ms = limits.ms();
+                let budget = grounded::search::Budget {
+                    states: limits.states,
+                    deadline: limits.deadline,
+                    bytes: limits.bytes,
+                };
+                let mode = match spec.mode {
+                    SearchMode::Satisficing => grounded::search::Mode::Satisficing,
+                    SearchMode::Optimal => grounded::search::Mode::Optimal,
+                };
+                let (found, stats) = grounded::search::solve(&task, mode, budget);
+                st.search_ms = limits.ms() - st.ground_ms;
+                st.states = stats.states;
+                st.expanded = stats.expanded;
+                st.evaluations = stats.evaluations;
+                st.first_length = stats.first_length;
+                st.graph_nodes = stats.graph_nodes;
+                match found {
+                    Ok(steps) => {
+                        let actions: Vec<Action> =
+                            steps.iter().map(|&i| task.action(i as usize)).collect();
+                        if let Some(end) = replay(model, start, &actions, goal) {
+                            return (Ok((actions, end)), st);
+                        }
+                        // The grounded model disagrees with the env's: search
+                        // on the env's worlds instead.
+                    }
+                    Err(stop) => {
+                        use grounded::search::Stop;
+                        let g = GiveUp {
+                            why: match stop {
+                                Stop::States => GiveUpReason::States(limits.states),
+                                Stop::Time => GiveUpReason::Time(spec.budget_s),
+                                Stop::Memory => GiveUpReason::Memory(spec.budget_mb),
+                                Stop::Exhausted => GiveUpReason::NoPlan,
+                            },
+                            expanded: stats.expanded,
+                            depth: stats.depth,
+                            ms: limits.ms(),
+                        };
+                        return (Err(g), st);
+                    }
+                }
+            }
+            Err(BuildError::GaveUp(g)) => return (Err(g), st),
+            Err(BuildError::Unsupported(_)) => {}
+        }
+    }
+    st.planner = "worlds";
+    let r = search_worlds(model, start, goal, &limits, &mut st);
+    st.search_ms = limits.ms() - st.ground_ms;
+    (r, st)
+}
+
+/// The world after a plan, if every step applies and the goal then holds.
+fn replay(model: &dyn Environment, start: &World, plan: &[Action], goal: &Expr) -> Option<World> {
+    let mut w = start.clone();
+    for a in plan {
+        w = model.model(&w, a).ok()?;
+    }
+    holds(goal, &w).then_some(w)
+}
+
+/// Weighted A* on the env's worlds with the goal's [`progress`] as the
+/// heuristic (shortest first among equally promising states), for envs
+/// without a declared model.
+fn search_worlds(
+    model: &dyn Environment,
+    start: &World,
+    goal: &Expr,
+    limits: &Limits,
+    st: &mut PlanStats,
+) -> Result<(Vec<Action>, World), GiveUp> {
     // The heuristic counts the moves still to make, roughly one per object.
     let scale = start.objects.len().max(1) as f64;
     let h = |w: &World| (1.0 - progress(goal, w)) * scale;
@@ -190,21 +346,26 @@ pub fn plan(
     seen.insert(key(start));
     let mut frontier: BinaryHeap<Reverse<(i64, usize)>> = BinaryHeap::new();
     frontier.push(Reverse(((h(start) * 1000.0) as i64, 0)));
-    let (mut expanded, mut deepest, mut cut) = (0, 0, false);
+    let (mut expanded, mut deepest) = (0, 0);
     let give_up = |why, expanded, depth| GiveUp {
         why,
         expanded,
         depth,
-        ms: started.elapsed().as_secs_f64() * 1000.0,
+        ms: limits.ms(),
     };
     while let Some(Reverse((_, idx))) = frontier.pop() {
         let depth = nodes[idx].2;
         deepest = deepest.max(depth);
-        if depth >= MAX_DEPTH {
-            cut = true;
-            continue;
-        }
         expanded += 1;
+        st.expanded = expanded;
+        st.states = nodes.len();
+        if expanded % 64 == 0 && limits.deadline.is_some_and(|d| Instant::now() > d) {
+            let secs = limits
+                .deadline
+                .map(|d| d.saturating_duration_since(limits.started).as_secs_f64())
+                .unwrap_or(0.0);
+            return Err(give_up(GiveUpReason::Time(secs), expanded, deepest));
+        }
         let successors = model.successors(&nodes[idx].0);
         for (a, n) in successors {
             if !seen.insert(key(&n)) {
@@ -224,16 +385,20 @@ pub fn plan(
                 path.reverse();
                 return Ok((path, nodes[child].0.clone()));
             }
-            if nodes.len() > MAX_STATES {
-                return Err(give_up(GiveUpReason::States(MAX_STATES), expanded, deepest));
+            if nodes.len() > limits.states {
+                return Err(give_up(
+                    GiveUpReason::States(limits.states),
+                    expanded,
+                    deepest,
+                ));
+            }
+            // A world is about its objects' supports and some bookkeeping.
+            if nodes.len() * (start.objects.len() * 48 + 256) > limits.bytes {
+                let mb = limits.bytes as f64 / (1024.0 * 1024.0);
+                return Err(give_up(GiveUpReason::Memory(mb.round()), expanded, deepest));
             }
             frontier.push(Reverse(((f * 1000.0) as i64, child)));
         }
     }
-    let why = if cut {
-        GiveUpReason::Depth(MAX_DEPTH)
-    } else {
-        GiveUpReason::NoPlan
-    };
-    Err(give_up(why, expanded, deepest))
+    Err(give_up(GiveUpReason::NoPlan, expanded, deepest))
 }

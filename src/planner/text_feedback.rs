@@ -21,6 +21,7 @@ use crate::env::world::{Placed, Support, World};
 use crate::lang::evaluator::Value;
 use crate::record::ACT;
 use crate::record::Event;
+use crate::spec::types::SearchSpec;
 use indexmap::IndexMap;
 
 /// The text-feedback planner.
@@ -90,6 +91,14 @@ fn names(v: Option<&serde_json::Value>) -> Vec<String> {
 }
 
 impl TextFeedback {
+    /// A planner whose searches follow the planner file's `search:`.
+    pub fn new(search: &SearchSpec) -> TextFeedback {
+        TextFeedback {
+            cache: PlanCache::new(search),
+            ..TextFeedback::default()
+        }
+    }
+
     /// Updates the belief with the events the planner has not seen yet.
     fn update(&mut self, req: &PlanRequest) {
         let Some(mut belief) = self.belief.take() else {
@@ -291,6 +300,6 @@ impl Planner for TextFeedback {
     }
 
     fn reset(&mut self) {
-        *self = TextFeedback::default();
+        *self = TextFeedback::new(&self.cache.search);
     }
 }

@@ -924,6 +924,72 @@ pub struct PlannerSpec {
     /// Scripted completions from a file, one per line (relative to this file).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub file: Option<String>,
+    /// How the built-in planners (`oracle`, `text_feedback`) search: the
+    /// mode and the budget of one search.
+    #[serde(default, skip_serializing_if = "SearchSpec::is_default")]
+    pub search: SearchSpec,
+}
+
+/// The built-in planners' search on the env's model.
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SearchSpec {
+    /// `satisficing` (default): a plan fast, then shorter ones within a
+    /// further budget tied to the first search's effort; `optimal`: a
+    /// shortest plan (A*), for demonstrations.
+    #[serde(default)]
+    pub mode: SearchMode,
+    /// Most distinct states one search may visit; past it the episode
+    /// ends as `planner_gave_up`.
+    #[serde(default = "default_budget_states")]
+    pub budget_states: u64,
+    /// Most seconds one search may take (a plan found by then is kept;
+    /// without one the episode ends as `planner_gave_up`). A budget that
+    /// runs out makes the result depend on the machine's speed.
+    #[serde(default = "default_budget_s")]
+    pub budget_s: f64,
+    /// Most megabytes one search's tables may hold.
+    #[serde(default = "default_budget_mb")]
+    pub budget_mb: f64,
+}
+
+impl Default for SearchSpec {
+    fn default() -> SearchSpec {
+        SearchSpec {
+            mode: SearchMode::default(),
+            budget_states: default_budget_states(),
+            budget_s: default_budget_s(),
+            budget_mb: default_budget_mb(),
+        }
+    }
+}
+
+impl SearchSpec {
+    /// The default search.
+    pub fn is_default(&self) -> bool {
+        *self == SearchSpec::default()
+    }
+}
+
+fn default_budget_states() -> u64 {
+    1_000_000
+}
+fn default_budget_s() -> f64 {
+    60.0
+}
+fn default_budget_mb() -> f64 {
+    1024.0
+}
+
+/// What a search looks for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SearchMode {
+    /// Greedy best-first search on hFF, then weighted A* to shorten the plan.
+    #[default]
+    Satisficing,
+    /// A* on hmax: a shortest plan.
+    Optimal,
 }
 
 fn default_backoff() -> u64 {

@@ -1,0 +1,572 @@
+//! The delete relaxation of a task as an AND/OR graph, and the heuristics
+//! computed on it from a state: `hadd` (the cost of a condition is the sum
+//! of its parts' costs, of a choice the cheapest option), `hmax` (the
+//! largest part: admissible, for optimal search) and `hFF` (the number of
+//! actions in the relaxed plan read back from `hadd`'s best supporters),
+//! with the relaxed plan's actions that apply now as preferred operators.
+//!
+//! Conditions are pushed to negation normal form on the way in: `held !=
+//! x` is "held is one of the other values", and the derived relations have
+//! positive definitions both ways (`on(a, b)`: a's supports lead to `b`;
+//! its negation: they lead to something else), so nothing negative is left
+//! for the relaxation to guess at. What the graph cannot see (an opaque
+//! expression, `stacked` over more than a dozen objects) counts as free.
+
+use super::compile::{and, not, or};
+use super::{Cond, List, Name, Obj, Sup, Task};
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, HashMap};
+
+/// A cost no relaxed plan reaches.
+pub const INF: u32 = u32::MAX;
+const NONE: u32 = u32::MAX;
+/// Largest `stacked` list the graph spells out.
+const MAX_STACKED: usize = 12;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    And,
+    Or,
+    /// An effect of an action: all of its children, plus the action's cost.
+    Effect(u32),
+}
+
+/// Which heuristic to compute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Heuristic {
+    /// hFF (with preferred operators), from hadd's supporters.
+    Ff,
+    /// hmax (admissible).
+    Max,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Derived {
+    Reach(Obj, Name),
+    NotReach(Obj, Name),
+    BaseLoc(Obj, Name),
+    NoLoc(Obj),
+}
+
+/// The relaxed task, and scratch space for evaluating it.
+pub struct Graph {
+    kind: Vec<Kind>,
+    child_start: Vec<u32>,
+    children: Vec<u32>,
+    parent_start: Vec<u32>,
+    parents: Vec<u32>,
+    /// Per variable: (value, node) of its atoms.
+    atoms: Vec<Vec<(u32, u32)>>,
+    /// Nodes true before anything (conjunctions of nothing).
+    leaves: Vec<u32>,
+    goal: u32,
+    /// Per action: its precondition's node.
+    pre: Vec<u32>,
+    cost: Vec<u32>,
+    unsat: Vec<u32>,
+    acc: Vec<u32>,
+    best: Vec<u32>,
+    marked: Vec<bool>,
+    in_plan: Vec<bool>,
+    heap: BinaryHeap<Reverse<(u32, u32)>>,
+}
+
+struct Builder<'t> {
+    t: &'t Task,
+    kind: Vec<Kind>,
+    kids: Vec<Vec<u32>>,
+    atom: HashMap<(u32, u32), u32>,
+    noteq: HashMap<(u32, u32), u32>,
+    derived: HashMap<Derived, u32>,
+    pending: Vec<(Derived, u32)>,
+    yes: u32,
+    no: u32,
+}
+
+impl Builder<'_> {
+    fn add(&mut self, kind: Kind, kids: Vec<u32>) -> u32 {
+        self.kind.push(kind);
+        self.kids.push(kids);
+        (self.kind.len() - 1) as u32
+    }
+
+    fn atom(&mut self, v: u32, x: u32) -> u32 {
+        if let Some(&n) = self.atom.get(&(v, x)) {
+            return n;
+        }
+        let n = self.add(Kind::Or, vec![]);
+        self.atom.insert((v, x), n);
+        n
+    }
+
+    fn and(&mut self, kids: Vec<u32>) -> u32 {
+        let kids: Vec<u32> = kids.into_iter().filter(|k| *k != self.yes).collect();
+        if kids.contains(&self.no) {
+            return self.no;
+        }
+        match kids.as_slice() {
+            [] => self.yes,
+            [k] => *k,
+            _ => self.add(Kind::And, kids),
+        }
+    }
+
+    fn or(&mut self, kids: Vec<u32>) -> u32 {
+        let kids: Vec<u32> = kids.into_iter().filter(|k| *k != self.no).collect();
+        if kids.contains(&self.yes) {
+            return self.yes;
+        }
+        match kids.as_slice() {
+            [] => self.no,
+            [k] => *k,
+            _ => self.add(Kind::Or, kids),
+        }
+    }
+
+    fn derived(&mut self, d: Derived) -> u32 {
+        if let Some(&n) = self.derived.get(&d) {
+            return n;
+        }
+        let n = self.add(Kind::Or, vec![]);
+        self.derived.insert(d, n);
+        self.pending.push((d, n));
+        n
+    }
+
+    /// The node of a condition (`pos` false: of its negation).
+    fn node(&mut self, c: &Cond, pos: bool) -> u32 {
+        let t = self.t;
+        match c {
+            Cond::True => {
+                if pos {
+                    self.yes
+                } else {
+                    self.no
+                }
+            }
+            Cond::False => {
+                if pos {
+                    self.no
+                } else {
+                    self.yes
+                }
+            }
+            Cond::Is(v, x) if pos => self.atom(*v, *x),
+            Cond::Is(v, x) => {
+                if let Some(&n) = self.noteq.get(&(*v, *x)) {
+                    return n;
+                }
+                let others: Vec<u32> = t.domains[*v as usize]
+                    .iter()
+                    .filter(|y| *y != x)
+                    .copied()
+                    .collect();
+                let kids = others.into_iter().map(|y| self.atom(*v, y)).collect();
+                let n = self.or(kids);
+                self.noteq.insert((*v, *x), n);
+                n
+            }
+            Cond::On(a, b) if pos => self.derived(Derived::Reach(*a, *b)),
+            Cond::On(a, b) => self.derived(Derived::NotReach(*a, *b)),
+            Cond::AtLoc(a, l) if pos => self.derived(Derived::BaseLoc(*a, *l)),
+            Cond::AtLoc(a, l) => {
+                let mut kids = vec![self.derived(Derived::NoLoc(*a))];
+                for &m in &t.location_universe {
+                    if m != *l {
+                        kids.push(self.derived(Derived::BaseLoc(*a, m)));
+                    }
+                }
+                self.or(kids)
+            }
+            Cond::NoLoc(a) if pos => self.derived(Derived::NoLoc(*a)),
+            Cond::NoLoc(a) => {
+                let kids = t
+                    .location_universe
+                    .iter()
+                    .map(|&m| self.derived(Derived::BaseLoc(*a, m)))
+                    .collect();
+                self.or(kids)
+            }
+            Cond::Stacked(l) => {
+                let f = stacked(t, l);
+                self.node(&f, pos)
+            }
+            Cond::Bottom(l, i) => {
+                let f = bottom(t, l, *i);
+                self.node(&f, pos)
+            }
+            Cond::Same(a, b) => {
+                let f = t.same_cases(*a, *b);
+                self.node(&f, pos)
+            }
+            Cond::Not(c) => self.node(c, !pos),
+            Cond::And(items) | Cond::Or(items) => {
+                let conj = matches!(c, Cond::And(_)) == pos;
+                let kids = items.iter().map(|c| self.node(c, pos)).collect();
+                if conj { self.and(kids) } else { self.or(kids) }
+            }
+            Cond::Opaque(_) => self.yes,
+        }
+    }
+
+    /// Fills in the derived relations' definitions.
+    fn drain(&mut self) {
+        while let Some((d, n)) = self.pending.pop() {
+            let t = self.t;
+            let a = match d {
+                Derived::Reach(a, _)
+                | Derived::NotReach(a, _)
+                | Derived::BaseLoc(a, _)
+                | Derived::NoLoc(a) => a,
+            };
+            let mut kids = vec![];
+            for &sv in &t.domains[a as usize] {
+                let here = self.atom(a, sv);
+                let s = t.sups[sv as usize];
+                let next = match s {
+                    Sup::Object(x) | Sup::Inside(x) => t.obj(x).filter(|c| *c != a),
+                    _ => None,
+                };
+                let kid = match (d, s) {
+                    (Derived::Reach(_, b), Sup::Object(x) | Sup::Inside(x)) if x == b => Some(here),
+                    (Derived::NotReach(_, b), Sup::Object(x) | Sup::Inside(x)) if x == b => None,
+                    (Derived::Reach(_, b), _) => next.map(|c| {
+                        let r = self.derived(Derived::Reach(c, b));
+                        self.and(vec![here, r])
+                    }),
+                    (Derived::NotReach(_, b), _) => match next {
+                        Some(c) => {
+                            let r = self.derived(Derived::NotReach(c, b));
+                            Some(self.and(vec![here, r]))
+                        }
+                        None => Some(here),
+                    },
+                    (Derived::BaseLoc(_, l), Sup::Location(x)) => (x == l).then_some(here),
+                    (Derived::NoLoc(_), Sup::Location(_)) => None,
+                    (Derived::BaseLoc(_, _), Sup::Table) => None,
+                    (Derived::NoLoc(_), Sup::Table) => Some(here),
+                    (Derived::BaseLoc(_, l), Sup::Held) => {
+                        let r = self.atom(t.robot(), l + 1);
+                        Some(self.and(vec![here, r]))
+                    }
+                    (Derived::NoLoc(_), Sup::Held) => {
+                        let r = self.atom(t.robot(), 0);
+                        Some(self.and(vec![here, r]))
+                    }
+                    (Derived::BaseLoc(_, l), Sup::Object(x) | Sup::Inside(x)) => match next {
+                        Some(c) => {
+                            let r = self.derived(Derived::BaseLoc(c, l));
+                            Some(self.and(vec![here, r]))
+                        }
+                        None => (t.obj(x).is_none() && t.drawer_location.get(&x) == Some(&l))
+                            .then_some(here),
+                    },
+                    (Derived::NoLoc(_), Sup::Object(x) | Sup::Inside(x)) => match next {
+                        Some(c) => {
+                            let r = self.derived(Derived::NoLoc(c));
+                            Some(self.and(vec![here, r]))
+                        }
+                        None => (t.obj(x).is_none() && !t.drawer_location.contains_key(&x))
+                            .then_some(here),
+                    },
+                };
+                kids.extend(kid);
+            }
+            self.kids[n as usize] = kids;
+        }
+    }
+}
+
+/// Item `i` of a list rests on no item of it (a missing object counts as
+/// a bottom, as `World::bottom` has it).
+fn is_bottom(t: &Task, l: &List, i: usize) -> Cond {
+    let Some(o) = l.objs[i] else {
+        return Cond::True;
+    };
+    not(or(l
+        .names
+        .iter()
+        .filter_map(|&y| t.sup_of(Sup::Object(y)))
+        .map(|sv| Cond::Is(o, sv))
+        .collect()))
+}
+
+/// `stacked(list)` spelled out on the supports: exactly one bottom, and
+/// nothing of the list carries two of it.
+fn stacked(t: &Task, l: &List) -> Cond {
+    let n = l.items.len();
+    if n < 2 {
+        return if n == 1 { Cond::True } else { Cond::False };
+    }
+    if l.objs.iter().any(Option::is_none) {
+        return Cond::False;
+    }
+    if n > MAX_STACKED {
+        return Cond::True;
+    }
+    let bots: Vec<Cond> = (0..n).map(|i| is_bottom(t, l, i)).collect();
+    let one = or((0..n)
+        .map(|i| {
+            let mut parts = vec![bots[i].clone()];
+            parts.extend((0..n).filter(|j| *j != i).map(|j| not(bots[j].clone())));
+            and(parts)
+        })
+        .collect());
+    let carry = |y: Name, x: usize| -> Cond {
+        let Some(o) = l.objs[x] else {
+            return Cond::False;
+        };
+        or([Sup::Object(y), Sup::Inside(y)]
+            .iter()
+            .filter_map(|s| t.sup_of(*s))
+            .map(|sv| Cond::Is(o, sv))
+            .collect())
+    };
+    let mut none_two = vec![];
+    for &y in &l.names {
+        for a in 0..n {
+            for b in a + 1..n {
+                none_two.push(not(and(vec![carry(y, a), carry(y, b)])));
+            }
+        }
+    }
+    and(vec![one, and(none_two)])
+}
+
+/// `bottom(list)` is item `i` (or, for `None`, no item).
+fn bottom(t: &Task, l: &List, i: Option<usize>) -> Cond {
+    let n = l.items.len();
+    match i {
+        Some(i) => {
+            let mut parts = vec![is_bottom(t, l, i)];
+            parts.extend((0..i).map(|j| not(is_bottom(t, l, j))));
+            and(parts)
+        }
+        None => and((0..n).map(|j| not(is_bottom(t, l, j))).collect()),
+    }
+}
+
+impl Graph {
+    /// The relaxed graph of a task.
+    pub fn new(t: &Task) -> Graph {
+        let mut b = Builder {
+            t,
+            kind: vec![],
+            kids: vec![],
+            atom: HashMap::new(),
+            noteq: HashMap::new(),
+            derived: HashMap::new(),
+            pending: vec![],
+            yes: 0,
+            no: 1,
+        };
+        b.add(Kind::And, vec![]);
+        b.add(Kind::Or, vec![]);
+        let mut pre = vec![];
+        let mut effects: Vec<(u32, Vec<(u32, u32)>)> = vec![];
+        for (i, a) in t.actions.iter().enumerate() {
+            let kids = a.pre.iter().map(|c| b.node(c, true)).collect();
+            let p = b.and(kids);
+            pre.push(p);
+            for (g, atoms) in &a.adds {
+                let gn = b.node(g, true);
+                let e = b.add(Kind::Effect(i as u32), vec![p, gn]);
+                effects.push((e, atoms.clone()));
+            }
+        }
+        let kids = t.goal.iter().map(|c| b.node(c, true)).collect();
+        let goal = b.and(kids);
+        b.drain();
+        for (e, atoms) in effects {
+            for (v, x) in atoms {
+                let n = b.atom(v, x);
+                b.kids[n as usize].push(e);
+            }
+        }
+        let n = b.kind.len();
+        let mut child_start = Vec::with_capacity(n + 1);
+        let mut children = vec![];
+        let mut counts = vec![0u32; n];
+        for k in &b.kids {
+            child_start.push(children.len() as u32);
+            for &c in k {
+                children.push(c);
+                counts[c as usize] += 1;
+            }
+        }
+        child_start.push(children.len() as u32);
+        let mut parent_start = Vec::with_capacity(n + 1);
+        let mut acc = 0u32;
+        for c in &counts {
+            parent_start.push(acc);
+            acc += c;
+        }
+        parent_start.push(acc);
+        let mut fill = parent_start.clone();
+        let mut parents = vec![0u32; acc as usize];
+        for (p, k) in b.kids.iter().enumerate() {
+            for &c in k {
+                parents[fill[c as usize] as usize] = p as u32;
+                fill[c as usize] += 1;
+            }
+        }
+        let mut atoms: Vec<Vec<(u32, u32)>> = vec![vec![]; t.vars.len()];
+        for (&(v, x), &node) in &b.atom {
+            if let Some(list) = atoms.get_mut(v as usize) {
+                list.push((x, node));
+            }
+        }
+        for list in &mut atoms {
+            list.sort_unstable();
+        }
+        let leaves = (0..n as u32)
+            .filter(|&i| b.kind[i as usize] != Kind::Or && b.kids[i as usize].is_empty())
+            .collect();
+        Graph {
+            kind: b.kind,
+            child_start,
+            children,
+            parent_start,
+            parents,
+            atoms,
+            leaves,
+            goal,
+            pre,
+            cost: vec![INF; n],
+            unsat: vec![0; n],
+            acc: vec![0; n],
+            best: vec![NONE; n],
+            marked: vec![false; n],
+            in_plan: vec![false; t.actions.len()],
+            heap: BinaryHeap::new(),
+        }
+    }
+
+    /// Nodes in the graph.
+    pub fn len(&self) -> usize {
+        self.kind.len()
+    }
+
+    /// True for a graph of nothing.
+    pub fn is_empty(&self) -> bool {
+        self.kind.is_empty()
+    }
+
+    /// Bytes the graph holds.
+    pub fn bytes(&self) -> usize {
+        self.kind.len() * (4 * 6 + 2 + 8) + (self.children.len() + self.parents.len()) * 4
+    }
+
+    fn kids(&self, n: u32) -> &[u32] {
+        &self.children
+            [self.child_start[n as usize] as usize..self.child_start[n as usize + 1] as usize]
+    }
+
+    fn parents_of(&self, n: u32) -> std::ops::Range<usize> {
+        self.parent_start[n as usize] as usize..self.parent_start[n as usize + 1] as usize
+    }
+
+    /// The heuristic's value in a state (`INF`: the goal is out of reach
+    /// even relaxed); with `Ff`, the preferred operators go to `preferred`.
+    pub fn eval(&mut self, s: &[u32], h: Heuristic, preferred: &mut Vec<u32>) -> u32 {
+        preferred.clear();
+        let sum = h == Heuristic::Ff;
+        self.cost.fill(INF);
+        self.best.fill(NONE);
+        self.acc.fill(0);
+        for n in 0..self.kind.len() {
+            self.unsat[n] = self.child_start[n + 1] - self.child_start[n];
+        }
+        self.heap.clear();
+        for (v, list) in self.atoms.iter().enumerate() {
+            if let Some(&x) = s.get(v)
+                && let Ok(i) = list.binary_search_by_key(&x, |(y, _)| *y)
+            {
+                let n = list[i].1;
+                self.cost[n as usize] = 0;
+                self.heap.push(Reverse((0, n)));
+            }
+        }
+        for &n in &self.leaves {
+            let c = u32::from(matches!(self.kind[n as usize], Kind::Effect(_)));
+            self.cost[n as usize] = c;
+            self.heap.push(Reverse((c, n)));
+        }
+        while let Some(Reverse((c, n))) = self.heap.pop() {
+            if c > self.cost[n as usize] {
+                continue;
+            }
+            if n == self.goal {
+                break;
+            }
+            for i in self.parents_of(n) {
+                let p = self.parents[i] as usize;
+                match self.kind[p] {
+                    Kind::Or => {
+                        if c < self.cost[p] {
+                            self.cost[p] = c;
+                            self.best[p] = n;
+                            self.heap.push(Reverse((c, p as u32)));
+                        }
+                    }
+                    k => {
+                        if self.unsat[p] == 0 {
+                            continue;
+                        }
+                        self.unsat[p] -= 1;
+                        self.acc[p] = if sum {
+                            self.acc[p].saturating_add(c)
+                        } else {
+                            self.acc[p].max(c)
+                        };
+                        if self.unsat[p] == 0 {
+                            let extra = u32::from(matches!(k, Kind::Effect(_)));
+                            let total = self.acc[p].saturating_add(extra);
+                            if total < self.cost[p] {
+                                self.cost[p] = total;
+                                self.heap.push(Reverse((total, p as u32)));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let g = self.cost[self.goal as usize];
+        if g == INF || !sum {
+            return g;
+        }
+        // The relaxed plan: back from the goal along best supporters.
+        self.marked.fill(false);
+        self.in_plan.fill(false);
+        let mut plan = vec![];
+        let mut stack = vec![self.goal];
+        while let Some(n) = stack.pop() {
+            if std::mem::replace(&mut self.marked[n as usize], true) {
+                continue;
+            }
+            match self.kind[n as usize] {
+                Kind::Or => {
+                    let b = self.best[n as usize];
+                    if b != NONE {
+                        stack.push(b);
+                    }
+                }
+                k => {
+                    if let Kind::Effect(a) = k
+                        && !std::mem::replace(&mut self.in_plan[a as usize], true)
+                    {
+                        plan.push(a);
+                    }
+                    stack.extend_from_slice(self.kids(n));
+                }
+            }
+        }
+        for &a in &plan {
+            if self.cost[self.pre[a as usize] as usize] == 0 {
+                preferred.push(a);
+            }
+        }
+        preferred.sort_unstable();
+        plan.len() as u32
+    }
+}

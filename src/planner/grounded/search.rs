@@ -1,0 +1,511 @@
+//! Searches on a grounded task. Satisficing: greedy best-first search with
+//! lazy evaluation and preferred operators on hFF (LAMA's first search
+//! without landmarks) finds a plan, action elimination drops the steps it
+//! does not need, then weighted A* (weights 2, then 1) looks for a shorter
+//! one within four times the heuristic evaluations the first search made,
+//! so the plan returned depends only on the task. Optimal: A*
+//! on hmax. States are rows of one array, found again through a hash table
+//! of their indices; a successor is its parent's row with an action's few
+//! changes.
+
+use super::Task;
+use super::relaxed::{Graph, Heuristic, INF};
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, HashMap};
+use std::time::Instant;
+
+/// What a search may spend.
+#[derive(Clone, Copy, Debug)]
+pub struct Budget {
+    /// Most distinct states.
+    pub states: usize,
+    /// When to stop.
+    pub deadline: Option<Instant>,
+    /// Most bytes the search's own tables may hold.
+    pub bytes: usize,
+}
+
+/// Why a search stopped without a plan.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    States,
+    Time,
+    Memory,
+    /// Every reachable state was seen.
+    Exhausted,
+}
+
+/// How far a search got.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Stats {
+    pub expanded: usize,
+    pub states: usize,
+    pub depth: usize,
+    pub evaluations: usize,
+    /// The first plan's length.
+    pub first_length: Option<usize>,
+    /// Nodes of the relaxed graph.
+    pub graph_nodes: usize,
+}
+
+/// The states seen, each stored once.
+struct Registry {
+    stride: usize,
+    data: Vec<u32>,
+    hashes: Vec<u64>,
+    table: Vec<u32>,
+}
+
+const EMPTY: u32 = u32::MAX;
+
+fn hash(s: &[u32]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &x in s {
+        h = (h ^ u64::from(x)).wrapping_mul(0x0000_0100_0000_01b3);
+        h ^= h >> 29;
+    }
+    h
+}
+
+impl Registry {
+    fn new(stride: usize) -> Registry {
+        Registry {
+            stride,
+            data: vec![],
+            hashes: vec![],
+            table: vec![EMPTY; 1024],
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.hashes.len()
+    }
+
+    fn get(&self, id: u32) -> &[u32] {
+        let i = id as usize * self.stride;
+        &self.data[i..i + self.stride]
+    }
+
+    fn bytes(&self) -> usize {
+        self.data.capacity() * 4 + self.hashes.capacity() * 8 + self.table.len() * 4
+    }
+
+    /// The state's id, and whether it is new.
+    fn insert(&mut self, s: &[u32]) -> (u32, bool) {
+        let h = hash(s);
+        let mask = self.table.len() - 1;
+        let mut i = (h as usize) & mask;
+        loop {
+            let id = self.table[i];
+            if id == EMPTY {
+                break;
+            }
+            if self.hashes[id as usize] == h && self.get(id) == s {
+                return (id, false);
+            }
+            i = (i + 1) & mask;
+        }
+        let id = self.hashes.len() as u32;
+        self.table[i] = id;
+        self.hashes.push(h);
+        self.data.extend_from_slice(s);
+        if self.hashes.len() * 2 > self.table.len() {
+            self.grow();
+        }
+        (id, true)
+    }
+
+    fn grow(&mut self) {
+        let size = self.table.len() * 2;
+        let mut table = vec![EMPTY; size];
+        let mask = size - 1;
+        for (id, &h) in self.hashes.iter().enumerate() {
+            let mut i = (h as usize) & mask;
+            while table[i] != EMPTY {
+                i = (i + 1) & mask;
+            }
+            table[i] = id as u32;
+        }
+        self.table = table;
+    }
+}
+
+/// The actions worth testing in a state: those with an atom their
+/// precondition needs, filed under it, and those without one.
+struct Index {
+    by_atom: HashMap<(u32, u32), Vec<u32>>,
+    always: Vec<u32>,
+}
+
+impl Index {
+    fn new(t: &Task) -> Index {
+        let mut by_atom: HashMap<(u32, u32), Vec<u32>> = HashMap::new();
+        let mut always = vec![];
+        for (i, a) in t.actions.iter().enumerate() {
+            let key = a.pre.iter().find_map(|c| match c {
+                super::Cond::Is(v, x) => Some((*v, *x)),
+                super::Cond::And(xs) => xs.iter().find_map(|c| match c {
+                    super::Cond::Is(v, x) => Some((*v, *x)),
+                    _ => None,
+                }),
+                _ => None,
+            });
+            match key {
+                Some(k) => by_atom.entry(k).or_default().push(i as u32),
+                None => always.push(i as u32),
+            }
+        }
+        Index { by_atom, always }
+    }
+
+    /// The actions whose precondition holds in `s`, in order.
+    fn applicable(&self, t: &Task, s: &[u32], out: &mut Vec<u32>) {
+        out.clear();
+        out.extend(
+            self.always
+                .iter()
+                .copied()
+                .filter(|&a| t.all_hold(&t.actions[a as usize].pre, s)),
+        );
+        for (v, &x) in s.iter().enumerate() {
+            if let Some(list) = self.by_atom.get(&(v as u32, x)) {
+                out.extend(
+                    list.iter()
+                        .copied()
+                        .filter(|&a| t.all_hold(&t.actions[a as usize].pre, s)),
+                );
+            }
+        }
+        out.sort_unstable();
+    }
+}
+
+/// A search over one task: the states it has seen, their heuristic values.
+pub struct Searcher<'t> {
+    t: &'t Task,
+    graph: Graph,
+    index: Index,
+    reg: Registry,
+    h: Vec<u32>,
+    budget: Budget,
+    pub stats: Stats,
+    scratch: Vec<u32>,
+    preferred: Vec<u32>,
+    ticks: usize,
+}
+
+const UNKNOWN: u32 = u32::MAX - 1;
+const NO_PARENT: (u32, u32) = (u32::MAX, u32::MAX);
+
+impl<'t> Searcher<'t> {
+    /// A search on a task, its start registered.
+    pub fn new(t: &'t Task, budget: Budget) -> Searcher<'t> {
+        let mut reg = Registry::new(t.start.len());
+        reg.insert(&t.start);
+        Searcher {
+            graph: Graph::new(t),
+            index: Index::new(t),
+            t,
+            reg,
+            h: vec![UNKNOWN],
+            budget,
+            stats: Stats::default(),
+            scratch: vec![],
+            preferred: vec![],
+            ticks: 0,
+        }
+    }
+
+    fn check(&mut self, open: usize) -> Result<(), Stop> {
+        self.stats.states = self.reg.len();
+        if self.reg.len() > self.budget.states {
+            return Err(Stop::States);
+        }
+        self.ticks += 1;
+        if self.ticks % 64 == 0 {
+            if let Some(d) = self.budget.deadline
+                && Instant::now() > d
+            {
+                return Err(Stop::Time);
+            }
+            let bytes = self.reg.bytes() + self.graph.bytes() + open * 24 + self.h.capacity() * 12;
+            if bytes > self.budget.bytes {
+                return Err(Stop::Memory);
+            }
+        }
+        Ok(())
+    }
+
+    fn insert(&mut self, s: &[u32]) -> (u32, bool) {
+        let r = self.reg.insert(s);
+        if r.1 {
+            self.h.push(UNKNOWN);
+        }
+        r
+    }
+
+    /// The heuristic value of a state (cached), and its preferred operators.
+    fn evaluate(&mut self, id: u32, h: Heuristic) -> u32 {
+        let s = self.reg.get(id).to_vec();
+        self.stats.evaluations += 1;
+        let v = self.graph.eval(&s, h, &mut self.preferred);
+        self.h[id as usize] = v;
+        v
+    }
+
+    fn cached(&mut self, id: u32, h: Heuristic) -> u32 {
+        match self.h[id as usize] {
+            UNKNOWN => self.evaluate(id, h),
+            v => v,
+        }
+    }
+
+    fn path(parents: &HashMap<u32, (u32, u32)>, mut id: u32) -> Vec<u32> {
+        let mut out = vec![];
+        while let Some(&(p, a)) = parents.get(&id) {
+            if (p, a) == NO_PARENT {
+                break;
+            }
+            out.push(a);
+            id = p;
+        }
+        out.reverse();
+        out
+    }
+
+    /// Greedy best-first search, lazy, with preferred operators on hFF.
+    pub fn gbfs(&mut self) -> Result<Vec<u32>, Stop> {
+        let t = self.t;
+        if t.goal_holds(&t.start) {
+            return Ok(vec![]);
+        }
+        let mut parents: HashMap<u32, (u32, u32)> = HashMap::from([(0, NO_PARENT)]);
+        let mut depth: HashMap<u32, usize> = HashMap::from([(0, 0)]);
+        // (key, sequence, parent, action); 0: every successor, 1: preferred.
+        type Entry = Reverse<(u32, u64, u32, u32)>;
+        let mut open: [BinaryHeap<Entry>; 2] = [BinaryHeap::new(), BinaryHeap::new()];
+        let mut priority = [0i64, 0];
+        let mut seq = 0u64;
+        let mut best = self.evaluate(0, Heuristic::Ff);
+        let mut push_successors =
+            |this: &mut Self, id: u32, h: u32, open: &mut [BinaryHeap<Entry>; 2]| {
+                this.stats.expanded += 1;
+                let s = this.reg.get(id).to_vec();
+                let mut apps = std::mem::take(&mut this.scratch);
+                this.index.applicable(t, &s, &mut apps);
+                let preferred = this.preferred.clone();
+                for &a in &apps {
+                    if preferred.binary_search(&a).is_ok() {
+                        open[1].push(Reverse((h, seq, id, a)));
+                        seq += 1;
+                    }
+                }
+                for &a in &apps {
+                    open[0].push(Reverse((h, seq, id, a)));
+                    seq += 1;
+                }
+                this.scratch = apps;
+            };
+        push_successors(self, 0, best, &mut open);
+        loop {
+            let q = match (open[0].is_empty(), open[1].is_empty()) {
+                (true, true) => return Err(Stop::Exhausted),
+                (false, true) => 0,
+                (true, false) => 1,
+                (false, false) => usize::from(priority[1] <= priority[0]),
+            };
+            priority[q] += 1;
+            let Some(Reverse((_, _, p, a))) = open[q].pop() else {
+                continue;
+            };
+            let mut child = self.reg.get(p).to_vec();
+            let action = &t.actions[a as usize];
+            if action
+                .ops
+                .iter()
+                .try_for_each(|op| t.apply(op, &mut child))
+                .is_err()
+            {
+                continue;
+            }
+            let (id, new) = self.insert(&child);
+            if !new {
+                continue;
+            }
+            parents.insert(id, (p, a));
+            let d = depth.get(&p).copied().unwrap_or(0) + 1;
+            depth.insert(id, d);
+            self.stats.depth = self.stats.depth.max(d);
+            self.check(open[0].len() + open[1].len())?;
+            if t.goal_holds(&child) {
+                return Ok(Self::path(&parents, id));
+            }
+            let h = self.evaluate(id, Heuristic::Ff);
+            if h < best {
+                best = h;
+                priority[1] -= 1000;
+            }
+            push_successors(self, id, h, &mut open);
+        }
+    }
+
+    /// Weighted A* (f = g + w h) for a plan shorter than `bound`, within
+    /// `limit` heuristic evaluations; `Ok(None)`: there is none within this
+    /// search. With `optimal` the goal
+    /// is tested when a state is expanded (A* with an admissible h finds a
+    /// shortest plan); otherwise when it is generated, and a state that
+    /// could only end a plan as long as the bound is not evaluated.
+    pub fn wastar(
+        &mut self,
+        w: u32,
+        bound: usize,
+        h: Heuristic,
+        limit: usize,
+        optimal: bool,
+    ) -> Result<Option<Vec<u32>>, Stop> {
+        let t = self.t;
+        let mut g: HashMap<u32, u32> = HashMap::from([(0, 0)]);
+        let mut parents: HashMap<u32, (u32, u32)> = HashMap::from([(0, NO_PARENT)]);
+        let mut open: BinaryHeap<Reverse<(u64, u32, u64, u32, u32)>> = BinaryHeap::new();
+        if t.goal_holds(&t.start) {
+            return Ok(Some(vec![]));
+        }
+        let h0 = self.cached(0, h);
+        if h0 == INF {
+            return Ok(None);
+        }
+        let mut seq = 0u64;
+        open.push(Reverse((u64::from(w) * u64::from(h0), h0, seq, 0, 0)));
+        let mut apps = vec![];
+        let started = self.stats.evaluations;
+        while let Some(Reverse((_, _, _, id, gid))) = open.pop() {
+            if g.get(&id) != Some(&gid) {
+                continue;
+            }
+            let s = self.reg.get(id).to_vec();
+            if optimal && t.goal_holds(&s) {
+                return Ok(Some(Self::path(&parents, id)));
+            }
+            if gid as usize + 1 >= bound {
+                continue;
+            }
+            self.stats.expanded += 1;
+            self.index.applicable(t, &s, &mut apps);
+            for &a in &apps {
+                let mut child = s.clone();
+                if t.actions[a as usize]
+                    .ops
+                    .iter()
+                    .try_for_each(|op| t.apply(op, &mut child))
+                    .is_err()
+                {
+                    continue;
+                }
+                let (cid, _) = self.insert(&child);
+                self.check(open.len())?;
+                if self.stats.evaluations - started > limit {
+                    return Err(Stop::States);
+                }
+                let ng = gid + 1;
+                if g.get(&cid).is_some_and(|&old| old <= ng) {
+                    continue;
+                }
+                g.insert(cid, ng);
+                parents.insert(cid, (id, a));
+                self.stats.depth = self.stats.depth.max(ng as usize);
+                if !optimal {
+                    if t.goal_holds(&child) {
+                        return Ok(Some(Self::path(&parents, cid)));
+                    }
+                    if ng as usize + 1 >= bound {
+                        continue;
+                    }
+                }
+                let hc = self.cached(cid, h);
+                if hc == INF {
+                    continue;
+                }
+                seq += 1;
+                let f = u64::from(ng) + u64::from(w) * u64::from(hc);
+                open.push(Reverse((f, hc, seq, cid, ng)));
+            }
+        }
+        Ok(None)
+    }
+}
+
+/// The plan with the steps it does not need taken out: greedily, each step
+/// with the later steps that no longer apply without it, while the rest
+/// still reaches the goal (action elimination).
+fn eliminate(t: &Task, mut plan: Vec<u32>) -> Vec<u32> {
+    let mut i = 0;
+    while i < plan.len() {
+        let mut s = t.start.clone();
+        for &a in &plan[..i] {
+            match t.successor(&t.actions[a as usize], &s) {
+                Some(n) => s = n,
+                None => return plan,
+            }
+        }
+        let mut kept: Vec<u32> = plan[..i].to_vec();
+        for &a in &plan[i + 1..] {
+            if let Some(n) = t.successor(&t.actions[a as usize], &s) {
+                s = n;
+                kept.push(a);
+            }
+        }
+        if kept.len() < plan.len() && t.goal_holds(&s) {
+            plan = kept;
+        } else {
+            i += 1;
+        }
+    }
+    plan
+}
+
+/// How to search.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// A plan fast, then shorter ones within a budget tied to the first
+    /// search's effort.
+    Satisficing,
+    /// A shortest plan (A* on hmax).
+    Optimal,
+}
+
+/// A plan (indices into the task's actions), or why there is none.
+pub fn solve(t: &Task, mode: Mode, budget: Budget) -> (Result<Vec<u32>, Stop>, Stats) {
+    let mut s = Searcher::new(t, budget);
+    s.stats.graph_nodes = s.graph.len();
+    let r = match mode {
+        Mode::Optimal => match s.wastar(1, usize::MAX, Heuristic::Max, usize::MAX, true) {
+            Ok(Some(p)) => Ok(p),
+            Ok(None) => Err(Stop::Exhausted),
+            Err(e) => Err(e),
+        },
+        Mode::Satisficing => match s.gbfs() {
+            Err(e) => Err(e),
+            Ok(plan) => {
+                s.stats.first_length = Some(plan.len());
+                let mut plan = eliminate(t, plan);
+                // Shorter plans, within four times the heuristic evaluations
+                // the first search made (at least 64), stopping at the budget.
+                let limit = (s.stats.evaluations * 4).max(64);
+                let start = s.stats.evaluations;
+                for w in [2, 1] {
+                    if plan.len() <= 1 {
+                        break;
+                    }
+                    let left = limit.saturating_sub(s.stats.evaluations - start);
+                    match s.wastar(w, plan.len(), Heuristic::Ff, left, false) {
+                        Ok(Some(p)) if p.len() < plan.len() => plan = eliminate(t, p),
+                        Ok(_) => {}
+                        Err(_) => break,
+                    }
+                }
+                Ok(plan)
+            }
+        },
+    };
+    (r, s.stats)
+}
