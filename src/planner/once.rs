@@ -55,7 +55,13 @@ pub fn plan_task(task: &CompiledTask, seed: u64, search: &SearchSpec) -> Result<
         return Err(Error::run(format!("{}: {e}", task.path.display())));
     }
     let world = env.world().clone();
-    let (found, stats) = plan_stats(env.as_ref(), &world, &task.goal, search);
+    let (found, stats) = plan_stats(
+        env.as_ref(),
+        &world,
+        &task.goal,
+        search,
+        &mut Default::default(),
+    );
     let kind = task.format.format.roles.action;
     let (plan, gave_up) = match found {
         Ok((actions, _)) => (

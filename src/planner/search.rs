@@ -16,6 +16,7 @@ use crate::lang::expr::ExprKind;
 use crate::spec::types::{SearchMode, SearchSpec};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashSet};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 /// Does the goal hold in this world?
@@ -136,6 +137,36 @@ pub struct PlanCache {
     steps: Vec<(u64, Action)>,
     /// How searches go.
     pub search: SearchSpec,
+    /// The grounded task of the last search, for the next.
+    pub grounded: Grounded,
+}
+
+/// A grounded task kept between the searches of an episode: the next
+/// search from a world it covers (same scene, goal and model; values the
+/// first start could reach) skips grounding and building the heuristic.
+#[derive(Default)]
+pub struct Grounded {
+    entry: Option<GroundedEntry>,
+}
+
+struct GroundedEntry {
+    key: (usize, String),
+    task: grounded::Task,
+    graph: grounded::relaxed::Graph,
+}
+
+impl Clone for Grounded {
+    /// A copy starts empty (a task is one episode's).
+    fn clone(&self) -> Grounded {
+        Grounded::default()
+    }
+}
+
+impl std::fmt::Debug for Grounded {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let n = self.entry.as_ref().map_or(0, |e| e.task.actions.len());
+        write!(f, "Grounded({n} actions)")
+    }
 }
 
 impl PlanCache {
@@ -166,7 +197,7 @@ impl PlanCache {
         }
         self.goal = goal_key;
         self.steps.clear();
-        let (actions, _) = plan(model, world, goal, &self.search)?;
+        let (actions, _) = plan_stats(model, world, goal, &self.search, &mut self.grounded).0?;
         let mut w = world.clone();
         for a in actions {
             let k = key(&w);
@@ -234,15 +265,16 @@ pub fn plan(
     goal: &Expr,
     spec: &SearchSpec,
 ) -> Result<(Vec<Action>, World), GiveUp> {
-    plan_stats(model, start, goal, spec).0
+    plan_stats(model, start, goal, spec, &mut Grounded::default()).0
 }
 
-/// [`plan`], and what it took.
+/// [`plan`], and what it took; `kept` holds the grounded task between calls.
 pub fn plan_stats(
     model: &dyn Environment,
     start: &World,
     goal: &Expr,
     spec: &SearchSpec,
+    kept: &mut Grounded,
 ) -> (Result<(Vec<Action>, World), GiveUp>, PlanStats) {
     let limits = Limits::new(spec);
     let mut st = PlanStats::default();
@@ -258,11 +290,28 @@ pub fn plan_stats(
             deadline: limits.deadline,
             started: limits.started,
         };
-        match grounded::build(&d.model, &d.skills, start, goal, ground) {
-            Ok(task) => {
+        let key = (
+            Arc::as_ptr(&d.model) as usize,
+            format!("{goal:?} {:?}", d.skills),
+        );
+        let reused = kept
+            .entry
+            .take()
+            .filter(|e| e.key == key)
+            .and_then(|e| e.task.state_for(start).map(|s| (e, s)));
+        let built = match reused {
+            Some(x) => Ok(x),
+            None => grounded::build(&d.model, &d.skills, start, goal, ground).map(|task| {
+                let graph = grounded::relaxed::Graph::new(&task);
+                let s = task.start.clone();
+                (GroundedEntry { key, task, graph }, s)
+            }),
+        };
+        match built {
+            Ok((mut entry, state)) => {
                 st.planner = "grounded";
-                st.ground_actions = task.actions.len();
-                st.variables = task.vars.len();
+                st.ground_actions = entry.task.actions.len();
+                st.variables = entry.task.vars.len();
                 st.ground_ms = limits.ms();
                 let budget = grounded::search::Budget {
                     states: limits.states,
@@ -273,26 +322,26 @@ pub fn plan_stats(
                     SearchMode::Satisficing => grounded::search::Mode::Satisficing,
                     SearchMode::Optimal => grounded::search::Mode::Optimal,
                 };
-                let (found, stats) = grounded::search::solve(&task, mode, budget);
+                let (found, stats) =
+                    grounded::search::solve(&entry.task, &state, &mut entry.graph, mode, budget);
                 st.search_ms = limits.ms() - st.ground_ms;
                 st.states = stats.states;
                 st.expanded = stats.expanded;
                 st.evaluations = stats.evaluations;
                 st.first_length = stats.first_length;
                 st.graph_nodes = stats.graph_nodes;
-                match found {
+                let task = &entry.task;
+                let outcome = match found {
                     Ok(steps) => {
                         let actions: Vec<Action> =
                             steps.iter().map(|&i| task.action(i as usize)).collect();
-                        if let Some(end) = replay(model, start, &actions, goal) {
-                            return (Ok((actions, end)), st);
-                        }
-                        // The grounded model disagrees with the env's: search
-                        // on the env's worlds instead.
+                        // (None: the grounded model disagrees with the env's;
+                        // search on the env's worlds instead.)
+                        replay(model, start, &actions, goal).map(|end| Ok((actions, end)))
                     }
                     Err(stop) => {
                         use grounded::search::Stop;
-                        let g = GiveUp {
+                        Some(Err(GiveUp {
                             why: match stop {
                                 Stop::States => GiveUpReason::States(limits.states),
                                 Stop::Time => GiveUpReason::Time(spec.budget_s),
@@ -302,9 +351,12 @@ pub fn plan_stats(
                             expanded: stats.expanded,
                             depth: stats.depth,
                             ms: limits.ms(),
-                        };
-                        return (Err(g), st);
+                        }))
                     }
+                };
+                kept.entry = Some(entry);
+                if let Some(r) = outcome {
+                    return (r, st);
                 }
             }
             Err(BuildError::GaveUp(g)) => return (Err(g), st),

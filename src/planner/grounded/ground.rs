@@ -512,6 +512,7 @@ pub fn build(
     }
     t.domains = domains;
     t.start = start;
+    t.rigid = rigid;
     Ok(t)
 }
 

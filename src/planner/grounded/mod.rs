@@ -206,6 +206,8 @@ pub struct Task {
     pub start: Vec<u32>,
     /// The world the state came from (what opaque expressions are read on).
     world: World,
+    /// What no effect of the model changes.
+    rigid: compile::Rigid,
 }
 
 impl std::hash::Hash for VarKind {
@@ -271,6 +273,7 @@ impl Task {
             domains: vec![],
             start: vec![],
             world: world.clone(),
+            rigid: compile::Rigid::default(),
         };
         for i in 0..t.objects.len() {
             t.var(VarKind::Sup(i as Obj));
@@ -773,6 +776,77 @@ impl Task {
             self.apply(op, &mut n).ok()?;
         }
         Some(n)
+    }
+
+    /// The state of another world of the same scene, if this task covers
+    /// it: the same objects and task names, what no effect changes as at
+    /// the start, and every value one the start could reach (then every
+    /// plan from it is among this task's).
+    pub fn state_for(&self, w: &World) -> Option<Vec<u32>> {
+        let start = &self.world;
+        if !Arc::ptr_eq(&w.vocab, &start.vocab)
+            || w.objects.len() != self.objects.len()
+            || w.names != start.names
+        {
+            return None;
+        }
+        let r = &self.rigid;
+        let same_supports = w
+            .objects
+            .iter()
+            .zip(&start.objects)
+            .all(|(a, b)| a.info.name == b.info.name && (!r.supports || a.support == b.support));
+        let rigid_facts = |x: &World| -> Vec<(String, Vec<String>)> {
+            x.facts
+                .iter()
+                .filter(|(f, _)| !r.fluent_facts.contains(f))
+                .cloned()
+                .collect()
+        };
+        if !same_supports
+            || (r.held && w.held != start.held)
+            || (r.robot && w.robot != start.robot)
+            || (r.open && w.open != start.open)
+            || rigid_facts(w) != rigid_facts(start)
+        {
+            return None;
+        }
+        let name = |n: &str| self.names.get(n);
+        let mut s = vec![0u32; self.vars.len()];
+        for (i, o) in w.objects.iter().enumerate() {
+            let sup = match &o.support {
+                Support::Table => Sup::Table,
+                Support::Held => Sup::Held,
+                Support::Location(l) => Sup::Location(name(l)?),
+                Support::Object(x) => Sup::Object(name(x)?),
+                Support::Inside(x) => Sup::Inside(name(x)?),
+            };
+            s[i] = self.sup_of(sup)?;
+        }
+        let held = self.held() as usize;
+        s[held] = match &w.held {
+            Some(h) => name(h)? + 1,
+            None => 0,
+        };
+        let robot = self.robot() as usize;
+        s[robot] = match &w.robot {
+            Some(x) => name(x)? + 1,
+            None => 0,
+        };
+        for x in &w.open {
+            s[self.var_of(&VarKind::Open(name(x)?))? as usize] = 1;
+        }
+        for (f, args) in &w.facts {
+            if !r.fluent_facts.contains(f) {
+                continue;
+            }
+            let args = args.iter().map(|a| name(a)).collect::<Option<Vec<_>>>()?;
+            s[self.var_of(&VarKind::Fact(f.clone(), args))? as usize] = 1;
+        }
+        s.iter()
+            .zip(&self.domains)
+            .all(|(x, d)| d.contains(x))
+            .then_some(s)
     }
 
     /// Ground action `i` as the env's action.

@@ -68,7 +68,56 @@ pub struct Graph {
     best: Vec<u32>,
     marked: Vec<bool>,
     in_plan: Vec<bool>,
+    queue: Queue,
+}
+
+/// Dijkstra's queue for small integer costs: a bucket per cost, and a heap
+/// for costs past the buckets (costs come out in order, as Dijkstra needs).
+#[derive(Default)]
+struct Queue {
+    buckets: Vec<Vec<u32>>,
+    /// The lowest bucket that may hold something.
+    cur: usize,
+    /// The highest bucket used since the last clear.
+    top: usize,
     heap: BinaryHeap<Reverse<(u32, u32)>>,
+}
+
+const BUCKETS: usize = 1 << 14;
+
+impl Queue {
+    fn clear(&mut self) {
+        for b in self.buckets.iter_mut().take(self.top + 1) {
+            b.clear();
+        }
+        self.cur = 0;
+        self.top = 0;
+        self.heap.clear();
+    }
+
+    fn push(&mut self, c: u32, n: u32) {
+        let i = c as usize;
+        if i < BUCKETS {
+            if i >= self.buckets.len() {
+                self.buckets.resize_with(i + 1, Vec::new);
+            }
+            self.buckets[i].push(n);
+            self.top = self.top.max(i);
+            self.cur = self.cur.min(i);
+        } else {
+            self.heap.push(Reverse((c, n)));
+        }
+    }
+
+    fn pop(&mut self) -> Option<(u32, u32)> {
+        while self.cur <= self.top && self.cur < self.buckets.len() {
+            if let Some(n) = self.buckets[self.cur].pop() {
+                return Some((self.cur as u32, n));
+            }
+            self.cur += 1;
+        }
+        self.heap.pop().map(|Reverse(x)| x)
+    }
 }
 
 struct Builder<'t> {
@@ -438,7 +487,7 @@ impl Graph {
             best: vec![NONE; n],
             marked: vec![false; n],
             in_plan: vec![false; t.actions.len()],
-            heap: BinaryHeap::new(),
+            queue: Queue::default(),
         }
     }
 
@@ -477,22 +526,22 @@ impl Graph {
         for n in 0..self.kind.len() {
             self.unsat[n] = self.child_start[n + 1] - self.child_start[n];
         }
-        self.heap.clear();
+        self.queue.clear();
         for (v, list) in self.atoms.iter().enumerate() {
             if let Some(&x) = s.get(v)
                 && let Ok(i) = list.binary_search_by_key(&x, |(y, _)| *y)
             {
                 let n = list[i].1;
                 self.cost[n as usize] = 0;
-                self.heap.push(Reverse((0, n)));
+                self.queue.push(0, n);
             }
         }
         for &n in &self.leaves {
             let c = u32::from(matches!(self.kind[n as usize], Kind::Effect(_)));
             self.cost[n as usize] = c;
-            self.heap.push(Reverse((c, n)));
+            self.queue.push(c, n);
         }
-        while let Some(Reverse((c, n))) = self.heap.pop() {
+        while let Some((c, n)) = self.queue.pop() {
             if c > self.cost[n as usize] {
                 continue;
             }
@@ -506,7 +555,7 @@ impl Graph {
                         if c < self.cost[p] {
                             self.cost[p] = c;
                             self.best[p] = n;
-                            self.heap.push(Reverse((c, p as u32)));
+                            self.queue.push(c, p as u32);
                         }
                     }
                     k => {
@@ -524,7 +573,7 @@ impl Graph {
                             let total = self.acc[p].saturating_add(extra);
                             if total < self.cost[p] {
                                 self.cost[p] = total;
-                                self.heap.push(Reverse((total, p as u32)));
+                                self.queue.push(total, p as u32);
                             }
                         }
                     }
@@ -546,10 +595,22 @@ impl Graph {
             }
             match self.kind[n as usize] {
                 Kind::Or => {
-                    let b = self.best[n as usize];
-                    if b != NONE {
-                        stack.push(b);
+                    let mut b = self.best[n as usize];
+                    if b == NONE {
+                        continue;
                     }
+                    // Among supporters as cheap as the best, one the relaxed
+                    // plan has already (fewer actions for the same cost).
+                    let c = self.cost[n as usize];
+                    if let Some(&k) = self.kids(n).iter().find(|&&k| {
+                        self.cost[k as usize] == c
+                            && (self.marked[k as usize]
+                                || matches!(self.kind[k as usize],
+                                    Kind::Effect(a) if self.in_plan[a as usize]))
+                    }) {
+                        b = k;
+                    }
+                    stack.push(b);
                 }
                 k => {
                     if let Kind::Effect(a) = k
@@ -557,7 +618,7 @@ impl Graph {
                     {
                         plan.push(a);
                     }
-                    stack.extend_from_slice(self.kids(n));
+                    stack.extend(self.kids(n).iter().rev());
                 }
             }
         }

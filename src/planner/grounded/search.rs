@@ -183,7 +183,9 @@ impl Index {
 /// A search over one task: the states it has seen, their heuristic values.
 pub struct Searcher<'t> {
     t: &'t Task,
-    graph: Graph,
+    start: Vec<u32>,
+    goal_parts: Vec<super::Cond>,
+    graph: &'t mut Graph,
     index: Index,
     reg: Registry,
     h: Vec<u32>,
@@ -198,13 +200,23 @@ const UNKNOWN: u32 = u32::MAX - 1;
 const NO_PARENT: (u32, u32) = (u32::MAX, u32::MAX);
 
 impl<'t> Searcher<'t> {
-    /// A search on a task, its start registered.
-    pub fn new(t: &'t Task, budget: Budget) -> Searcher<'t> {
-        let mut reg = Registry::new(t.start.len());
-        reg.insert(&t.start);
+    /// A search on a task from a state (`graph`: the task's relaxed graph).
+    pub fn new(t: &'t Task, start: &[u32], graph: &'t mut Graph, budget: Budget) -> Searcher<'t> {
+        let mut reg = Registry::new(start.len());
+        reg.insert(start);
+        fn flatten(c: &super::Cond, out: &mut Vec<super::Cond>) {
+            match c {
+                super::Cond::And(xs) => xs.iter().for_each(|x| flatten(x, out)),
+                c => out.push(c.clone()),
+            }
+        }
+        let mut goal_parts = vec![];
+        t.goal.iter().for_each(|c| flatten(c, &mut goal_parts));
         Searcher {
-            graph: Graph::new(t),
+            graph,
             index: Index::new(t),
+            goal_parts,
+            start: start.to_vec(),
             t,
             reg,
             h: vec![UNKNOWN],
@@ -253,6 +265,15 @@ impl<'t> Searcher<'t> {
         v
     }
 
+    /// How many of the goal's conjuncts (`and`s and `all`s flattened) do
+    /// not hold.
+    fn unmet(&self, s: &[u32]) -> u64 {
+        self.goal_parts
+            .iter()
+            .filter(|c| self.t.holds(c, s) != Ok(true))
+            .count() as u64
+    }
+
     fn cached(&mut self, id: u32, h: Heuristic) -> u32 {
         match self.h[id as usize] {
             UNKNOWN => self.evaluate(id, h),
@@ -276,43 +297,69 @@ impl<'t> Searcher<'t> {
     /// Greedy best-first search, lazy, with preferred operators on hFF.
     pub fn gbfs(&mut self) -> Result<Vec<u32>, Stop> {
         let t = self.t;
-        if t.goal_holds(&t.start) {
+        if t.goal_holds(&self.start) {
             return Ok(vec![]);
         }
         let mut parents: HashMap<u32, (u32, u32)> = HashMap::from([(0, NO_PARENT)]);
         let mut depth: HashMap<u32, usize> = HashMap::from([(0, 0)]);
         // (key, sequence, parent, action); 0: every successor, 1: preferred.
-        type Entry = Reverse<(u32, u64, u32, u32)>;
-        let mut open: [BinaryHeap<Entry>; 2] = [BinaryHeap::new(), BinaryHeap::new()];
-        let mut priority = [0i64, 0];
+        // Three queues taken in turn (the preferred one more often after
+        // progress): every successor by hFF, then how many of the goal's
+        // conjuncts do not hold; the preferred successors likewise; every
+        // successor by that count, then hFF. The count sees what the
+        // relaxation cannot (a move that undoes a conjunct), as LAMA's
+        // landmark count does.
+        type Entry = Reverse<(u64, u64, u32, u32)>;
+        let mut open: [BinaryHeap<Entry>; 3] = [BinaryHeap::new(), BinaryHeap::new(), BinaryHeap::new()];
+        let mut priority = [0i64, 0, 0];
         let mut seq = 0u64;
         let mut best = self.evaluate(0, Heuristic::Ff);
         let mut push_successors =
-            |this: &mut Self, id: u32, h: u32, open: &mut [BinaryHeap<Entry>; 2]| {
+            |this: &mut Self, id: u32, h: u32, open: &mut [BinaryHeap<Entry>; 3]| {
                 this.stats.expanded += 1;
                 let s = this.reg.get(id).to_vec();
                 let mut apps = std::mem::take(&mut this.scratch);
                 this.index.applicable(t, &s, &mut apps);
                 let preferred = this.preferred.clone();
+                // Each successor's key: its parent's hFF (it is evaluated when
+                // taken out), then its own count of unmet goal conjuncts.
+                let mut keyed = Vec::with_capacity(apps.len());
                 for &a in &apps {
+                    let mut child = s.clone();
+                    let unmet = if t.actions[a as usize]
+                        .ops
+                        .iter()
+                        .try_for_each(|op| t.apply(op, &mut child))
+                        .is_ok()
+                    {
+                        this.unmet(&child)
+                    } else {
+                        u64::from(u32::MAX)
+                    };
+                    keyed.push(((u64::from(h) << 32) | unmet, a));
+                    open[2].push(Reverse(((unmet << 32) | u64::from(h), seq, id, a)));
+                    seq += 1;
+                }
+                for &(k, a) in &keyed {
                     if preferred.binary_search(&a).is_ok() {
-                        open[1].push(Reverse((h, seq, id, a)));
+                        open[1].push(Reverse((k, seq, id, a)));
                         seq += 1;
                     }
                 }
-                for &a in &apps {
-                    open[0].push(Reverse((h, seq, id, a)));
+                for &(k, a) in &keyed {
+                    open[0].push(Reverse((k, seq, id, a)));
                     seq += 1;
                 }
                 this.scratch = apps;
             };
         push_successors(self, 0, best, &mut open);
         loop {
-            let q = match (open[0].is_empty(), open[1].is_empty()) {
-                (true, true) => return Err(Stop::Exhausted),
-                (false, true) => 0,
-                (true, false) => 1,
-                (false, false) => usize::from(priority[1] <= priority[0]),
+            let Some(q) = [1, 0, 2]
+                .into_iter()
+                .filter(|&i| !open[i].is_empty())
+                .min_by_key(|&i| priority[i])
+            else {
+                return Err(Stop::Exhausted);
             };
             priority[q] += 1;
             let Some(Reverse((_, _, p, a))) = open[q].pop() else {
@@ -336,7 +383,7 @@ impl<'t> Searcher<'t> {
             let d = depth.get(&p).copied().unwrap_or(0) + 1;
             depth.insert(id, d);
             self.stats.depth = self.stats.depth.max(d);
-            self.check(open[0].len() + open[1].len())?;
+            self.check(open.iter().map(BinaryHeap::len).sum())?;
             if t.goal_holds(&child) {
                 return Ok(Self::path(&parents, id));
             }
@@ -367,7 +414,7 @@ impl<'t> Searcher<'t> {
         let mut g: HashMap<u32, u32> = HashMap::from([(0, 0)]);
         let mut parents: HashMap<u32, (u32, u32)> = HashMap::from([(0, NO_PARENT)]);
         let mut open: BinaryHeap<Reverse<(u64, u32, u64, u32, u32)>> = BinaryHeap::new();
-        if t.goal_holds(&t.start) {
+        if t.goal_holds(&self.start) {
             return Ok(Some(vec![]));
         }
         let h0 = self.cached(0, h);
@@ -437,10 +484,10 @@ impl<'t> Searcher<'t> {
 /// The plan with the steps it does not need taken out: greedily, each step
 /// with the later steps that no longer apply without it, while the rest
 /// still reaches the goal (action elimination).
-fn eliminate(t: &Task, mut plan: Vec<u32>) -> Vec<u32> {
+fn eliminate(t: &Task, start: &[u32], mut plan: Vec<u32>) -> Vec<u32> {
     let mut i = 0;
     while i < plan.len() {
-        let mut s = t.start.clone();
+        let mut s = start.to_vec();
         for &a in &plan[..i] {
             match t.successor(&t.actions[a as usize], &s) {
                 Some(n) => s = n,
@@ -473,9 +520,16 @@ pub enum Mode {
     Optimal,
 }
 
-/// A plan (indices into the task's actions), or why there is none.
-pub fn solve(t: &Task, mode: Mode, budget: Budget) -> (Result<Vec<u32>, Stop>, Stats) {
-    let mut s = Searcher::new(t, budget);
+/// A plan from `start` (indices into the task's actions), or why there is
+/// none; `graph` is the task's relaxed graph.
+pub fn solve(
+    t: &Task,
+    start: &[u32],
+    graph: &mut Graph,
+    mode: Mode,
+    budget: Budget,
+) -> (Result<Vec<u32>, Stop>, Stats) {
+    let mut s = Searcher::new(t, start, graph, budget);
     s.stats.graph_nodes = s.graph.len();
     let r = match mode {
         Mode::Optimal => match s.wastar(1, usize::MAX, Heuristic::Max, usize::MAX, true) {
@@ -487,18 +541,18 @@ pub fn solve(t: &Task, mode: Mode, budget: Budget) -> (Result<Vec<u32>, Stop>, S
             Err(e) => Err(e),
             Ok(plan) => {
                 s.stats.first_length = Some(plan.len());
-                let mut plan = eliminate(t, plan);
+                let mut plan = eliminate(t, start, plan);
                 // Shorter plans, within four times the heuristic evaluations
                 // the first search made (at least 64), stopping at the budget.
                 let limit = (s.stats.evaluations * 4).max(64);
-                let start = s.stats.evaluations;
+                let spent = s.stats.evaluations;
                 for w in [2, 1] {
                     if plan.len() <= 1 {
                         break;
                     }
-                    let left = limit.saturating_sub(s.stats.evaluations - start);
+                    let left = limit.saturating_sub(s.stats.evaluations - spent);
                     match s.wastar(w, plan.len(), Heuristic::Ff, left, false) {
-                        Ok(Some(p)) if p.len() < plan.len() => plan = eliminate(t, p),
+                        Ok(Some(p)) if p.len() < plan.len() => plan = eliminate(t, start, p),
                         Ok(_) => {}
                         Err(_) => break,
                     }
