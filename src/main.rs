@@ -3,7 +3,7 @@
 
 use clap::{Parser, Subcommand, ValueEnum};
 use monologue::{
-    Compiler, Difference, EndReason, EnvMode, Error, EvalOptions, Human, OutcomeClass,
+    Against, Compiler, Difference, EndReason, EnvMode, Error, EvalOptions, Human, OutcomeClass,
     PlannerConfig, PlannerOptions, Recorder, ReportOptions, Result, ScriptedHuman, SnapMode,
     SnapOptions, SpecKind, TerminalHuman, Transcript, VariantSpec, check_paths, eval_suite,
     first_line, first_prompt, interrupted, picture_at, run_episode, write_report,
@@ -105,8 +105,8 @@ enum Command {
         /// Seeds per task and variant (default: the suite's).
         #[arg(long)]
         episodes: Option<u32>,
-        /// Worker threads (default: the number of cores).
-        #[arg(long)]
+        /// Worker threads, 1 to 1024 (default: the number of cores).
+        #[arg(long, value_parser = jobs_arg)]
         jobs: Option<usize>,
         /// The planner file (default: the suite's, else the oracle).
         #[arg(long)]
@@ -129,8 +129,8 @@ enum Command {
         /// Where the site goes (open OUT/index.html).
         #[arg(long)]
         out: PathBuf,
-        /// Worker threads (default: the number of cores).
-        #[arg(long)]
+        /// Worker threads, 1 to 1024 (default: the number of cores).
+        #[arg(long, value_parser = jobs_arg)]
         jobs: Option<usize>,
     },
     /// Draw the table of a tabletop task from above, at the start or at a step of a transcript.
@@ -158,8 +158,11 @@ enum Command {
         #[arg(long, value_enum, default_value_t = EnvArg::Recorded)]
         env: EnvArg,
         /// Replay against this task file instead of the recorded one.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "specs")]
         task: Option<PathBuf>,
+        /// Replay against the spec files under DIR as they are now (each recorded path's part below its folder named like DIR), not the files the episodes were recorded with.
+        #[arg(long, value_name = "DIR")]
+        specs: Option<PathBuf>,
         /// Replay the first K steps, then continue live with --planner.
         #[arg(long, requires_all = ["planner", "out"])]
         fork_at: Option<u32>,
@@ -350,13 +353,30 @@ impl From<KindArg> for SpecKind {
 }
 
 fn main() -> ExitCode {
+    ignore_file_size_signal();
     let cli = Cli::parse();
-    match run(cli.command) {
+    let result = run(cli.command);
+    // This thread's process envs (run, replay --env live): closed, with
+    // whatever they started, before monologue exits.
+    monologue::close_processes();
+    match result {
         Ok(code) => code,
         Err(e) => {
             eprintln!("{}", e.to_string().trim_end());
             ExitCode::from(e.exit_code() as u8)
         }
+    }
+}
+
+/// A file-size limit (`ulimit -f`) makes a write fail with "File too
+/// large", reported like any write error, instead of killing the process
+/// with SIGXFSZ and no message.
+fn ignore_file_size_signal() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to SIG_IGN at startup, before
+    // any thread exists, has no preconditions.
+    unsafe {
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
     }
 }
 
@@ -465,17 +485,23 @@ fn run(cmd: Command) -> Result<ExitCode> {
             episode,
             env,
             task,
+            specs,
             fork_at,
             planner,
             out,
             llm,
             json,
-        } => match (fork_at, out) {
-            (Some(k), Some(out)) => {
-                fork(&episode, task.as_deref(), k, planner.as_deref(), &out, &llm)
+        } => {
+            let against = match (task, specs) {
+                (Some(t), _) => Against::Task(t),
+                (None, Some(d)) => Against::Specs(d),
+                (None, None) => Against::Recorded,
+            };
+            match (fork_at, out) {
+                (Some(k), Some(out)) => fork(&episode, &against, k, planner.as_deref(), &out, &llm),
+                _ => replay(&episode, env, &against, json),
             }
-            _ => replay(&episode, env, task.as_deref(), json),
-        },
+        }
         Command::Diff { a, b, json } => diff(&a, &b, json),
         Command::Plan {
             task,
@@ -701,6 +727,7 @@ fn eval(
         planner: config,
         progress: true,
         retry_errors: resume.retry_errors,
+        force_resume: resume.force_resume,
     };
     on_ctrl_c();
     let summary = eval_suite(&mut c, &s, &opts)?;
@@ -742,6 +769,21 @@ struct ResumeArgs {
     /// Exit 0 even when episodes ended in an error (else exit 3).
     #[arg(long)]
     allow_errors: bool,
+    /// Resume although input files changed since the run began (recorded in its manifest).
+    #[arg(long)]
+    force_resume: bool,
+}
+
+/// `--jobs`: 1 to 1024 worker threads.
+fn jobs_arg(s: &str) -> std::result::Result<usize, String> {
+    let n: usize = s
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of threads"))?;
+    if (1..=monologue::MAX_JOBS).contains(&n) {
+        Ok(n)
+    } else {
+        Err(format!("use 1 to {} worker threads", monologue::MAX_JOBS))
+    }
 }
 
 fn cores() -> usize {
@@ -793,32 +835,33 @@ fn scene(
         .and_then(|r| r.header.seed)
         .unwrap_or(seed);
     let bytes = picture_at(&t, seed, recorded.as_ref(), step)?;
-    std::fs::write(png, bytes).map_err(|e| Error::io(png.display(), e))?;
+    monologue::write_output(png, &bytes)?;
     outln!("{}", png.display());
     Ok(ExitCode::SUCCESS)
 }
 
-fn replay(episode: &Path, env: EnvArg, task: Option<&Path>, json: bool) -> Result<ExitCode> {
+fn replay(episode: &Path, env: EnvArg, against: &Against, json: bool) -> Result<ExitCode> {
     let mode = match env {
         EnvArg::Recorded => EnvMode::Recorded,
         EnvArg::Live => EnvMode::Live,
     };
+    eprintln!("replaying {} {}", episode.display(), against.describe());
     if episode.is_dir() {
-        let r = monologue::replay_dir(episode, mode, task)?;
+        let r = monologue::replay_dir(episode, mode, against)?;
         print_report(json, &r, r.text())?;
         return Ok(verdict(r.all_identical()));
     }
     let recorded = Transcript::read(episode)?;
-    let t = monologue::task_of(&mut Compiler::new(), &recorded, Some(episode), task)?;
+    let t = monologue::task_of(&recorded, episode, against)?;
     let shown = episode.display().to_string();
-    let r = monologue::replay(&t, &recorded, mode, &shown, task.is_none())?;
+    let r = monologue::replay(&t, &recorded, mode, &shown, against.same_specs())?;
     print_report(json, &r, r.text())?;
     Ok(verdict(r.identical))
 }
 
 fn fork(
     episode: &Path,
-    task: Option<&Path>,
+    against: &Against,
     k: u32,
     planner: Option<&Path>,
     out: &Path,
@@ -826,7 +869,7 @@ fn fork(
 ) -> Result<ExitCode> {
     let recorded = Transcript::read(episode)?;
     let mut c = Compiler::new();
-    let t = monologue::task_of(&mut c, &recorded, Some(episode), task)?;
+    let t = monologue::task_of(&recorded, episode, against)?;
     let config = planner_config(&mut c, planner, llm)?;
     let mut p = config.open()?;
     let mut rec = Recorder::create(out, true)?;

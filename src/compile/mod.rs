@@ -53,7 +53,8 @@ pub struct CompiledSuite {
 pub struct Compiler {
     /// The loader and its sources.
     pub loader: Loader,
-    formats: HashMap<PathBuf, Arc<CompiledFormat>>,
+    /// Formats compiled so far, with the files each was read from.
+    formats: HashMap<PathBuf, (Arc<CompiledFormat>, Vec<PathBuf>)>,
     /// Warnings of everything compiled so far (each once).
     warnings: Vec<Diagnostic>,
 }
@@ -62,6 +63,14 @@ impl Compiler {
     /// A fresh compiler.
     pub fn new() -> Compiler {
         Compiler::default()
+    }
+
+    /// A compiler that reads the files of a recording (see [`Loader::with_recorded`]).
+    pub fn with_recorded(inputs: crate::spec::inputs::Recorded) -> Compiler {
+        Compiler {
+            loader: Loader::with_recorded(inputs),
+            ..Compiler::default()
+        }
     }
 
     /// Warnings of what compiled so far.
@@ -97,6 +106,113 @@ impl Compiler {
         self.lang_diag(s.span, &s.value, e)
     }
 
+    /// Every name a planner writes and feedback lists (objects, locations,
+    /// drawers, colors, kinds, categories) reads back as itself: one line
+    /// of plain text (no control characters, no space at either end) and
+    /// unlike every other name but for case (names compare without case).
+    fn check_vocabulary_names(
+        &self,
+        spec: &EnvSpec,
+        node: &Node,
+        vocab: &Vocab,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let voc = &spec.vocabulary;
+        // Each declared name with the YAML path of its key.
+        let mut declared: Vec<(&str, &str, [&str; 2])> = vec![];
+        for k in voc.colors.keys() {
+            declared.push((k, "color", ["vocabulary", "colors"]));
+        }
+        for k in voc.kinds.keys() {
+            declared.push((k, "object kind", ["vocabulary", "kinds"]));
+        }
+        for k in voc.objects.keys() {
+            declared.push((k, "object", ["vocabulary", "objects"]));
+        }
+        for k in voc.locations.keys() {
+            declared.push((k, "location", ["vocabulary", "locations"]));
+        }
+        let key_span = |path: [&str; 2], name: &str| {
+            node_at(node, &path)
+                .and_then(|n| match &n.value {
+                    crate::spec::yaml::NodeValue::Map(entries) => entries
+                        .iter()
+                        .find(|(k, _)| k.as_str() == Some(name))
+                        .map(|(k, _)| k.span),
+                    _ => None,
+                })
+                .unwrap_or(node.span)
+        };
+        for (name, what, path) in &declared {
+            if let Some(why) = unreadable(name) {
+                diags.push(
+                    self.diag(key_span(*path, name), format!("the {what} name {name:?} {why}"))
+                        .with_hint("a name is written by the planner and shown in feedback on one line: letters, digits, spaces inside, punctuation"),
+                );
+            }
+        }
+        // Names the planner writes, compared as the runtime does (no case).
+        let mut seen: HashMap<String, &str> = HashMap::new();
+        let written = vocab
+            .objects
+            .keys()
+            .map(String::as_str)
+            .chain(vocab.locations.keys().map(String::as_str))
+            .chain(vocab.drawers.iter().map(String::as_str));
+        for name in written {
+            if let Some(first) = seen.insert(name.to_lowercase(), name)
+                && first != name
+            {
+                let (span, what) = declared
+                    .iter()
+                    .find(|(n, _, _)| *n == name)
+                    .map(|(n, w, p)| (key_span(*p, n), *w))
+                    .unwrap_or((node.span, "name"));
+                diags.push(
+                    self.diag(
+                        span,
+                        format!("the {what} `{name}` and `{first}` differ only in case: names compare without case, so the planner could not tell them apart"),
+                    )
+                    .with_hint("rename one of them"),
+                );
+            }
+        }
+    }
+
+    /// A name that becomes a folder of transcripts (`VARIANT/TASK/...`)
+    /// must be one path segment: `name` at `at` (or the key `name` of the
+    /// map there) is checked.
+    pub(crate) fn check_segment_name(
+        &self,
+        node: &Node,
+        at: &[&str],
+        what: &str,
+        name: &str,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let Err(why) = crate::output::check_segment(name) else {
+            return;
+        };
+        let span = node_at(node, at)
+            .map(|n| match &n.value {
+                crate::spec::yaml::NodeValue::Map(entries) => entries
+                    .iter()
+                    .find(|(k, _)| k.as_str() == Some(name))
+                    .map_or(n.span, |(k, _)| k.span),
+                _ => n.span,
+            })
+            .unwrap_or(node.span);
+        diags.push(
+            self.diag(
+                span,
+                format!("the {what} name {name:?} cannot name a folder of transcripts: {why}"),
+            )
+            .with_hint(format!(
+                "transcripts go to OUT/VARIANT/TASK/seed-N.jsonl: give the {what} a name of letters, digits, `_`, `-`, `+` or spaces"
+            )),
+        );
+    }
+
     /// Loads an env, with a task's `overrides:` node merged in.
     pub fn compile_env(
         &mut self,
@@ -111,6 +227,7 @@ impl Compiler {
         spec.source_dir = normalize(path).parent().map(Path::to_path_buf);
         self.check_process(&spec, &loaded.node, &mut diags);
         let mut vocab = Vocab::new(&spec);
+        self.check_vocabulary_names(&spec, &loaded.node, &vocab, &mut diags);
         vocab.predicates = self.predicates(&spec, &loaded.node, &vocab, &mut diags);
         vocab.symbolic = self
             .symbolic_model(&spec, &loaded.node, &vocab, &mut diags)
@@ -345,16 +462,48 @@ impl Compiler {
         let mut tasks = vec![];
         // Every task under every variant: a variant may switch on a channel
         // whose flow or kinds do not compile.
+        for name in spec.variants.keys() {
+            self.check_segment_name(&loaded.node, &["variants"], "variant", name, &mut diags);
+        }
         let mut variants: Vec<VariantSpec> = spec.variants.values().cloned().collect();
         if variants.is_empty() {
             variants.push(VariantSpec::default());
         }
+        // Task name -> the suite entry that named it: transcripts go to
+        // VARIANT/TASK/seed-N.jsonl, so two tasks of one name would overwrite
+        // each other's.
+        let mut names: HashMap<String, (Span, PathBuf)> = HashMap::new();
         for (family, files) in &spec.families {
             for f in files {
                 let p = self.loader.resolve_spanned(f);
                 let mut ok = true;
-                for v in &variants {
-                    if let Err(e) = self.compile_task_with(&p, Some(f.span), v) {
+                for (vi, v) in variants.iter().enumerate() {
+                    let compiled = self.compile_task_with(&p, Some(f.span), v);
+                    if vi == 0
+                        && let Ok(t) = &compiled
+                    {
+                        match names.get(&t.name) {
+                            Some((first, first_path)) => {
+                                let (line, _) =
+                                    self.loader.sources.file(first.file).line_col(first.start);
+                                diags.push(
+                                    self.diag(
+                                        f.span,
+                                        format!(
+                                            "a second task named `{}`: its transcripts would overwrite those of `{}` (line {line})",
+                                            t.name,
+                                            first_path.display()
+                                        ),
+                                    )
+                                    .with_hint("every task of a suite needs its own `name:` (transcripts go to VARIANT/TASK/seed-N.jsonl)"),
+                                );
+                            }
+                            None => {
+                                names.insert(t.name.clone(), (f.span, p.clone()));
+                            }
+                        }
+                    }
+                    if let Err(e) = compiled {
                         ok = false;
                         for d in e.diagnostics() {
                             if !diags.contains(d) {
@@ -416,6 +565,20 @@ impl Compiler {
         }
         Ok(kind)
     }
+}
+
+/// Why a vocabulary name cannot be written and read back on one line, if so.
+fn unreadable(name: &str) -> Option<&'static str> {
+    if name.trim().is_empty() {
+        return Some("is empty");
+    }
+    if name.chars().any(char::is_control) {
+        return Some("holds a control character (a newline, a tab, a NUL, an escape)");
+    }
+    if name.trim() != name {
+        return Some("begins or ends with a space");
+    }
+    None
 }
 
 /// The YAML spec files under the given paths (directories recursively, sorted).

@@ -18,7 +18,7 @@ use crate::graph::{Graph, Op};
 use crate::lang::LangError;
 use crate::lang::expr::{self, Expr};
 use crate::lang::flow;
-use crate::lang::pattern::SlotType;
+use crate::lang::pattern::{Part, SlotType};
 use crate::prompt::format::Matcher;
 use crate::record::{ACT, sha256_hex};
 use crate::source::{FileId, Span};
@@ -71,6 +71,8 @@ pub struct CompiledTask {
     pub interjection_goals: Vec<Option<Expr>>,
     /// Reset parameters for a process env.
     pub env_params: serde_json::Map<String, serde_json::Value>,
+    /// Every file it was compiled from, with its SHA-256, in first-read order.
+    pub inputs: Vec<(PathBuf, String)>,
 }
 
 impl CompiledTask {
@@ -94,8 +96,23 @@ impl Compiler {
         self.compile_task_with(path, from, &VariantSpec::default())
     }
 
-    /// Compiles a task with a suite variant's changes (feedback channels, disturbances on or off).
+    /// Compiles a task with a suite variant's changes (feedback channels,
+    /// disturbances on or off), noting every file it reads.
     pub fn compile_task_with(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        variant: &VariantSpec,
+    ) -> Result<CompiledTask> {
+        self.loader.track();
+        let task = self.compile_task_untracked(path, from, variant);
+        let inputs = self.loader.tracked();
+        let mut task = task?;
+        task.inputs = inputs;
+        Ok(task)
+    }
+
+    fn compile_task_untracked(
         &mut self,
         path: &Path,
         from: Option<Span>,
@@ -110,11 +127,16 @@ impl Compiler {
         let mut diags: Vec<Diagnostic> = vec![];
 
         let feedback = self.feedback_channels(&spec, &env, &mut diags);
+        self.check_segment_name(&node, &["name"], "task", &spec.name, &mut diags);
         self.check_ranges(&node, super::ranges::TASK, &mut diags);
         self.check_actions(&format, &env, &mut diags);
+        self.check_names_read_back(&spec, &format, &env, &mut diags);
         self.check_relations(&format, &env, &mut diags);
         let vocab = env.vocab.clone();
         let (sampler, task_names, task_types) = self.sampler(&spec, &vocab, &mut diags);
+        if diags.is_empty() {
+            self.first_scene(&spec, &sampler, &vocab, &mut diags);
+        }
         let mut template_names = task_names.clone();
         if vocab.backend == crate::spec::types::Backend::Process {
             template_names.push("env_task".into());
@@ -182,6 +204,7 @@ impl Compiler {
             human: spec.human.clone().unwrap_or_default(),
             interjection_goals,
             env_params: spec.env_params.clone(),
+            inputs: vec![],
         })
     }
 
@@ -342,6 +365,118 @@ impl Compiler {
             .cloned()
             .collect();
         (sampler, names, defined)
+    }
+
+    /// Every name of the env reads back in the format's lines: none holds
+    /// the separator of a list slot (`salt, pepper` would come back as two
+    /// names) or the text an inline kind begins with (`[success: no` would
+    /// end the line's action early).
+    fn check_names_read_back(
+        &self,
+        spec: &TaskSpec,
+        format: &CompiledFormat,
+        env: &CompiledEnv,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let fmt = &format.format;
+        let mut seps: Vec<(String, String, &str)> = vec![];
+        let mut marks: Vec<(String, String)> = vec![];
+        for k in &fmt.kinds {
+            for f in &k.forms {
+                for slot in f.pattern.slots() {
+                    if let SlotType::List { sep, .. } = &slot.ty
+                        && !sep.trim().is_empty()
+                    {
+                        seps.push((k.name.clone(), slot.name.clone(), sep.as_str()));
+                    }
+                }
+                if k.layout.inline
+                    && let Some(Part::Lit(lit)) = f.pattern.parts.first()
+                {
+                    let lit = lit.trim();
+                    if !lit.is_empty() {
+                        marks.push((k.name.clone(), lit.to_string()));
+                    }
+                }
+            }
+        }
+        if seps.is_empty() && marks.is_empty() {
+            return;
+        }
+        let v = &env.vocab;
+        let names = v
+            .objects
+            .keys()
+            .chain(v.locations.keys())
+            .chain(v.drawers.iter())
+            .chain(v.colors.keys());
+        let mut found = 0;
+        for name in names {
+            let why = seps
+                .iter()
+                .find(|(_, _, sep)| name.contains(sep.trim()))
+                .map(|(k, slot, sep)| {
+                    format!("holds {sep:?}, the separator of the list `{slot}` of `{k}`: a list of names would read it back as more than one")
+                })
+                .or_else(|| {
+                    marks.iter().find(|(_, m)| name.contains(m.as_str())).map(|(k, m)| {
+                        format!("holds {m:?}, which begins the inline `{k}` feedback: a line would read back cut there")
+                    })
+                });
+            if let Some(why) = why {
+                found += 1;
+                if found <= 5 {
+                    diags.push(
+                        self.diag(spec.env.span, format!("the env's name {name:?} {why}"))
+                            .with_hint("rename it in the env's vocabulary, or give the format another separator"),
+                    );
+                }
+            }
+        }
+    }
+
+    /// The scene of seed 0 can be made: a start that rests objects in a
+    /// circle, or a `require` no draw meets, is refused here rather than
+    /// at run time (other seeds may still fail; those episodes end as
+    /// `spec_error`).
+    fn first_scene(
+        &self,
+        spec: &TaskSpec,
+        sampler: &Sampler,
+        vocab: &std::sync::Arc<Vocab>,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        if sampler.draws.is_empty() && sampler.start.is_empty() && sampler.require.is_none() {
+            return;
+        }
+        let Err(e) = crate::env::scene::sample(sampler, vocab, 0) else {
+            return;
+        };
+        let at = if let Some(i) = e
+            .field
+            .strip_prefix("scene.start[")
+            .and_then(|r| r.trim_end_matches(']').parse::<usize>().ok())
+        {
+            spec.scene.start.get(i)
+        } else if e.field == "scene.start" {
+            spec.scene.start.first()
+        } else if e.field == "scene.require" {
+            spec.scene.require.as_ref()
+        } else if let Some(d) = e.field.strip_prefix("scene.draw.") {
+            spec.scene.draw.get(d)
+        } else if let Some(d) = e.field.strip_prefix("slots.") {
+            spec.slots.get(d)
+        } else {
+            None
+        };
+        let msg = format!("the scene of seed 0 cannot be made: {}", e.error.message);
+        match at {
+            Some(s) => diags.push(
+                self.lang_diag_s(s, LangError::new(msg, e.error.span))
+                    .with_hint("a check draws seed 0's scene; every seed's must be possible"),
+            ),
+            None => diags.push(self.diag(spec.goal.span, msg)),
+        }
     }
 
     /// The instruction template uses only the task's draws and slots, and
