@@ -108,7 +108,7 @@ fn a_transcript_is_partial_until_its_outcome() {
         &t,
         0,
         serde_json::Value::Null,
-        &scene,
+        Some(&scene),
     ))
     .unwrap();
     assert!(partial_path(&path).exists());
