@@ -24,6 +24,8 @@ pub const RESERVED_KINDS: &[&str] = &[ACT, INVALID, UNPARSED];
 /// One line of a transcript file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
+// A transcript has one header; the records are read one at a time.
+#[allow(clippy::large_enum_variant)]
 pub enum Record {
     /// The first line.
     Header(Header),

@@ -150,7 +150,10 @@ pub struct Grounded {
 }
 
 struct GroundedEntry {
-    key: (usize, String),
+    /// The model it was grounded from (held, so the pointer stays its own)
+    /// and the goal and skills.
+    model: Arc<crate::env::symbolic::Model>,
+    key: String,
     task: grounded::Task,
     graph: grounded::relaxed::Graph,
 }
@@ -290,21 +293,26 @@ pub fn plan_stats(
             deadline: limits.deadline,
             started: limits.started,
         };
-        let key = (
-            Arc::as_ptr(&d.model) as usize,
-            format!("{goal:?} {:?}", d.skills),
-        );
+        let key = format!("{goal:?} {:?}", d.skills);
         let reused = kept
             .entry
             .take()
-            .filter(|e| e.key == key)
+            .filter(|e| Arc::ptr_eq(&e.model, &d.model) && e.key == key)
             .and_then(|e| e.task.state_for(start).map(|s| (e, s)));
         let built = match reused {
             Some(x) => Ok(x),
             None => grounded::build(&d.model, &d.skills, start, goal, ground).map(|task| {
                 let graph = grounded::relaxed::Graph::new(&task);
                 let s = task.start.clone();
-                (GroundedEntry { key, task, graph }, s)
+                (
+                    GroundedEntry {
+                        model: d.model.clone(),
+                        key,
+                        task,
+                        graph,
+                    },
+                    s,
+                )
             }),
         };
         match built {

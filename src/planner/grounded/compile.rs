@@ -335,7 +335,7 @@ impl<'a> Compiler<'a> {
         args: &[Val],
         mut f: impl FnMut(&mut Self, &[Value]) -> Result<Val, Unsup>,
     ) -> Result<Val, Unsup> {
-        if args.iter().any(|a| *a == Val::Error) {
+        if args.contains(&Val::Error) {
             return Ok(Val::Error);
         }
         if let Some(fixed) = args

@@ -301,6 +301,9 @@ fn conjuncts(e: &Expr, out: &mut Vec<Expr>) {
     }
 }
 
+/// The deadline passed while grounding.
+struct OutOfTime;
+
 /// The grounded task of a model from a world, towards a goal.
 pub fn build(
     model: &Model,
@@ -398,7 +401,7 @@ pub fn build(
                 &mut out,
                 &limits,
             )
-            .map_err(|()| give_up(GiveUpReason::Time(budget_s(&limits))))?;
+            .map_err(|OutOfTime| give_up(GiveUpReason::Time(budget_s(&limits))))?;
             for binding in out {
                 if found.contains_key(&(si, binding.clone())) {
                     continue;
@@ -534,7 +537,7 @@ fn enumerate(
     memo: &mut HashMap<(usize, usize, Vec<u32>), Cond>,
     out: &mut Vec<Vec<u32>>,
     limits: &Limits,
-) -> Result<(), ()> {
+) -> Result<(), OutOfTime> {
     let k = binding.len();
     for (j, (ready, e)) in s.conj.iter().enumerate() {
         if *ready != k {
@@ -567,7 +570,7 @@ fn enumerate(
     if let Some(d) = limits.deadline
         && Instant::now() > d
     {
-        return Err(());
+        return Err(OutOfTime);
     }
     for i in 0..s.values[k].len() {
         binding.push(i as u32);

@@ -1,7 +1,7 @@
 //! A declared model grounded for search. The world of one planning call
-//! becomes a compact state — one value per variable: what each object rests
+//! becomes a compact state -- one value per variable: what each object rests
 //! on, what the gripper holds, where the robot is, each open-able thing and
-//! each fact that can change — and every skill becomes the ground actions
+//! each fact that can change -- and every skill becomes the ground actions
 //! reachable from the start (`ground.rs`), each with a precondition and
 //! effects compiled from the model's expressions (`compile.rs`). Successors
 //! are a copy of the parent's few hundred bytes with a small delta; the
@@ -85,6 +85,11 @@ pub enum VarKind {
     /// Whether a declared fact holds (0 or 1): name and arguments.
     Fact(String, Vec<Name>),
 }
+
+/// A condition that cannot be evaluated on a state (an opaque expression
+/// failed), or an effect that cannot happen in it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fails;
 
 /// A condition on a state, compiled from an expression.
 #[derive(Clone, Debug, PartialEq)]
@@ -616,7 +621,7 @@ impl Task {
     }
 
     /// Whether a condition holds (`Err`: an opaque expression failed).
-    pub fn holds(&self, c: &Cond, s: &[u32]) -> Result<bool, ()> {
+    pub fn holds(&self, c: &Cond, s: &[u32]) -> Result<bool, Fails> {
         Ok(match c {
             Cond::True => true,
             Cond::False => false,
@@ -647,7 +652,7 @@ impl Task {
             Cond::Opaque(x) => {
                 let w = self.world(s);
                 evaluator::eval_with(&x.0, &mut Reading(&w), &x.1)
-                    .map_err(|_| ())?
+                    .map_err(|_| Fails)?
                     .truthy()
             }
         })
@@ -659,7 +664,7 @@ impl Task {
     }
 
     /// A value in a state.
-    fn value(&self, v: &Val, s: &[u32]) -> Result<Value, ()> {
+    fn value(&self, v: &Val, s: &[u32]) -> Result<Value, Fails> {
         Ok(match v {
             Val::Static(x) => x.clone(),
             Val::Src(src) => self.read(*src, s),
@@ -669,10 +674,10 @@ impl Task {
                         return Ok(x.clone());
                     }
                 }
-                return Err(());
+                return Err(Fails);
             }
             Val::Bool(c) => Value::Bool(self.holds(c, s)?),
-            Val::Error => return Err(()),
+            Val::Error => return Err(Fails),
         })
     }
 
@@ -695,46 +700,46 @@ impl Task {
     }
 
     /// An effect operand's name (an error when it is not a name).
-    fn name(&self, v: &Val, s: &[u32]) -> Result<Name, ()> {
+    fn name(&self, v: &Val, s: &[u32]) -> Result<Name, Fails> {
         let x = self.value(v, s)?;
-        let n = x.as_name().ok_or(())?;
-        self.names.get(n).ok_or(())
+        let n = x.as_name().ok_or(Fails)?;
+        self.names.get(n).ok_or(Fails)
     }
 
     /// Applies one effect (`Err`: the action cannot happen, as `apply`
     /// fails in the env).
-    pub fn apply(&self, op: &Op, s: &mut [u32]) -> Result<(), ()> {
+    pub fn apply(&self, op: &Op, s: &mut [u32]) -> Result<(), Fails> {
         let held = self.held() as usize;
         match op {
             Op::Hold(x) => {
                 let o = self.name(x, s)?;
                 if s[held] != 0 && s[held] != o + 1 {
-                    return Err(());
+                    return Err(Fails);
                 }
-                let obj = self.obj(o).ok_or(())?;
-                s[obj as usize] = self.sup_of(Sup::Held).ok_or(())?;
+                let obj = self.obj(o).ok_or(Fails)?;
+                s[obj as usize] = self.sup_of(Sup::Held).ok_or(Fails)?;
                 s[held] = self.objects[obj as usize] + 1;
             }
             Op::Put(what, rel, place) => {
                 let o = self.name(what, s)?;
                 let p = self.name(place, s)?;
-                let sup = self.put_support(*rel, p).ok_or(())?;
+                let sup = self.put_support(*rel, p).ok_or(Fails)?;
                 if s[held] == o + 1 {
                     s[held] = 0;
                 }
-                let obj = self.obj(o).ok_or(())?;
-                s[obj as usize] = self.sup_of(sup).ok_or(())?;
+                let obj = self.obj(o).ok_or(Fails)?;
+                s[obj as usize] = self.sup_of(sup).ok_or(Fails)?;
             }
             Op::RobotAt(l) => {
                 let l = self.name(l, s)?;
                 if !self.is_location(l) {
-                    return Err(());
+                    return Err(Fails);
                 }
                 s[self.robot() as usize] = l + 1;
             }
             Op::Open(x, open) => {
                 let x = self.name(x, s)?;
-                let v = self.var_of(&VarKind::Open(x)).ok_or(())?;
+                let v = self.var_of(&VarKind::Open(x)).ok_or(Fails)?;
                 s[v as usize] = u32::from(*open);
             }
             Op::Fact(f, args, add) => {
@@ -742,7 +747,7 @@ impl Task {
                     .iter()
                     .map(|a| self.name(a, s))
                     .collect::<Result<Vec<_>, _>>()?;
-                let v = self.var_of(&VarKind::Fact(f.clone(), args)).ok_or(())?;
+                let v = self.var_of(&VarKind::Fact(f.clone(), args)).ok_or(Fails)?;
                 s[v as usize] = u32::from(*add);
             }
             Op::When(c, then) => {
@@ -750,7 +755,7 @@ impl Task {
                     self.apply(then, s)?;
                 }
             }
-            Op::Fail => return Err(()),
+            Op::Fail => return Err(Fails),
         }
         Ok(())
     }
@@ -791,11 +796,10 @@ impl Task {
             return None;
         }
         let r = &self.rigid;
-        let same_supports = w
-            .objects
-            .iter()
-            .zip(&start.objects)
-            .all(|(a, b)| a.info.name == b.info.name && (!r.supports || a.support == b.support));
+        let same_supports =
+            w.objects.iter().zip(&start.objects).all(|(a, b)| {
+                a.info.name == b.info.name && (!r.supports || a.support == b.support)
+            });
         let rigid_facts = |x: &World| -> Vec<(String, Vec<String>)> {
             x.facts
                 .iter()

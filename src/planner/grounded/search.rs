@@ -234,7 +234,7 @@ impl<'t> Searcher<'t> {
             return Err(Stop::States);
         }
         self.ticks += 1;
-        if self.ticks % 64 == 0 {
+        if self.ticks.is_multiple_of(64) {
             if let Some(d) = self.budget.deadline
                 && Instant::now() > d
             {
@@ -310,7 +310,8 @@ impl<'t> Searcher<'t> {
         // relaxation cannot (a move that undoes a conjunct), as LAMA's
         // landmark count does.
         type Entry = Reverse<(u64, u64, u32, u32)>;
-        let mut open: [BinaryHeap<Entry>; 3] = [BinaryHeap::new(), BinaryHeap::new(), BinaryHeap::new()];
+        let mut open: [BinaryHeap<Entry>; 3] =
+            [BinaryHeap::new(), BinaryHeap::new(), BinaryHeap::new()];
         let mut priority = [0i64, 0, 0];
         let mut seq = 0u64;
         let mut best = self.evaluate(0, Heuristic::Ff);
@@ -413,7 +414,9 @@ impl<'t> Searcher<'t> {
         let t = self.t;
         let mut g: HashMap<u32, u32> = HashMap::from([(0, 0)]);
         let mut parents: HashMap<u32, (u32, u32)> = HashMap::from([(0, NO_PARENT)]);
-        let mut open: BinaryHeap<Reverse<(u64, u32, u64, u32, u32)>> = BinaryHeap::new();
+        // (f, h, sequence, state, g)
+        type Entry = Reverse<(u64, u32, u64, u32, u32)>;
+        let mut open: BinaryHeap<Entry> = BinaryHeap::new();
         if t.goal_holds(&self.start) {
             return Ok(Some(vec![]));
         }
