@@ -823,7 +823,7 @@ mod tests {
         let body = text
             .strip_prefix("[...]\n")
             .unwrap_or_else(|| panic!("{text:.40}"));
-        assert!(body.chars().all(|c| c == '€'), "{body:.40}");
+        assert!(body.chars().all(|c| c == '\u{20ac}'), "{body:.40}");
         assert!(body.len() > STDERR_TAIL - 3);
         t.push(b"\nlast words\n");
         assert!(t.text().ends_with("\nlast words"));
