@@ -38,6 +38,7 @@ pub use error::{Diagnostic, Error, ErrorKind, Result, Severity};
 pub use eval::{EvalOptions, MAX_JOBS, Summary, eval_suite};
 pub use junit::{of_check as junit_of_check, of_run as junit_of_run, of_snap as junit_of_snap};
 pub use output::write_output;
+pub use planner::once::{PlanReport, plan_task};
 pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError, PlannerOptions};
 pub use record::{EndReason, Event, Header, Outcome, OutcomeClass, Transcript};
 pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};
