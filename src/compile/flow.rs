@@ -444,7 +444,7 @@ impl Lowerer<'_> {
                     "`{stmt}` writes the `{role}` role's kind, and format `{}` has none",
                     self.fmt.format.name
                 ),
-                &format!(
+                format!(
                     "add a kind named `{role}`, or name the kind with `roles: {{{role}: KIND}}`"
                 ),
             );
