@@ -45,7 +45,7 @@ pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};
 pub use replay::{
     Against, EnvMode, Report, RunReport, fork, picture_at, replay, replay_dir, task_of,
 };
-pub use report::{ReportOptions, ReportStats, write_report};
+pub use report::{Pictures, ReportOptions, ReportStats, write_report};
 pub use run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
 pub use run::sink::{Memory, Recorder, Sink};
 pub use run::{Setup, first_line, first_prompt, run_episode, run_episode_with};

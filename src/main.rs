@@ -315,6 +315,10 @@ enum Command {
         /// Worker threads, 1 to 1024 (default: the number of cores).
         #[arg(long, value_parser = jobs_arg)]
         jobs: Option<usize>,
+        /// Which episodes get a picture of the table after each step
+        /// (drawing them is most of a tabletop report's time and size).
+        #[arg(long, value_enum, default_value_t = PicturesArg::Failures)]
+        pictures: PicturesArg,
     },
     /// Draw the table of a tabletop task from above, at the start or at a step of a transcript.
     Scene {
@@ -463,6 +467,27 @@ enum Command {
     },
     /// Print the man page, in roff (`monologue man > monologue.1; man ./monologue.1`).
     Man,
+}
+
+/// Which episodes of a report get pictures.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum PicturesArg {
+    /// Every episode.
+    All,
+    /// Failures and errors only.
+    Failures,
+    /// None.
+    None,
+}
+
+impl From<PicturesArg> for monologue::Pictures {
+    fn from(p: PicturesArg) -> Self {
+        match p {
+            PicturesArg::All => monologue::Pictures::All,
+            PicturesArg::Failures => monologue::Pictures::Failures,
+            PicturesArg::None => monologue::Pictures::None,
+        }
+    }
 }
 
 /// Options of LLM planners.
@@ -702,7 +727,8 @@ fn run(cmd: Command) -> Result<ExitCode> {
             against,
             out,
             jobs,
-        } => report(run, against, out, jobs),
+            pictures,
+        } => report(run, against, out, jobs, pictures.into()),
         Command::Scene {
             task,
             seed,
@@ -984,7 +1010,13 @@ fn eval(
         );
     }
     if with_report && !interrupted() {
-        report(out.clone(), None, out.join("report"), Some(jobs))?;
+        report(
+            out.clone(),
+            None,
+            out.join("report"),
+            Some(jobs),
+            monologue::Pictures::Failures,
+        )?;
     }
     if let Some(file) = junit {
         monologue::write_output(file, monologue::junit_of_run(&out)?.as_bytes())?;
@@ -1043,6 +1075,7 @@ fn report(
     against: Option<PathBuf>,
     out: PathBuf,
     jobs: Option<usize>,
+    pictures: monologue::Pictures,
 ) -> Result<ExitCode> {
     let started = std::time::Instant::now();
     let stats = write_report(&ReportOptions {
@@ -1050,6 +1083,7 @@ fn report(
         against,
         out: out.clone(),
         jobs: jobs.unwrap_or_else(cores),
+        pictures,
     })?;
     note!(
         "report: {} episodes, {} pictures, {} problem files{} in {:.1} s -> {}",

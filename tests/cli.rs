@@ -390,3 +390,41 @@ fn quiet_color_and_plain_messages() {
         stderr(&o)
     );
 }
+
+#[test]
+fn report_pictures_all_failures_or_none() {
+    let dir = tmp("report-pictures");
+    let run = dir.join("run");
+    std::fs::create_dir_all(&run).unwrap();
+    let o = monologue(&[
+        "run",
+        "specs/tasks/sim/blocks_in_bowl.yaml",
+        "--out",
+        run.join("seed-0.jsonl").to_str().unwrap(),
+    ]);
+    assert!(stderr(&o).contains("success"), "{}", stderr(&o));
+    let pictures = |which: &str| {
+        let site = dir.join(format!("site-{which}"));
+        let o = monologue(&[
+            "report",
+            run.to_str().unwrap(),
+            "--out",
+            site.to_str().unwrap(),
+            "--pictures",
+            which,
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let said = stderr(&o);
+        let n: usize = said
+            .split(" pictures")
+            .next()
+            .and_then(|s| s.rsplit(' ').next())
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("{said}"));
+        n
+    };
+    assert!(pictures("all") > 1);
+    // The one episode succeeded: no pictures for failures only, nor for none.
+    assert_eq!(pictures("failures"), 0);
+    assert_eq!(pictures("none"), 0);
+}

@@ -120,6 +120,8 @@ fn report(run: &Path, out: &Path, against: Option<&Path>) {
         run.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
+        "--pictures",
+        "all",
     ];
     if let Some(a) = against {
         args.extend(["--against", a.to_str().unwrap()]);

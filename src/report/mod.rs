@@ -25,6 +25,21 @@ pub struct ReportOptions {
     pub out: PathBuf,
     /// Worker threads for episode pages and pictures.
     pub jobs: usize,
+    /// Which episodes get a picture of the table after each step.
+    pub pictures: Pictures,
+}
+
+/// Which episodes of a report get pictures (drawing them is most of a
+/// tabletop report's time and size).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Pictures {
+    /// Every episode.
+    All,
+    /// Episodes that did not succeed (failures and errors).
+    #[default]
+    Failures,
+    /// None.
+    None,
 }
 
 /// What a report came to.
@@ -79,7 +94,16 @@ pub fn write_report(opts: &ReportOptions) -> Result<ReportStats> {
         let ep = &run.episodes[i];
         let page = pages::episode_path(&ep.rel);
         let base = site.base(&page);
-        let (ctx, drawn) = pages::episode(&run, i, &tasks, &base);
+        let draw = match opts.pictures {
+            Pictures::All => true,
+            Pictures::Failures => ep
+                .transcript
+                .outcome
+                .as_ref()
+                .is_none_or(|o| o.class() != crate::record::OutcomeClass::Success),
+            Pictures::None => false,
+        };
+        let (ctx, drawn) = pages::episode(&run, i, &tasks, &base, draw);
         for (name, png) in &drawn {
             site.file(&pages::sibling(&page, name), png)?;
         }

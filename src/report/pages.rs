@@ -653,7 +653,13 @@ fn steps(events: &[Event], pictures: &HashMap<u32, String>) -> Vec<Value> {
 }
 
 /// An episode's page and the pictures it shows (file name, PNG).
-pub fn episode(run: &Run, i: usize, tasks: &Tasks, base: &Base) -> (Value, Vec<(String, Vec<u8>)>) {
+pub fn episode(
+    run: &Run,
+    i: usize,
+    tasks: &Tasks,
+    base: &Base,
+    draw: bool,
+) -> (Value, Vec<(String, Vec<u8>)>) {
     let ep = &run.episodes[i];
     let t = &ep.transcript;
     let task = tasks.of(t, &ep.path);
@@ -669,7 +675,18 @@ pub fn episode(run: &Run, i: usize, tasks: &Tasks, base: &Base) -> (Value, Vec<(
             Some(format!("differs: the task does not compile now ({e})")),
         ),
     };
-    if let Ok(task) = &task {
+    if let Ok(task) = &task
+        && !draw
+        && task.env.vocab.backend == crate::spec::types::Backend::Tabletop
+    {
+        notes.push(
+            "no pictures of this episode: `monologue report --pictures all` draws every episode's"
+                .to_string(),
+        );
+    }
+    if let Ok(task) = &task
+        && draw
+    {
         match crate::replay::pictures(task, ep.seed, t) {
             Ok(pics) => {
                 for (step, png) in pics {
