@@ -48,6 +48,20 @@ fn files(dir: &Path) -> Vec<PathBuf> {
     out
 }
 
+/// The binary run by `sh` under `ulimit LIMIT` (a shell builtin), with a
+/// home directory and response cache in `home`.
+fn under_ulimit(limit: &str, args: &[&str], home: &Path) -> Output {
+    let exe = env!("CARGO_BIN_EXE_monologue");
+    let quoted: Vec<String> = args.iter().map(|a| format!("'{a}'")).collect();
+    let script = format!("ulimit {limit}; exec '{exe}' {}", quoted.join(" "));
+    std::process::Command::new("sh")
+        .args(["-c", &script])
+        .env("HOME", home)
+        .env("MONOLOGUE_CACHE", home.join("responses.sqlite"))
+        .output()
+        .unwrap()
+}
+
 const KITCHEN_TASK: &str = "tests/fixtures/tasks/kitchen_coke.yaml";
 
 #[test]
@@ -320,18 +334,19 @@ fn thread_and_file_size_limits_are_clear_errors() {
     assert!(stderr(&o).contains("1 to 1024"), "{}", stderr(&o));
     // Under `ulimit -f`, the write that crosses it fails with a message
     // (SIGXFSZ would kill the process silently).
-    let exe = env!("CARGO_BIN_EXE_monologue");
-    let script = format!(
-        "ulimit -f 4; exec '{exe}' eval tests/fixtures/suite_small.yaml --out '{}' --jobs 1",
-        dir.join("f").display()
+    let f = dir.join("f").display().to_string();
+    let o = under_ulimit(
+        "-f 4",
+        &[
+            "eval",
+            "tests/fixtures/suite_small.yaml",
+            "--out",
+            &f,
+            "--jobs",
+            "1",
+        ],
+        &dir.join("home"),
     );
-    let home = dir.join("home");
-    let o = std::process::Command::new("sh")
-        .args(["-c", &script])
-        .env("HOME", &home)
-        .env("MONOLOGUE_CACHE", home.join("responses.sqlite"))
-        .output()
-        .unwrap();
     assert_eq!(o.status.signal(), None, "{}", stderr(&o));
     assert!(
         matches!(o.status.code(), Some(1 | 2)),
@@ -414,7 +429,6 @@ fn an_inherited_command_runs_from_the_file_that_wrote_it() {
 fn every_reproducer_ends_plainly_under_a_memory_limit() {
     let dir = tmp("hostile-ulimit");
     let deep = predicate_task(&dir, "deep", &chain(800), "c0('coke')");
-    let exe = env!("CARGO_BIN_EXE_monologue");
     let out = |n: &str| dir.join(n).display().to_string();
     let cases: Vec<(Vec<String>, &[i32])> = vec![
         (vec!["check".into(), "tests/bad".into()], &[2]),
@@ -454,15 +468,8 @@ fn every_reproducer_ends_plainly_under_a_memory_limit() {
         ),
     ];
     for (args, codes) in cases {
-        let quoted: Vec<String> = args.iter().map(|a| format!("'{a}'")).collect();
-        let script = format!("ulimit -v 2000000; exec '{exe}' {}", quoted.join(" "));
-        let home = dir.join("home");
-        let o = std::process::Command::new("sh")
-            .args(["-c", &script])
-            .env("HOME", &home)
-            .env("MONOLOGUE_CACHE", home.join("responses.sqlite"))
-            .output()
-            .unwrap();
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = under_ulimit("-v 2000000", &args, &dir.join("home"));
         let err = stderr(&o);
         assert_eq!(o.status.signal(), None, "{args:?}: {err}");
         assert!(

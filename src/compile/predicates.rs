@@ -108,7 +108,8 @@ impl Compiler {
                 body,
             });
         }
-        let cyclic = cycles(&out);
+        let graph = call_graph(&out);
+        let cyclic = cycles(&out, &graph);
         for p in &out {
             if let Some(path) = cyclic.get(&p.name) {
                 let def = &spec.predicates[&p.name].def;
@@ -123,7 +124,7 @@ impl Compiler {
         }
         if cyclic.is_empty() {
             let limit = crate::env::world::MAX_PREDICATE_DEPTH;
-            if let Some(chain) = deepest_chain(&out).filter(|c| c.len() > limit) {
+            if let Some(chain) = deepest_chain(&out, &graph).filter(|c| c.len() > limit) {
                 let def = &spec.predicates[&chain[0]].def;
                 diags.push(
                     self.diag(
@@ -146,21 +147,7 @@ impl Compiler {
 
 /// The longest chain of calls among predicates that do not recurse: the
 /// most calls that can be open at once while one is evaluated.
-fn deepest_chain(all: &[Predicate]) -> Option<Vec<String>> {
-    use std::collections::HashMap;
-    let index: HashMap<&str, usize> = all
-        .iter()
-        .enumerate()
-        .map(|(i, p)| (p.name.as_str(), i))
-        .collect();
-    let edges: Vec<Vec<usize>> = all
-        .iter()
-        .map(|p| {
-            let mut names = vec![];
-            calls(&p.body, &mut names);
-            names.iter().filter_map(|n| index.get(n).copied()).collect()
-        })
-        .collect();
+fn deepest_chain(all: &[Predicate], edges: &[Vec<usize>]) -> Option<Vec<String>> {
     // Longest chain from each predicate (itself included) and its next
     // link, filled in post-order by an explicit stack (no recursion).
     let mut best: Vec<Option<(usize, Option<usize>)>> = vec![None; all.len()];
@@ -266,17 +253,15 @@ fn calls<'a>(e: &'a Expr, out: &mut Vec<&'a str>) {
     }
 }
 
-/// Every predicate on a cycle of calls, with one such cycle (`a -> b ->
-/// a`): one depth-first walk of the call graph, linear in its size.
-fn cycles(all: &[Predicate]) -> std::collections::HashMap<String, Vec<String>> {
-    use std::collections::HashMap;
-    let index: HashMap<&str, usize> = all
+/// The call graph: for each predicate, the indices of the predicates its
+/// definition calls (each once, in order).
+fn call_graph(all: &[Predicate]) -> Vec<Vec<usize>> {
+    let index: std::collections::HashMap<&str, usize> = all
         .iter()
         .enumerate()
         .map(|(i, p)| (p.name.as_str(), i))
         .collect();
-    let edges: Vec<Vec<usize>> = all
-        .iter()
+    all.iter()
         .map(|p| {
             let mut names = vec![];
             calls(&p.body, &mut names);
@@ -285,7 +270,16 @@ fn cycles(all: &[Predicate]) -> std::collections::HashMap<String, Vec<String>> {
             to.dedup();
             to
         })
-        .collect();
+        .collect()
+}
+
+/// Every predicate on a cycle of calls, with one such cycle (`a -> b ->
+/// a`): one depth-first walk of the call graph, linear in its size.
+fn cycles(
+    all: &[Predicate],
+    edges: &[Vec<usize>],
+) -> std::collections::HashMap<String, Vec<String>> {
+    use std::collections::HashMap;
     // 0: unseen, 1: on the current path, 2: done.
     let mut state = vec![0u8; all.len()];
     let mut found: HashMap<String, Vec<String>> = HashMap::new();
