@@ -76,6 +76,19 @@ pub struct CompiledTask {
 }
 
 impl CompiledTask {
+    /// The scene of seed `seed`, or an error naming the task and the draw
+    /// that failed.
+    pub fn scene(&self, seed: u64) -> Result<crate::env::scene::Scene> {
+        crate::env::scene::sample(&self.sampler, &self.env.vocab, seed).map_err(|e| {
+            Error::run(format!(
+                "{}: sampling the scene ({}) failed: {}",
+                self.path.display(),
+                e.field,
+                e.error.message
+            ))
+        })
+    }
+
     /// Renders the instruction from the scene's names.
     pub fn render_instruction(&self, ctx: minijinja::Value) -> std::result::Result<String, String> {
         self.templates

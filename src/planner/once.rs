@@ -5,7 +5,7 @@
 
 use super::search::{PlanStats, plan_stats};
 use crate::compile::CompiledTask;
-use crate::env::{self, scene};
+use crate::env;
 use crate::error::{Error, Result};
 use crate::spec::types::{SearchMode, SearchSpec};
 use serde::Serialize;
@@ -36,14 +36,7 @@ pub struct PlanReport {
 
 /// Plans once from the start of a task's scene at `seed`.
 pub fn plan_task(task: &CompiledTask, seed: u64, search: &SearchSpec) -> Result<PlanReport> {
-    let sc = scene::sample(&task.sampler, &task.env.vocab, seed).map_err(|e| {
-        Error::run(format!(
-            "{}: sampling the scene ({}) failed: {}",
-            task.path.display(),
-            e.field,
-            e.error.message
-        ))
-    })?;
+    let sc = task.scene(seed)?;
     let env = env::open(
         &task.env.spec,
         task.env.vocab.clone(),

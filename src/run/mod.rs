@@ -14,7 +14,7 @@ pub mod sink;
 
 use crate::cancel::interrupted;
 use crate::compile::CompiledTask;
-use crate::env::scene::{self, Scene};
+use crate::env::scene::Scene;
 use crate::env::{ActResult, Environment, ObserveContext};
 use crate::error::{Error, Result};
 use crate::graph::{EndReason, Op};
@@ -88,14 +88,7 @@ impl<'t> Episode<'t> {
         seed: u64,
         make_env: Option<EnvMaker<'_>>,
     ) -> Result<Episode<'t>> {
-        let scene = scene::sample(&task.sampler, &task.env.vocab, seed).map_err(|e| {
-            Error::run(format!(
-                "{}: sampling the scene ({}) failed: {}",
-                task.path.display(),
-                e.field,
-                e.error.message
-            ))
-        })?;
+        let scene = task.scene(seed)?;
         let env = match make_env {
             Some(make) => make(&scene),
             None => crate::env::open(
