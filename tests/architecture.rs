@@ -411,9 +411,10 @@ fn documented(doc: &str) -> (Vec<String>, Vec<String>) {
 
 #[test]
 fn the_language_reference_has_every_builtin() {
-    use monologue::internals::env::{FACT_FUNCTIONS, SAMPLER_FUNCTIONS, WORLD_FUNCTIONS};
+    use monologue::internals::env::{
+        BUILTIN_FUNCTIONS, FACT_FUNCTIONS, SAMPLER_FUNCTIONS, WORLD_FUNCTIONS,
+    };
     use monologue::internals::lang::effect::EFFECT_WORDS;
-    use monologue::internals::lang::evaluator::BUILTINS;
     use monologue::internals::lang::flow::STATEMENT_WORDS;
     use monologue::internals::lang::pattern::TYPE_NAMES;
     let doc = std::fs::read_to_string("docs/language.md").unwrap();
@@ -425,7 +426,7 @@ fn the_language_reference_has_every_builtin() {
         .chain(WORLD_FUNCTIONS.iter().map(|f| f.name))
         .chain(SAMPLER_FUNCTIONS.iter().map(|f| f.name))
         .chain(FACT_FUNCTIONS.iter().map(|f| f.name))
-        .chain(BUILTINS.iter().map(|(n, _)| *n))
+        .chain(BUILTIN_FUNCTIONS.iter().map(|f| f.name))
         .chain(TYPE_NAMES.iter().copied())
         .chain(
             EFFECT_WORDS

@@ -3,13 +3,13 @@
 //! unreachable, every path ends. Conditions that only read `channels.*` are
 //! folded, so a variant with a channel off has no node for it.
 
-use super::names::{self, NameScope};
+use super::scope::{Scope, Want, check_expr};
 use super::{CompiledEnv, CompiledFormat, Compiler};
 use crate::env::{HUMAN_CHANNEL, channel_fields, channels};
 use crate::error::{Diagnostic, names_hint};
 use crate::graph::{EndReason, Graph, Node, Op};
 use crate::lang::LangError;
-use crate::lang::evaluator::{self, Scope, Value};
+use crate::lang::evaluator::{self, Value};
 use crate::lang::expr::Expr;
 use crate::lang::flow::{Bound, Name, Stmt, StmtKind, SuffixGroup};
 use crate::lang::pattern::SlotType;
@@ -28,8 +28,7 @@ pub(super) struct Lowerer<'a> {
     pub src: &'a Spanned<String>,
     /// Where each byte of the flow's text is in its file.
     pub map: ScalarMap,
-    pub scope: &'a NameScope<'a>,
-    pub types: &'a super::types::Types<'a>,
+    pub scope: &'a Scope<'a>,
     pub graph: Graph,
     pub diags: Vec<Diagnostic>,
     /// Bounds of the loops around the statement being lowered.
@@ -41,7 +40,7 @@ pub const MAX_LOOP_RUNS: u64 = 1_000_000;
 
 struct Channels<'a>(&'a [String], &'a [String]);
 
-impl Scope for Channels<'_> {
+impl evaluator::Scope for Channels<'_> {
     fn var(&self, name: &str) -> Option<Value> {
         (name == "channels").then(|| {
             Value::Record(
@@ -151,11 +150,7 @@ impl Lowerer<'_> {
 
     /// A flow condition: names known, and true or false.
     fn check_expr(&mut self, e: &Expr) {
-        let mut errs = names::check(e, self.scope);
-        if errs.is_empty() {
-            self.types.condition(e, "a condition", &mut errs);
-        }
-        for err in errs {
+        for err in check_expr(e, self.scope, Want::Condition("a condition")) {
             let d = self.c.lang_diag_s(self.src, err);
             self.diags.push(d);
         }
@@ -541,7 +536,7 @@ impl Lowerer<'_> {
         at: (usize, usize),
     ) -> Option<(usize, Vec<Hole>)> {
         self.check_expr(cond);
-        if names::is_constant(cond) {
+        if super::names::is_constant(cond) {
             let all = self.all_channels();
             let mut scope = Channels(self.feedback, &all);
             return match evaluator::eval(cond, &mut scope) {

@@ -4,12 +4,13 @@
 mod action;
 mod flow;
 mod format;
-pub mod names;
+mod names;
 mod predicates;
 mod ranges;
+mod scope;
 mod symbolic;
 mod task;
-pub mod types;
+mod types;
 
 pub use format::CompiledFormat;
 pub use task::{CompiledTask, PlanNode};

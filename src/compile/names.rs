@@ -3,49 +3,26 @@
 //! vocabulary things (objects, categories, locations, ...) name real ones,
 //! and comparisons of an event's `form` use forms the kind has.
 
-use crate::env::{Param, Predicate, Signature, Vocab};
+use super::scope::Scope;
+use crate::env::{Param, Vocab};
 use crate::error::names_hint;
 use crate::lang::LangError;
-use crate::lang::evaluator::BUILTINS;
 use crate::lang::expr::{CmpOp, Expr, ExprKind, Lit};
-use std::collections::HashMap;
-
-/// What an expression may refer to.
-#[derive(Clone, Debug, Default)]
-pub struct NameScope<'a> {
-    /// Known names.
-    pub vars: Vec<String>,
-    /// Known functions.
-    pub funcs: Vec<Signature>,
-    /// Colored kinds usable as `kind(color)` functions.
-    pub kind_funcs: Vec<String>,
-    /// Names that are records, with their fields (event kinds).
-    pub records: HashMap<String, Vec<String>>,
-    /// Forms of record kinds, for checking `x.form == "..."`.
-    pub forms: HashMap<String, Vec<String>>,
-    /// The vocabulary, for checking literal names.
-    pub vocab: Option<&'a Vocab>,
-    /// Words that start flow statements: a bare one in a condition means the
-    /// condition ran into the next statement.
-    pub statement_words: &'a [&'a str],
-    /// The env's own predicates.
-    pub predicates: Vec<Predicate>,
-}
 
 /// Checks an expression; returns every problem found.
-pub fn check(e: &Expr, scope: &NameScope) -> Vec<LangError> {
+pub(super) fn check(e: &Expr, scope: &Scope) -> Vec<LangError> {
     let mut errs = vec![];
     walk(e, scope, &mut vec![], &mut errs);
     errs
 }
 
-fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<LangError>) {
+fn walk(e: &Expr, scope: &Scope, locals: &mut Vec<String>, errs: &mut Vec<LangError>) {
     match &e.kind {
         ExprKind::Lit(_) => {}
         ExprKind::Var(n)
             if scope.statement_words.contains(&n.as_str())
                 && !locals.contains(n)
-                && (n == "act" || !scope.records.contains_key(n)) =>
+                && (n == "act" || scope.record_fields(n).is_none()) =>
         {
             errs.push(
                 LangError::new(format!("the condition ends without its operand: `{n}` starts the next statement"), e.span)
@@ -54,7 +31,7 @@ fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<La
         }
         ExprKind::Var(n) => {
             let known = locals.contains(n)
-                || scope.vars.contains(n)
+                || scope.has_var(n)
                 || scope
                     .funcs
                     .iter()
@@ -64,7 +41,7 @@ fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<La
                     .iter()
                     .any(|p| &p.name == n && p.params.is_empty());
             if !known {
-                let mut valid: Vec<&str> = scope.vars.iter().map(String::as_str).collect();
+                let mut valid: Vec<&str> = scope.vars.keys().map(String::as_str).collect();
                 valid.extend(locals.iter().map(String::as_str));
                 errs.push(
                     LangError::new(format!("unknown name `{n}`"), e.span)
@@ -75,15 +52,14 @@ fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<La
         ExprKind::Field(base, field) => {
             match &base.kind {
                 // `act.ok` is the act record, not the `act` statement.
-                ExprKind::Var(n) if scope.records.contains_key(n) => {}
+                ExprKind::Var(n) if scope.record_fields(n).is_some() => {}
                 _ => walk(base, scope, locals, errs),
             }
             if let ExprKind::Var(n) = &base.kind
                 && !locals.contains(n)
-                && let Some(fields) = scope.records.get(n)
-                && !fields.contains(field)
+                && let Some(valid) = scope.record_fields(n)
+                && !valid.contains(&field.as_str())
             {
-                let valid: Vec<&str> = fields.iter().map(String::as_str).collect();
                 errs.push(
                     LangError::new(format!("`{n}` events have no field `{field}`"), e.span)
                         .hint(names_hint(field, "fields", &valid)),
@@ -99,9 +75,7 @@ fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<La
                 walk(a, scope, locals, errs);
             }
             let sig: Option<(usize, usize, Vec<Param>)> =
-                if let Some((_, n)) = BUILTINS.iter().find(|(b, _)| b == name) {
-                    Some((*n, *n, vec![Param::Any; *n]))
-                } else if let Some(s) = scope.funcs.iter().find(|f| f.name == name) {
+                if let Some(s) = scope.funcs.iter().find(|f| f.name == name) {
                     Some((
                         s.params.len() - s.optional,
                         s.params.len(),
@@ -114,12 +88,11 @@ fn walk(e: &Expr, scope: &NameScope, locals: &mut Vec<String>, errs: &mut Vec<La
                         .predicates
                         .iter()
                         .find(|p| &p.name == name)
-                        .map(|p| (p.params.len(), p.params.len(), p.param_kinds()))
+                        .map(|p| (p.params.len(), p.params.len(), p.params.clone()))
                 };
             match sig {
                 None => {
                     let mut valid: Vec<&str> = scope.funcs.iter().map(|f| f.name).collect();
-                    valid.extend(BUILTINS.iter().map(|(b, _)| *b));
                     valid.extend(scope.kind_funcs.iter().map(String::as_str));
                     valid.extend(scope.predicates.iter().map(|p| p.name.as_str()));
                     errs.push(
@@ -207,10 +180,10 @@ fn check_literal(
     s: &str,
     p: Param,
     span: (usize, usize),
-    scope: &NameScope,
+    scope: &Scope,
     errs: &mut Vec<LangError>,
 ) {
-    let Some(v) = scope.vocab else { return };
+    let v = scope.vocab;
     let (what, valid): (&str, Vec<&str>) = match p {
         Param::Any => return,
         Param::Kind => ("object kind", v.kinds.keys().map(String::as_str).collect()),

@@ -3,14 +3,12 @@
 //! other predicates offer, is a condition, and no predicate calls itself,
 //! directly or through others (so evaluating one always ends).
 
-use super::names::{self, NameScope};
-use super::types::{Names, Ty, Types};
+use super::scope::{PredicateSig, Scope, Want, check_expr};
 use super::{Compiler, node_at};
-use crate::env::{Predicate, Vocab, WORLD_FUNCTIONS, kind_functions, world_vars};
+use crate::env::{BUILTIN_FUNCTIONS, Predicate, Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions};
 use crate::error::Diagnostic;
-use crate::lang::evaluator::BUILTINS;
 use crate::lang::expr::{self, Expr, ExprKind};
-use crate::spec::types::{ArgType, EnvSpec};
+use crate::spec::types::EnvSpec;
 use crate::spec::yaml::{Node, NodeValue};
 
 /// Words the expression language reserves.
@@ -39,30 +37,14 @@ impl Compiler {
             });
             keys.unwrap_or(node.span)
         };
-        let mut scope = NameScope {
-            vars: world_vars(vocab),
-            funcs: WORLD_FUNCTIONS.to_vec(),
-            kind_funcs: kind_functions(vocab),
-            vocab: Some(vocab),
-            ..NameScope::default()
-        };
         // Every predicate may call every other (cycles are refused below).
-        let declared: Vec<Predicate> = spec
+        let mut scope = Scope::world(vocab, spec.skills.keys().cloned().collect());
+        let declared = spec
             .predicates
             .iter()
-            .map(|(name, p)| Predicate {
-                name: name.clone(),
-                params: p.params.iter().map(|(n, t)| (n.clone(), *t)).collect(),
-                body: Expr {
-                    kind: ExprKind::Lit(expr::Lit::Bool(true)),
-                    span: (0, 0),
-                },
-            })
-            .collect();
-        scope.predicates = declared.clone();
-        scope
-            .predicates
-            .extend(super::symbolic::fact_signatures(vocab));
+            .map(|(name, p)| PredicateSig::typed(name, p.params.values().copied()));
+        let facts = std::mem::take(&mut scope.predicates);
+        scope.predicates = declared.chain(facts).collect();
         for (name, p) in &spec.predicates {
             if let Some(why) = bad_name(name, vocab) {
                 diags.push(
@@ -73,11 +55,8 @@ impl Compiler {
                 );
                 continue;
             }
-            let mut scope = scope.clone();
-            let mut types = Types::world(vocab, spec.skills.keys().cloned().collect());
-            types.predicates = declared.iter().map(|p| p.name.clone()).collect();
-            for (param, ty) in &p.params {
-                if scope.vars.contains(param) {
+            for param in p.params.keys() {
+                if scope.has_var(param) {
                     diags.push(self.diag(
                         key_span(name),
                         format!(
@@ -85,9 +64,9 @@ impl Compiler {
                         ),
                     ));
                 }
-                scope.vars.push(param.clone());
-                types.vars.insert(param.clone(), ty_of(*ty));
             }
+            let params: Vec<(String, _)> = p.params.iter().map(|(n, t)| (n.clone(), *t)).collect();
+            let scope = scope.clone().with_params(&params);
             let body = match expr::parse(&p.def.value) {
                 Ok(e) => e,
                 Err(e) => {
@@ -95,16 +74,13 @@ impl Compiler {
                     continue;
                 }
             };
-            let mut errs = names::check(&body, &scope);
-            if errs.is_empty() {
-                types.condition(&body, "a predicate's definition", &mut errs);
-            }
+            let errs = check_expr(&body, &scope, Want::Condition("a predicate's definition"));
             for e in errs {
                 diags.push(self.lang_diag_s(&p.def, e));
             }
             out.push(Predicate {
                 name: name.clone(),
-                params: p.params.iter().map(|(n, t)| (n.clone(), *t)).collect(),
+                params,
                 body,
             });
         }
@@ -197,31 +173,18 @@ fn bad_name(name: &str, vocab: &Vocab) -> Option<String> {
     if RESERVED.contains(&name) {
         return Some("is a word of the expression language".into());
     }
-    if WORLD_FUNCTIONS.iter().any(|f| f.name == name) || BUILTINS.iter().any(|(b, _)| *b == name) {
+    if WORLD_FUNCTIONS.iter().chain(BUILTIN_FUNCTIONS).any(|f| f.name == name) {
         return Some(format!("would hide the built-in function `{name}`"));
     }
     if vocab.facts.contains_key(name) {
         return Some(format!("has the name of the declared fact `{name}`"));
     }
     if kind_functions(vocab).iter().any(|k| k == name)
-        || world_vars(vocab).iter().any(|v| v == name)
+        || is_world_var(vocab, name)
     {
         return Some(format!("would hide the world's `{name}`"));
     }
     None
-}
-
-/// The type a parameter's values have.
-fn ty_of(t: ArgType) -> Ty {
-    match t {
-        ArgType::Object => Ty::Text(Some(Names::Object)),
-        ArgType::Location => Ty::Text(Some(Names::Location)),
-        ArgType::Place => Ty::Text(Some(Names::Place)),
-        ArgType::Drawer => Ty::Text(Some(Names::Drawer)),
-        ArgType::Color => Ty::Text(Some(Names::Color)),
-        ArgType::Int => Ty::Int,
-        ArgType::Str | ArgType::Action => Ty::Text(None),
-    }
 }
 
 /// The predicates an expression calls.

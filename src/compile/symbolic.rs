@@ -6,79 +6,17 @@
 //! likewise; each channel field is an expression over the world. Other
 //! backends may not use these sections.
 
-use super::names::{self, NameScope};
-use super::types::{Names, Ty, Types};
+use super::scope::{Scope, Want, check_expr};
 use super::{Compiler, key_at, node_at};
 use crate::env::symbolic::{ActionModel, Model, holes};
-use crate::env::{Predicate, Vocab, WORLD_FUNCTIONS, kind_functions, world_vars};
+use crate::env::{Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions};
 use crate::error::{Diagnostic, names_hint};
 use crate::lang::LangError;
 use crate::lang::effect::{self, Effect};
-use crate::lang::expr::{self, Expr, ExprKind, Lit};
+use crate::lang::expr::{self, Expr};
 use crate::spec::Spanned;
 use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec};
 use crate::spec::yaml::Node;
-
-/// The declared facts as signatures the name checker knows (boolean
-/// functions of their parameters).
-pub fn fact_signatures(vocab: &Vocab) -> Vec<Predicate> {
-    vocab
-        .facts
-        .iter()
-        .map(|(name, params)| Predicate {
-            name: name.clone(),
-            params: params.clone(),
-            body: Expr {
-                kind: ExprKind::Lit(Lit::Bool(false)),
-                span: (0, 0),
-            },
-        })
-        .collect()
-}
-
-/// The type an argument's values have.
-fn ty_of(t: ArgType) -> Ty {
-    match t {
-        ArgType::Object => Ty::Text(Some(Names::Object)),
-        ArgType::Location => Ty::Text(Some(Names::Location)),
-        ArgType::Place => Ty::Text(Some(Names::Place)),
-        ArgType::Drawer => Ty::Text(Some(Names::Drawer)),
-        ArgType::Color => Ty::Text(Some(Names::Color)),
-        ArgType::Int => Ty::Int,
-        ArgType::Str | ArgType::Action => Ty::Text(None),
-    }
-}
-
-/// What a symbolic env's expressions see: the world, its predicates and
-/// facts, and `params`.
-struct Scope<'v> {
-    names: NameScope<'v>,
-    types: Types<'v>,
-}
-
-impl<'v> Scope<'v> {
-    fn new(vocab: &'v Vocab, spec: &EnvSpec, params: &[(String, ArgType)]) -> Scope<'v> {
-        let mut names = NameScope {
-            vars: world_vars(vocab),
-            funcs: WORLD_FUNCTIONS.to_vec(),
-            kind_funcs: kind_functions(vocab),
-            vocab: Some(vocab),
-            predicates: vocab
-                .predicates
-                .iter()
-                .cloned()
-                .chain(fact_signatures(vocab))
-                .collect(),
-            ..NameScope::default()
-        };
-        let mut types = Types::world(vocab, spec.skills.keys().cloned().collect());
-        for (p, t) in params {
-            names.vars.push(p.clone());
-            types.vars.insert(p.clone(), ty_of(*t));
-        }
-        Scope { names, types }
-    }
-}
 
 impl Compiler {
     /// A skill's `fails` reasons: conditions checked as preconditions are,
@@ -164,7 +102,7 @@ impl Compiler {
             };
             let params: Vec<(String, ArgType)> =
                 args.iter().map(|(k, t)| (k.clone(), *t)).collect();
-            let scope = Scope::new(vocab, spec, &params);
+            let scope = world_scope(vocab, spec).with_params(&params);
             let pre = a
                 .pre
                 .as_ref()
@@ -179,7 +117,7 @@ impl Compiler {
                 .actions
                 .insert(skill.clone(), ActionModel::new(params, pre, effects, fails));
         }
-        let world = Scope::new(vocab, spec, &[]);
+        let world = world_scope(vocab, spec);
         model.start = spec
             .start
             .iter()
@@ -206,7 +144,7 @@ impl Compiler {
                     }
                 }
             }
-            let scope = Scope::new(vocab, spec, &common);
+            let scope = world_scope(vocab, spec).with_params(&common);
             let when = d
                 .when
                 .as_ref()
@@ -261,7 +199,7 @@ impl Compiler {
             let clash = WORLD_FUNCTIONS.iter().any(|f| f.name == name)
                 || vocab.predicates.iter().any(|p| &p.name == name)
                 || kind_functions(vocab).contains(name)
-                || world_vars(vocab).contains(name);
+                || is_world_var(vocab, name);
             let ident = name
                 .chars()
                 .next()
@@ -333,22 +271,26 @@ impl Compiler {
         }
     }
 
-    fn parse_checked(
+    /// An expression parsed and checked; `None` (and diagnostics) if it
+    /// does not parse or check.
+    fn checked(
         &self,
         s: &Spanned<String>,
         scope: &Scope,
+        want: Want,
         diags: &mut Vec<Diagnostic>,
-    ) -> Option<(Expr, Vec<LangError>)> {
-        match expr::parse(&s.value) {
-            Ok(e) => {
-                let errs = names::check(&e, &scope.names);
-                Some((e, errs))
-            }
+    ) -> Option<Expr> {
+        let e = match expr::parse(&s.value) {
+            Ok(e) => e,
             Err(e) => {
                 diags.push(self.lang_diag_s(s, e));
-                None
+                return None;
             }
-        }
+        };
+        let errs = check_expr(&e, scope, want);
+        let ok = errs.is_empty();
+        diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
+        ok.then_some(e)
     }
 
     fn condition(
@@ -358,13 +300,7 @@ impl Compiler {
         what: &str,
         diags: &mut Vec<Diagnostic>,
     ) -> Option<Expr> {
-        let (e, mut errs) = self.parse_checked(s, scope, diags)?;
-        if errs.is_empty() {
-            scope.types.condition(&e, what, &mut errs);
-        }
-        let ok = errs.is_empty();
-        diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
-        ok.then_some(e)
+        self.checked(s, scope, Want::Condition(what), diags)
     }
 
     fn value(
@@ -373,13 +309,7 @@ impl Compiler {
         scope: &Scope,
         diags: &mut Vec<Diagnostic>,
     ) -> Option<Expr> {
-        let (e, mut errs) = self.parse_checked(s, scope, diags)?;
-        if errs.is_empty() {
-            scope.types.infer(&e, &mut errs);
-        }
-        let ok = errs.is_empty();
-        diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
-        ok.then_some(e)
+        self.checked(s, scope, Want::Value, diags)
     }
 
     /// An effect, parsed and checked.
@@ -441,21 +371,23 @@ fn check_effect(e: &Effect, scope: &Scope, vocab: &Vocab, errs: &mut Vec<LangErr
                 Some(_) => {}
             }
             for a in &f.args {
-                errs.extend(names::check(a, &scope.names));
+                errs.extend(check_expr(a, scope, Want::Value));
             }
         }
         Effect::When(c, then) => {
-            let mut more = names::check(c, &scope.names);
-            if more.is_empty() {
-                scope.types.condition(c, "an effect's `when`", &mut more);
-            }
-            errs.extend(more);
+            errs.extend(check_expr(c, scope, Want::Condition("an effect's `when`")));
             check_effect(then, scope, vocab, errs);
         }
         other => {
             for x in effect::operands(other) {
-                errs.extend(names::check(x, &scope.names));
+                errs.extend(check_expr(x, scope, Want::Value));
             }
         }
     }
+}
+
+/// What a symbolic env's expressions see: the world, its predicates and
+/// facts (arguments are added per skill or rule).
+fn world_scope<'v>(vocab: &'v Vocab, spec: &EnvSpec) -> Scope<'v> {
+    Scope::world(vocab, spec.skills.keys().cloned().collect())
 }

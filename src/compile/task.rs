@@ -4,15 +4,13 @@
 
 use super::flow::Lowerer;
 use super::format::find_word;
-use super::names::{self, NameScope};
-use super::types::{Names, Ty, Types, slot_ty};
+use super::names;
+use super::scope::{Scope, Want, check_expr};
+use super::types::{Names, Ty};
 use super::{CompiledEnv, CompiledFormat, Compiler};
 use crate::env::Vocab;
 use crate::env::scene::{Sampler, fact_shape_ok};
-use crate::env::{
-    FACT_FUNCTIONS, HUMAN_CHANNEL, SAMPLER_FUNCTIONS, WORLD_FUNCTIONS, channels, kind_functions,
-    world_vars,
-};
+use crate::env::{HUMAN_CHANNEL, channels};
 use crate::error::{Diagnostic, Error, Result, names_hint};
 use crate::graph::{Graph, Op};
 use crate::lang::LangError;
@@ -20,12 +18,12 @@ use crate::lang::expr::{self, Expr};
 use crate::lang::flow;
 use crate::lang::pattern::{Part, SlotType};
 use crate::prompt::format::Matcher;
-use crate::record::{ACT, sha256_hex};
+use crate::record::sha256_hex;
 use crate::source::{FileId, Span};
 use crate::spec::types::{ArgType, HumanSpec, SpecKind, TaskSpec, VariantSpec};
 use crate::spec::yaml::{Node, NodeValue};
 use crate::spec::{Spanned, de, normalize};
-use std::collections::HashMap;
+use indexmap::IndexMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -155,15 +153,14 @@ impl Compiler {
             template_names.push("env_task".into());
         }
         self.check_instruction(&spec, &template_names, &mut diags);
-        let world_scope = world_scope(&vocab, &task_names);
         let skills: Vec<String> = env.spec.skills.keys().cloned().collect();
-        let mut world_types = Types::world(&vocab, skills);
-        world_types.vars.extend(task_types);
+        let world_scope = task_types
+            .into_iter()
+            .fold(Scope::world(&vocab, skills), |s, (n, t)| s.with(&n, t));
         let goal = self.checked_expr(
             &spec.goal,
             &world_scope,
-            &world_types,
-            Some("the goal"),
+            Want::Condition("the goal"),
             &mut diags,
         );
         let interjection_goals: Vec<Option<Expr>> = spec
@@ -172,20 +169,19 @@ impl Compiler {
             .flat_map(|h| h.interjections.iter())
             .map(|i| {
                 i.goal.as_ref().and_then(|g| {
-                    self.checked_expr(g, &world_scope, &world_types, Some("the goal"), &mut diags)
+                    self.checked_expr(g, &world_scope, Want::Condition("the goal"), &mut diags)
                 })
             })
             .collect();
-        let flow_scope = flow_scope(&world_scope, &format);
-        let flow_types = flow_types(world_types, &format, &feedback, &env);
-        self.check_guards(&format, &flow_scope, &flow_types, &mut diags);
+        let flow_scope = world_scope.flow(&format);
+        self.check_guards(&format, &flow_scope, &mut diags);
         let graph = self.lower_flow(
             &spec,
             &node,
             &format,
             &env,
             &feedback,
-            (&flow_scope, &flow_types),
+            &flow_scope,
             &mut diags,
         );
         if !diags.is_empty() {
@@ -273,28 +269,18 @@ impl Compiler {
         feedback
     }
 
-    /// An expression parsed, name-checked and type-checked in a scope; with
-    /// `condition`, it must be true or false (`condition` names it).
+    /// An expression parsed and checked in a scope (with diagnostics for
+    /// what is wrong); `None` only if it does not parse.
     fn checked_expr(
         &self,
         s: &Spanned<String>,
-        scope: &NameScope,
-        types: &Types,
-        condition: Option<&str>,
+        scope: &Scope,
+        want: Want,
         diags: &mut Vec<Diagnostic>,
     ) -> Option<Expr> {
         match expr::parse(&s.value) {
             Ok(e) => {
-                let mut errs = names::check(&e, scope);
-                if errs.is_empty() {
-                    match condition {
-                        Some(what) => types.condition(&e, what, &mut errs),
-                        None => {
-                            types.infer(&e, &mut errs);
-                        }
-                    }
-                }
-                for err in errs {
+                for err in check_expr(&e, scope, want) {
                     diags.push(self.lang_diag_s(s, err));
                 }
                 Some(e)
@@ -313,18 +299,12 @@ impl Compiler {
         spec: &TaskSpec,
         vocab: &Vocab,
         diags: &mut Vec<Diagnostic>,
-    ) -> (Sampler, Vec<String>, HashMap<String, Ty>) {
+    ) -> (Sampler, Vec<String>, IndexMap<String, Ty>) {
         let mut sampler = Sampler::default();
-        let mut scope = NameScope {
-            vars: vec!["objects".into(), "locations".into(), "colors".into()],
-            funcs: SAMPLER_FUNCTIONS.to_vec(),
-            vocab: Some(vocab),
-            ..NameScope::default()
-        };
-        let mut types = Types::sampler(vocab);
-        let mut defined: HashMap<String, Ty> = HashMap::new();
+        let mut scope = Scope::sampler(vocab);
+        let mut defined: IndexMap<String, Ty> = IndexMap::new();
         for (name, s) in &spec.scene.draw {
-            if let Some(e) = self.checked_expr(s, &scope, &types, None, diags) {
+            if let Some(e) = self.checked_expr(s, &scope, Want::Value, diags) {
                 for err in names::check_drawn_literals(&e, vocab)
                     .into_iter()
                     .chain(names::check_sample_counts(&e))
@@ -334,19 +314,13 @@ impl Compiler {
                 sampler.draws.push((name.clone(), e));
             }
             let ty = Ty::List(Box::new(Ty::Text(Some(Names::Object))));
-            types.vars.insert(name.clone(), ty.clone());
+            scope = scope.with(name, ty.clone());
             defined.insert(name.clone(), ty);
-            scope.vars.push(name.clone());
         }
-        let mut facts = scope.clone();
-        facts.funcs.extend(FACT_FUNCTIONS.iter().copied());
-        facts
-            .predicates
-            .extend(super::symbolic::fact_signatures(vocab));
         // An env predicate in `start` is a condition the start must meet.
-        facts.predicates.extend(vocab.predicates.iter().cloned());
+        let facts = scope.start_facts();
         for s in &spec.scene.start {
-            if let Some(e) = self.checked_expr(s, &facts, &types, None, diags) {
+            if let Some(e) = self.checked_expr(s, &facts, Want::Value, diags) {
                 if fact_shape_ok(&e, vocab) {
                     sampler.start.push(e);
                 } else {
@@ -355,20 +329,19 @@ impl Compiler {
             }
         }
         if let Some(r) = &spec.scene.require {
-            sampler.require = self.checked_expr(r, &scope, &types, Some("`require`"), diags);
+            sampler.require = self.checked_expr(r, &scope, Want::Condition("`require`"), diags);
         }
         for (name, s) in &spec.slots {
             let mut ty = Ty::Any;
-            if let Some(e) = self.checked_expr(s, &scope, &types, None, diags) {
+            if let Some(e) = self.checked_expr(s, &scope, Want::Value, diags) {
                 for err in names::check_sample_counts(&e) {
                     diags.push(self.lang_diag_s(s, err));
                 }
-                ty = types.infer(&e, &mut vec![]);
+                ty = scope.infer(&e, &mut vec![]);
                 sampler.slots.push((name.clone(), e));
             }
-            types.vars.insert(name.clone(), ty.clone());
+            scope = scope.with(name, ty.clone());
             defined.insert(name.clone(), ty);
-            scope.vars.push(name.clone());
         }
         let names = spec
             .scene
@@ -533,33 +506,12 @@ impl Compiler {
     /// Forms' `when` guards see the fields of their kind's events (every
     /// form's slots: a constant form's guard reads the same event data) and
     /// the flow scope, and are conditions.
-    fn check_guards(
-        &self,
-        format: &CompiledFormat,
-        scope: &NameScope,
-        types: &Types,
-        diags: &mut Vec<Diagnostic>,
-    ) {
+    fn check_guards(&self, format: &CompiledFormat, scope: &Scope, diags: &mut Vec<Diagnostic>) {
         for (ki, k) in format.format.kinds.iter().enumerate() {
             for (fi, f) in k.forms.iter().enumerate() {
                 if let (Some(w), Some(src)) = (&f.when, &format.when_sources[ki][fi]) {
-                    let mut s = scope.clone();
-                    let fields = || {
-                        let own = f.pattern.slots();
-                        own.chain(k.forms.iter().flat_map(|g| g.pattern.slots()))
-                    };
-                    s.vars.extend(fields().map(|x| x.name.clone()));
-                    let mut errs = names::check(w, &s);
-                    if errs.is_empty() {
-                        let mut t = types.clone();
-                        // The form's own slots last: their types win.
-                        let others = k.forms.iter().flat_map(|g| g.pattern.slots());
-                        for slot in others.chain(f.pattern.slots()) {
-                            t.vars.insert(slot.name.clone(), slot_ty(&slot.ty));
-                        }
-                        t.condition(w, "`when`", &mut errs);
-                    }
-                    for err in errs {
+                    let guard = scope.guard(k, fi);
+                    for err in check_expr(w, &guard, Want::Condition("`when`")) {
                         diags.push(self.lang_diag_s(src, err));
                     }
                 }
@@ -568,7 +520,6 @@ impl Compiler {
     }
 
     /// The flow (the task's, else the format's) lowered into the episode graph.
-    #[allow(clippy::too_many_arguments)]
     fn lower_flow(
         &self,
         spec: &TaskSpec,
@@ -576,7 +527,7 @@ impl Compiler {
         format: &CompiledFormat,
         env: &CompiledEnv,
         feedback: &[String],
-        (scope, types): (&NameScope, &Types),
+        scope: &Scope,
         diags: &mut Vec<Diagnostic>,
     ) -> Graph {
         let Some(src) = spec.flow.as_ref().or(format.flow.as_ref()) else {
@@ -612,7 +563,6 @@ impl Compiler {
             src,
             map: self.loader.sources.scalar_map(src.span, &src.value),
             scope,
-            types,
             graph: Graph::default(),
             diags: vec![],
             loops: vec![],
@@ -833,120 +783,6 @@ impl Compiler {
             }
         }
     }
-}
-
-/// What goals see: the world's names, the task's draws and slots, the
-/// world functions.
-fn world_scope<'a>(vocab: &'a Vocab, task_names: &[String]) -> NameScope<'a> {
-    let mut scope = NameScope {
-        vars: world_vars(vocab),
-        funcs: WORLD_FUNCTIONS.to_vec(),
-        kind_funcs: kind_functions(vocab),
-        vocab: Some(vocab),
-        predicates: vocab
-            .predicates
-            .iter()
-            .cloned()
-            .chain(super::symbolic::fact_signatures(vocab))
-            .collect(),
-        ..NameScope::default()
-    };
-    scope.vars.extend(task_names.iter().cloned());
-    scope
-}
-
-/// What flow conditions see: the world scope, the episode's names, and each
-/// kind as a record of its slots (the action kind also has `skill`).
-fn flow_scope<'a>(world: &NameScope<'a>, format: &CompiledFormat) -> NameScope<'a> {
-    let fmt = &format.format;
-    let mut scope = world.clone();
-    scope
-        .vars
-        .extend(["step", "max_steps", "channels", "goal"].map(String::from));
-    let mut records: HashMap<String, Vec<String>> = HashMap::new();
-    let mut forms: HashMap<String, Vec<String>> = HashMap::new();
-    for (ki, k) in fmt.kinds.iter().enumerate() {
-        let mut fields: Vec<String> = vec!["form".into(), "step".into()];
-        if fmt.roles.action == Some(ki) {
-            fields.push("skill".into());
-        }
-        for p in k.cue.iter().chain(k.forms.iter().map(|f| &f.pattern)) {
-            for s in p.slots() {
-                if !fields.contains(&s.name) {
-                    fields.push(s.name.clone());
-                }
-            }
-        }
-        scope.vars.push(k.name.clone());
-        records.insert(k.name.clone(), fields);
-        // A kind of a single `pattern:` records no form: no name compares
-        // equal to its `form` (it is `none`).
-        forms.insert(
-            k.name.clone(),
-            match k.single {
-                true => vec![],
-                false => k.forms.iter().map(|f| f.name.clone()).collect(),
-            },
-        );
-    }
-    records.insert(
-        ACT.into(),
-        vec!["ok".into(), "skill".into(), "detail".into(), "step".into()],
-    );
-    scope.vars.push(ACT.into());
-    scope.records = records;
-    scope.statement_words = flow::STATEMENT_WORDS;
-    scope.forms = forms;
-    scope
-}
-
-/// The types flow conditions see: the world's, the episode's names, each
-/// kind as a record of its slots, the act record.
-fn flow_types<'a>(
-    world: Types<'a>,
-    format: &CompiledFormat,
-    feedback: &[String],
-    env: &CompiledEnv,
-) -> Types<'a> {
-    let fmt = &format.format;
-    let mut t = world;
-    t.vars.insert("step".into(), Ty::Int);
-    t.vars.insert("max_steps".into(), Ty::Int);
-    t.vars.insert("goal".into(), Ty::Bool);
-    let mut channels: HashMap<String, Ty> = channels(&env.vocab)
-        .iter()
-        .map(|c| (c.to_string(), Ty::Bool))
-        .collect();
-    channels.insert(HUMAN_CHANNEL.into(), Ty::Bool);
-    let _ = feedback;
-    t.vars.insert("channels".into(), Ty::Record(channels));
-    for (ki, k) in fmt.kinds.iter().enumerate() {
-        let mut fields: HashMap<String, Ty> = HashMap::new();
-        fields.insert("form".into(), Ty::Text(None));
-        fields.insert("step".into(), Ty::Int);
-        if fmt.roles.action == Some(ki) {
-            fields.insert("skill".into(), Ty::Text(Some(Names::Skill)));
-        }
-        for p in k.cue.iter().chain(k.forms.iter().map(|f| &f.pattern)) {
-            for s in p.slots() {
-                fields
-                    .entry(s.name.clone())
-                    .or_insert_with(|| slot_ty(&s.ty));
-            }
-        }
-        t.vars.insert(k.name.clone(), Ty::Record(fields));
-    }
-    let act: HashMap<String, Ty> = [
-        ("ok", Ty::Bool),
-        ("skill", Ty::Text(Some(Names::Skill))),
-        ("detail", Ty::Text(None)),
-        ("step", Ty::Int),
-    ]
-    .into_iter()
-    .map(|(k, v)| (k.to_string(), v))
-    .collect();
-    t.vars.insert(ACT.into(), Ty::Record(act));
-    t
 }
 
 /// Merges a suite variant's changes into a task's YAML: `feedback:` replaced,

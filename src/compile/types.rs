@@ -3,12 +3,13 @@
 //! compared with a value that names things must name one of them
 //! (`held == 'sprit'` can never hold in an env with no sprit).
 
-use crate::env::Vocab;
+use super::scope::Scope;
+use crate::env::{Param, ValueKind};
 use crate::lang::LangError;
 use crate::lang::expr::{ArithOp, CmpOp, Expr, ExprKind, Lit};
 use crate::lang::pattern::SlotType;
 use crate::spec::types::ArgType;
-use std::collections::HashMap;
+use indexmap::IndexMap;
 
 /// What a name-valued text names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,7 +34,8 @@ pub enum Ty {
     /// Text, and what it names, if it names things of the env.
     Text(Option<Names>),
     List(Box<Ty>),
-    Record(HashMap<String, Ty>),
+    /// Fields in the order they are declared (hints list them so).
+    Record(IndexMap<String, Ty>),
     None,
     /// Not known here (a value whose type depends on the run).
     Any,
@@ -87,69 +89,7 @@ pub fn arg_ty(a: ArgType) -> Ty {
     }
 }
 
-/// Names and their types, and the env that gives names their meaning.
-#[derive(Clone, Debug)]
-pub struct Types<'a> {
-    pub vars: HashMap<String, Ty>,
-    pub vocab: &'a Vocab,
-    /// The env's skills, for `skill` literals.
-    pub skills: Vec<String>,
-    /// Predicates being checked (before the vocabulary has them).
-    pub predicates: Vec<String>,
-}
-
-impl<'a> Types<'a> {
-    /// The names every world scope has.
-    pub fn world(vocab: &'a Vocab, skills: Vec<String>) -> Types<'a> {
-        let obj = || Ty::Text(Some(Names::Object));
-        let mut vars = HashMap::new();
-        vars.insert("objects".into(), Ty::List(Box::new(obj())));
-        vars.insert(
-            "locations".into(),
-            Ty::List(Box::new(Ty::Text(Some(Names::Location)))),
-        );
-        vars.insert("held".into(), obj());
-        vars.insert("robot".into(), Ty::Text(Some(Names::Location)));
-        for k in vocab.kinds.keys() {
-            vars.insert(Vocab::plural(k), Ty::List(Box::new(obj())));
-        }
-        if vocab.backend == crate::spec::types::Backend::Process {
-            for (k, t) in [
-                ("success", Ty::Bool),
-                ("done", Ty::Bool),
-                ("score", Ty::Num),
-                ("reward", Ty::Num),
-                ("env_task", Ty::Text(None)),
-            ] {
-                vars.insert(k.into(), t);
-            }
-        }
-        Types {
-            vars,
-            vocab,
-            skills,
-            predicates: vec![],
-        }
-    }
-
-    /// An env-defined predicate.
-    fn is_predicate(&self, name: &str) -> bool {
-        self.predicates.iter().any(|p| p == name)
-            || self.vocab.predicates.iter().any(|p| p.name == name)
-            || self.vocab.facts.contains_key(name)
-    }
-
-    /// The names a scene sampler sees.
-    pub fn sampler(vocab: &'a Vocab) -> Types<'a> {
-        let mut t = Types::world(vocab, vec![]);
-        t.vars.retain(|k, _| k == "objects" || k == "locations");
-        t.vars.insert(
-            "colors".into(),
-            Ty::List(Box::new(Ty::Text(Some(Names::Color)))),
-        );
-        t
-    }
-
+impl Scope<'_> {
     /// The type of an expression; literal problems go to `errs`.
     pub fn infer(&self, e: &Expr, errs: &mut Vec<LangError>) -> Ty {
         let mut locals = vec![];
@@ -200,11 +140,7 @@ impl<'a> Types<'a> {
             }
             ExprKind::Call(name, args) => {
                 let tys: Vec<Ty> = args.iter().map(|a| self.ty(a, locals, errs)).collect();
-                if self.is_predicate(name) {
-                    Ty::Bool
-                } else {
-                    call_ty(name, &tys, self.vocab)
-                }
+                self.call_ty(name, &tys)
             }
             ExprKind::List(items) => {
                 let tys: Vec<Ty> = items.iter().map(|a| self.ty(a, locals, errs)).collect();
@@ -400,24 +336,32 @@ fn article(w: &str) -> &'static str {
     }
 }
 
-/// The type a function returns for arguments of these types.
-fn call_ty(name: &str, args: &[Ty], vocab: &Vocab) -> Ty {
-    let obj = || Ty::Text(Some(Names::Object));
+/// The type of a name-valued thing of this kind.
+pub fn names_ty(p: Param) -> Option<Names> {
+    Some(match p {
+        Param::Object => Names::Object,
+        Param::Location => Names::Location,
+        Param::Place => Names::Place,
+        Param::Drawer => Names::Drawer,
+        Param::Color => Names::Color,
+        Param::Kind => Names::Kind,
+        Param::Category => Names::Category,
+        Param::Tag | Param::Any => return None,
+    })
+}
+
+/// The type of a value of this kind (`args`: the call's argument types,
+/// for what depends on them).
+pub fn kind_ty(k: ValueKind, args: &[Ty]) -> Ty {
     let first = args.first().cloned().unwrap_or(Ty::Any);
-    match name {
-        "on" | "in" | "at" | "stacked" | "is" | "open" | "distinct" | "goal" => Ty::Bool,
-        "color" => Ty::Text(Some(Names::Color)),
-        "kind" => Ty::Text(Some(Names::Kind)),
-        "location_of" => Ty::Text(Some(Names::Location)),
-        "bottom" => obj(),
-        "tagged" => Ty::List(Box::new(Ty::Text(Some(Names::Location)))),
-        "len" => Ty::Int,
-        "name" => Ty::Text(None),
-        "of_kind" | "in_category" | "colored" => Ty::List(Box::new(obj())),
-        "colors_of" => Ty::List(Box::new(Ty::Text(Some(Names::Color)))),
-        "sample" | "shuffle" => first,
-        "choice" => first.element(),
-        k if vocab.kinds.get(k).is_some_and(|k| k.colored) => obj(),
-        _ => Ty::Any,
+    match k {
+        ValueKind::Bool => Ty::Bool,
+        ValueKind::Int => Ty::Int,
+        ValueKind::Num => Ty::Num,
+        ValueKind::Text => Ty::Text(None),
+        ValueKind::Name(p) => Ty::Text(names_ty(p)),
+        ValueKind::Names(p) => Ty::List(Box::new(Ty::Text(names_ty(p)))),
+        ValueKind::FirstArg => first,
+        ValueKind::ItemOfFirstArg => first.element(),
     }
 }

@@ -200,7 +200,30 @@ pub enum Param {
     Tag,
 }
 
-/// A function signature: name, parameters, how many are optional.
+/// What a function returns or a world name holds, for the type checker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ValueKind {
+    /// True or false.
+    Bool,
+    Int,
+    /// A number (integer or not).
+    Num,
+    /// Text that names nothing in particular.
+    Text,
+    /// A name of what the parameter kind names (an object, a color, ...).
+    Name(Param),
+    /// A list of such names.
+    Names(Param),
+    /// A value of the first argument's type (`sample`, `shuffle`).
+    FirstArg,
+    /// An item of the first argument's list (`choice`).
+    ItemOfFirstArg,
+}
+
+/// A function signature: name, parameters, how many are optional, what it
+/// returns. Each one has an implementation (the world's, the sampler's or
+/// the evaluator's builtins) and an entry in docs/language.md; the tests
+/// hold both to this table.
 #[derive(Clone, Copy, Debug)]
 pub struct Signature {
     /// Function name.
@@ -209,6 +232,8 @@ pub struct Signature {
     pub params: &'static [Param],
     /// How many trailing parameters may be left out.
     pub optional: usize,
+    /// What it returns.
+    pub returns: ValueKind,
     /// What it does (for hints and docs).
     pub doc: &'static str,
 }
@@ -217,15 +242,42 @@ const fn sig(
     name: &'static str,
     params: &'static [Param],
     optional: usize,
+    returns: ValueKind,
     doc: &'static str,
 ) -> Signature {
     Signature {
         name,
         params,
         optional,
+        returns,
         doc,
     }
 }
+
+/// Functions every scope has (the evaluator implements them).
+pub const BUILTIN_FUNCTIONS: &[Signature] = &[
+    sig(
+        "len",
+        &[Param::Any],
+        0,
+        ValueKind::Int,
+        "the number of items of a list (or characters of a text)",
+    ),
+    sig(
+        "distinct",
+        &[Param::Any],
+        0,
+        ValueKind::Bool,
+        "no item of the list is there twice",
+    ),
+    sig(
+        "name",
+        &[Param::Any],
+        0,
+        ValueKind::Text,
+        "an object's or location's name as text",
+    ),
+];
 
 /// Functions of the scene sampler (draws, start facts, requirements, slots).
 pub const SAMPLER_FUNCTIONS: &[Signature] = &[
@@ -233,35 +285,35 @@ pub const SAMPLER_FUNCTIONS: &[Signature] = &[
         "of_kind",
         &[Param::Kind],
         0,
-        "every vocabulary object of a kind",
+        ValueKind::Names(Param::Object), "every vocabulary object of a kind",
     ),
     sig(
         "in_category",
         &[Param::Category],
         0,
-        "every vocabulary object in a category",
+        ValueKind::Names(Param::Object), "every vocabulary object in a category",
     ),
-    sig("tagged", &[Param::Tag], 0, "every location with a tag"),
+    sig("tagged", &[Param::Tag], 0, ValueKind::Names(Param::Location), "every location with a tag"),
     sig(
         "sample",
         &[Param::Any, Param::Any, Param::Any],
         1,
-        "sample(list, n) or sample(list, min, max): distinct random items",
+        ValueKind::FirstArg, "sample(list, n) or sample(list, min, max): distinct random items",
     ),
-    sig("choice", &[Param::Any], 0, "one random item"),
-    sig("shuffle", &[Param::Any], 0, "the items in random order"),
-    sig("color", &[Param::Object], 0, "an object's color"),
+    sig("choice", &[Param::Any], 0, ValueKind::ItemOfFirstArg, "one random item"),
+    sig("shuffle", &[Param::Any], 0, ValueKind::FirstArg, "the items in random order"),
+    sig("color", &[Param::Object], 0, ValueKind::Name(Param::Color), "an object's color"),
     sig(
         "colors_of",
         &[Param::Any],
         0,
-        "the colors of a list of objects",
+        ValueKind::Names(Param::Color), "the colors of a list of objects",
     ),
     sig(
         "colored",
         &[Param::Kind, Param::Any],
         0,
-        "the objects of a kind in the given colors",
+        ValueKind::Names(Param::Object), "the objects of a kind in the given colors",
     ),
 ];
 
@@ -271,19 +323,19 @@ pub const FACT_FUNCTIONS: &[Signature] = &[
         "on",
         &[Param::Object, Param::Place],
         0,
-        "start fact: a on b",
+        ValueKind::Bool, "start fact: a on b",
     ),
     sig(
         "in",
         &[Param::Object, Param::Place],
         0,
-        "start fact: a in b",
+        ValueKind::Bool, "start fact: a in b",
     ),
     sig(
         "at",
         &[Param::Object, Param::Place],
         0,
-        "start fact: a at a location",
+        ValueKind::Bool, "start fact: a at a location",
     ),
 ];
 
@@ -293,59 +345,71 @@ pub const WORLD_FUNCTIONS: &[Signature] = &[
         "on",
         &[Param::Object, Param::Place],
         0,
-        "a rests on b (the paper's success rule)",
+        ValueKind::Bool, "a rests on b (the paper's success rule)",
     ),
     sig(
         "in",
         &[Param::Object, Param::Place],
         0,
-        "a is in b (a bowl, a drawer)",
+        ValueKind::Bool, "a is in b (a bowl, a drawer)",
     ),
     sig(
         "at",
         &[Param::Object, Param::Place],
         0,
-        "a is at a location",
+        ValueKind::Bool, "a is at a location",
     ),
-    sig("stacked", &[Param::Any], 0, "the objects form one tower"),
+    sig("stacked", &[Param::Any], 0, ValueKind::Bool, "the objects form one tower"),
     sig(
         "is",
         &[Param::Object, Param::Category],
         0,
-        "an object is in a category",
+        ValueKind::Bool, "an object is in a category",
     ),
-    sig("color", &[Param::Object], 0, "an object's color"),
-    sig("kind", &[Param::Object], 0, "an object's kind"),
-    sig("tagged", &[Param::Tag], 0, "every location with a tag"),
-    sig("open", &[Param::Drawer], 0, "a drawer is open"),
-    sig("bottom", &[Param::Any], 0, "the lowest object of a tower"),
+    sig("color", &[Param::Object], 0, ValueKind::Name(Param::Color), "an object's color"),
+    sig("kind", &[Param::Object], 0, ValueKind::Name(Param::Kind), "an object's kind"),
+    sig("tagged", &[Param::Tag], 0, ValueKind::Names(Param::Location), "every location with a tag"),
+    sig("open", &[Param::Drawer], 0, ValueKind::Bool, "a drawer is open"),
+    sig("bottom", &[Param::Any], 0, ValueKind::Name(Param::Object), "the lowest object of a tower"),
     sig(
         "location_of",
         &[Param::Object],
         0,
-        "the named location an object is at, or none",
+        ValueKind::Name(Param::Location), "the named location an object is at, or none",
     ),
 ];
 
 /// What a process env reports after every answer, readable in goals and
 /// conditions (`goal: "success"`, `stop if done`), and the task text it gives.
-pub const PROCESS_FACTS: &[&str] = &["success", "done", "score", "reward", "env_task"];
+pub const PROCESS_FACTS: &[(&str, ValueKind)] = &[
+    ("success", ValueKind::Bool),
+    ("done", ValueKind::Bool),
+    ("score", ValueKind::Num),
+    ("reward", ValueKind::Num),
+    ("env_task", ValueKind::Text),
+];
 
-/// Names of the world state every backend offers.
-pub fn world_vars(vocab: &Vocab) -> Vec<String> {
+/// Names of the world state every backend offers, with what each holds.
+/// (`World::var` gives their values.)
+pub fn world_vars(vocab: &Vocab) -> Vec<(String, ValueKind)> {
     let mut v = vec![
-        "objects".to_string(),
-        "locations".to_string(),
-        "held".to_string(),
-        "robot".to_string(),
+        ("objects".to_string(), ValueKind::Names(Param::Object)),
+        ("locations".to_string(), ValueKind::Names(Param::Location)),
+        ("held".to_string(), ValueKind::Name(Param::Object)),
+        ("robot".to_string(), ValueKind::Name(Param::Location)),
     ];
     if vocab.backend == Backend::Process {
-        v.extend(PROCESS_FACTS.iter().map(|s| s.to_string()));
+        v.extend(PROCESS_FACTS.iter().map(|(s, k)| (s.to_string(), *k)));
     }
     for k in vocab.kinds.keys() {
-        v.push(Vocab::plural(k));
+        v.push((Vocab::plural(k), ValueKind::Names(Param::Object)));
     }
     v
+}
+
+/// Whether the world offers a name.
+pub fn is_world_var(vocab: &Vocab, name: &str) -> bool {
+    world_vars(vocab).iter().any(|(v, _)| v == name)
 }
 
 /// Per-kind functions: `bowl(color)` is the bowl of that color.

@@ -427,9 +427,6 @@ pub fn combine(op: ArithOp, x: &Value, y: &Value) -> Result<Value, String> {
     })
 }
 
-/// Functions every scope has: `len`, `distinct`, `name`.
-pub const BUILTINS: &[(&str, usize)] = &[("len", 1), ("distinct", 1), ("name", 1)];
-
 /// A builtin function's value (`None`: no builtin of that name takes these arguments).
 pub fn builtin(name: &str, args: &[Value]) -> Option<Result<Value, String>> {
     Some(match (name, args) {
