@@ -5,7 +5,9 @@
 
 use super::scope::{PredicateSig, Scope, Want, check_expr};
 use super::{Compiler, node_at};
-use crate::env::{BUILTIN_FUNCTIONS, Predicate, Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions};
+use crate::env::{
+    BUILTIN_FUNCTIONS, Predicate, Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions,
+};
 use crate::error::Diagnostic;
 use crate::lang::expr::{self, Expr, ExprKind};
 use crate::spec::types::EnvSpec;
@@ -173,15 +175,17 @@ fn bad_name(name: &str, vocab: &Vocab) -> Option<String> {
     if RESERVED.contains(&name) {
         return Some("is a word of the expression language".into());
     }
-    if WORLD_FUNCTIONS.iter().chain(BUILTIN_FUNCTIONS).any(|f| f.name == name) {
+    if WORLD_FUNCTIONS
+        .iter()
+        .chain(BUILTIN_FUNCTIONS)
+        .any(|f| f.name == name)
+    {
         return Some(format!("would hide the built-in function `{name}`"));
     }
     if vocab.facts.contains_key(name) {
         return Some(format!("has the name of the declared fact `{name}`"));
     }
-    if kind_functions(vocab).iter().any(|k| k == name)
-        || is_world_var(vocab, name)
-    {
+    if kind_functions(vocab).iter().any(|k| k == name) || is_world_var(vocab, name) {
         return Some(format!("would hide the world's `{name}`"));
     }
     None

@@ -6,9 +6,9 @@
 //! [`check_expr`], that every compiler pass calls: the names first, then,
 //! when they are all known, the types.
 
+use super::CompiledFormat;
 use super::names;
 use super::types::{Names, Ty, arg_ty, kind_ty, slot_ty};
-use super::CompiledFormat;
 use crate::env::{
     BUILTIN_FUNCTIONS, FACT_FUNCTIONS, HUMAN_CHANNEL, Param, Predicate, SAMPLER_FUNCTIONS,
     Signature, Vocab, WORLD_FUNCTIONS, channels, kind_functions, world_vars,
@@ -170,9 +170,7 @@ impl<'a> Scope<'a> {
 
     /// This scope with typed parameters as names.
     pub fn with_params(self, params: &[(String, ArgType)]) -> Scope<'a> {
-        params
-            .iter()
-            .fold(self, |s, (p, t)| s.with(p, arg_ty(*t)))
+        params.iter().fold(self, |s, (p, t)| s.with(p, arg_ty(*t)))
     }
 
     /// Whether a name is one of this scope's.

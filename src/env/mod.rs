@@ -285,35 +285,64 @@ pub const SAMPLER_FUNCTIONS: &[Signature] = &[
         "of_kind",
         &[Param::Kind],
         0,
-        ValueKind::Names(Param::Object), "every vocabulary object of a kind",
+        ValueKind::Names(Param::Object),
+        "every vocabulary object of a kind",
     ),
     sig(
         "in_category",
         &[Param::Category],
         0,
-        ValueKind::Names(Param::Object), "every vocabulary object in a category",
+        ValueKind::Names(Param::Object),
+        "every vocabulary object in a category",
     ),
-    sig("tagged", &[Param::Tag], 0, ValueKind::Names(Param::Location), "every location with a tag"),
+    sig(
+        "tagged",
+        &[Param::Tag],
+        0,
+        ValueKind::Names(Param::Location),
+        "every location with a tag",
+    ),
     sig(
         "sample",
         &[Param::Any, Param::Any, Param::Any],
         1,
-        ValueKind::FirstArg, "sample(list, n) or sample(list, min, max): distinct random items",
+        ValueKind::FirstArg,
+        "sample(list, n) or sample(list, min, max): distinct random items",
     ),
-    sig("choice", &[Param::Any], 0, ValueKind::ItemOfFirstArg, "one random item"),
-    sig("shuffle", &[Param::Any], 0, ValueKind::FirstArg, "the items in random order"),
-    sig("color", &[Param::Object], 0, ValueKind::Name(Param::Color), "an object's color"),
+    sig(
+        "choice",
+        &[Param::Any],
+        0,
+        ValueKind::ItemOfFirstArg,
+        "one random item",
+    ),
+    sig(
+        "shuffle",
+        &[Param::Any],
+        0,
+        ValueKind::FirstArg,
+        "the items in random order",
+    ),
+    sig(
+        "color",
+        &[Param::Object],
+        0,
+        ValueKind::Name(Param::Color),
+        "an object's color",
+    ),
     sig(
         "colors_of",
         &[Param::Any],
         0,
-        ValueKind::Names(Param::Color), "the colors of a list of objects",
+        ValueKind::Names(Param::Color),
+        "the colors of a list of objects",
     ),
     sig(
         "colored",
         &[Param::Kind, Param::Any],
         0,
-        ValueKind::Names(Param::Object), "the objects of a kind in the given colors",
+        ValueKind::Names(Param::Object),
+        "the objects of a kind in the given colors",
     ),
 ];
 
@@ -323,19 +352,22 @@ pub const FACT_FUNCTIONS: &[Signature] = &[
         "on",
         &[Param::Object, Param::Place],
         0,
-        ValueKind::Bool, "start fact: a on b",
+        ValueKind::Bool,
+        "start fact: a on b",
     ),
     sig(
         "in",
         &[Param::Object, Param::Place],
         0,
-        ValueKind::Bool, "start fact: a in b",
+        ValueKind::Bool,
+        "start fact: a in b",
     ),
     sig(
         "at",
         &[Param::Object, Param::Place],
         0,
-        ValueKind::Bool, "start fact: a at a location",
+        ValueKind::Bool,
+        "start fact: a at a location",
     ),
 ];
 
@@ -345,37 +377,78 @@ pub const WORLD_FUNCTIONS: &[Signature] = &[
         "on",
         &[Param::Object, Param::Place],
         0,
-        ValueKind::Bool, "a rests on b (the paper's success rule)",
+        ValueKind::Bool,
+        "a rests on b (the paper's success rule)",
     ),
     sig(
         "in",
         &[Param::Object, Param::Place],
         0,
-        ValueKind::Bool, "a is in b (a bowl, a drawer)",
+        ValueKind::Bool,
+        "a is in b (a bowl, a drawer)",
     ),
     sig(
         "at",
         &[Param::Object, Param::Place],
         0,
-        ValueKind::Bool, "a is at a location",
+        ValueKind::Bool,
+        "a is at a location",
     ),
-    sig("stacked", &[Param::Any], 0, ValueKind::Bool, "the objects form one tower"),
+    sig(
+        "stacked",
+        &[Param::Any],
+        0,
+        ValueKind::Bool,
+        "the objects form one tower",
+    ),
     sig(
         "is",
         &[Param::Object, Param::Category],
         0,
-        ValueKind::Bool, "an object is in a category",
+        ValueKind::Bool,
+        "an object is in a category",
     ),
-    sig("color", &[Param::Object], 0, ValueKind::Name(Param::Color), "an object's color"),
-    sig("kind", &[Param::Object], 0, ValueKind::Name(Param::Kind), "an object's kind"),
-    sig("tagged", &[Param::Tag], 0, ValueKind::Names(Param::Location), "every location with a tag"),
-    sig("open", &[Param::Drawer], 0, ValueKind::Bool, "a drawer is open"),
-    sig("bottom", &[Param::Any], 0, ValueKind::Name(Param::Object), "the lowest object of a tower"),
+    sig(
+        "color",
+        &[Param::Object],
+        0,
+        ValueKind::Name(Param::Color),
+        "an object's color",
+    ),
+    sig(
+        "kind",
+        &[Param::Object],
+        0,
+        ValueKind::Name(Param::Kind),
+        "an object's kind",
+    ),
+    sig(
+        "tagged",
+        &[Param::Tag],
+        0,
+        ValueKind::Names(Param::Location),
+        "every location with a tag",
+    ),
+    sig(
+        "open",
+        &[Param::Drawer],
+        0,
+        ValueKind::Bool,
+        "a drawer is open",
+    ),
+    sig(
+        "bottom",
+        &[Param::Any],
+        0,
+        ValueKind::Name(Param::Object),
+        "the lowest object of a tower",
+    ),
     sig(
         "location_of",
         &[Param::Object],
         0,
-        ValueKind::Name(Param::Location), "the named location an object is at, or none",
+        ValueKind::Name(Param::Location),
+        "the named location an object is at, or none",
     ),
 ];
 
@@ -700,5 +773,99 @@ pub fn resolve_name<'a>(
         None
     } else {
         Some(first)
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::lang::evaluator::{Value, builtin};
+
+    /// An env with nothing in it.
+    pub(crate) fn empty_vocab() -> Vocab {
+        Vocab {
+            backend: Backend::Symbolic,
+            objects: IndexMap::new(),
+            kinds: IndexMap::new(),
+            colors: IndexMap::new(),
+            locations: IndexMap::new(),
+            categories: vec![],
+            drawers: vec![],
+            tags: vec![],
+            channels: IndexMap::new(),
+            predicates: vec![],
+            facts: IndexMap::new(),
+            symbolic: None,
+        }
+    }
+
+    /// Every list of arguments of an allowed count, each argument one
+    /// value of every type: a function with an implementation takes at
+    /// least one of them.
+    pub(crate) fn arg_lists(sig: &Signature) -> Vec<Vec<Value>> {
+        let one = [
+            Value::Obj("a".into()),
+            Value::Str("red".into()),
+            Value::Int(1),
+            Value::List(vec![]),
+        ];
+        let mut out = vec![];
+        for n in sig.params.len() - sig.optional..=sig.params.len() {
+            let mut lists: Vec<Vec<Value>> = vec![vec![]];
+            for _ in 0..n {
+                lists = lists
+                    .into_iter()
+                    .flat_map(|l| {
+                        one.iter().map(move |v| {
+                            let mut l = l.clone();
+                            l.push(v.clone());
+                            l
+                        })
+                    })
+                    .collect();
+            }
+            out.extend(lists);
+        }
+        out
+    }
+
+    #[test]
+    fn every_world_and_fact_function_has_an_implementation() {
+        let world = world::World::new(std::sync::Arc::new(empty_vocab()), &[]);
+        let implemented = |s: &Signature| {
+            arg_lists(s)
+                .iter()
+                .any(|a| world.call_pure(s.name, a).is_some())
+        };
+        for s in WORLD_FUNCTIONS.iter().chain(FACT_FUNCTIONS) {
+            assert!(
+                implemented(s),
+                "`{}` has no implementation in World",
+                s.name
+            );
+        }
+        let none = sig("no_such", &[Param::Any], 0, ValueKind::Bool, "");
+        assert!(!implemented(&none));
+    }
+
+    #[test]
+    fn every_world_name_has_a_value() {
+        let vocab = empty_vocab();
+        let world = world::World::new(std::sync::Arc::new(empty_vocab()), &[]);
+        for (name, _) in world_vars(&vocab) {
+            assert!(
+                world.var(&name).is_some(),
+                "the world gives `{name}` no value"
+            );
+        }
+        assert!(world.var("no_such").is_none());
+    }
+
+    #[test]
+    fn every_builtin_has_an_implementation() {
+        for s in BUILTIN_FUNCTIONS {
+            let found = arg_lists(s).iter().any(|a| builtin(s.name, a).is_some());
+            assert!(found, "`{}` has no implementation in the evaluator", s.name);
+        }
     }
 }

@@ -530,3 +530,27 @@ impl Scene {
         w
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::env::SAMPLER_FUNCTIONS;
+    use crate::env::tests::{arg_lists, empty_vocab};
+
+    #[test]
+    fn every_sampler_function_has_an_implementation() {
+        let vocab = empty_vocab();
+        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        let names = IndexMap::new();
+        let mut scope = SamplerScope {
+            vocab: &vocab,
+            rng: &mut rng,
+            names: &names,
+        };
+        for s in SAMPLER_FUNCTIONS {
+            let found = arg_lists(s).iter().any(|a| scope.call(s.name, a).is_some());
+            assert!(found, "`{}` has no implementation in the sampler", s.name);
+        }
+        assert!(scope.call("no_such", &[Value::Int(1)]).is_none());
+    }
+}
