@@ -20,7 +20,7 @@ pub(crate) fn terminal_skill<'a>(fmt: &'a Format, env: &'a EnvSpec) -> Option<&'
     }
     env.skills
         .iter()
-        .find(|(n, args)| args.is_empty() && matches!(n.as_str(), "done" | "stop"))
+        .find(|(n, args)| args.is_empty() && crate::env::is_terminal_skill(n))
         .map(|(n, _)| n.as_str())
 }
 

@@ -477,25 +477,7 @@ impl Compiler {
         let Some(t) = &spec.prompt else {
             return DEFAULT_PROMPT.to_string();
         };
-        self.check_template(t, diags);
-        match crate::prompt::template_variables(&t.value) {
-            Ok(vars) => {
-                for v in vars.iter().filter(|v| !PROMPT_VARS.contains(&v.as_str())) {
-                    let at = find_word(&t.value, v).unwrap_or(0);
-                    let e = LangError::new(
-                        format!("undefined template variable `{v}`"),
-                        (at, at + v.len()),
-                    )
-                    .hint(names_hint(v, "variables", PROMPT_VARS));
-                    diags.push(self.lang_diag_s(t, e));
-                }
-            }
-            Err((msg, range)) => {
-                let r = range.map(|r| (r.start, r.end)).unwrap_or((0, 0));
-                let e = LangError::new(format!("template syntax: {msg}"), r);
-                diags.push(self.lang_diag_s(t, e));
-            }
-        }
+        self.check_template_vars(t, PROMPT_VARS, "variables", diags);
         t.value.clone()
     }
 
@@ -712,6 +694,36 @@ impl Compiler {
 
 impl Compiler {
     /// Unknown filters and tests, and recursive macros, of a template.
+    /// A template's syntax and filters (as `check_template`), and every
+    /// variable it reads one of `known` (`noun` names them in hints).
+    pub(super) fn check_template_vars(
+        &self,
+        t: &Spanned<String>,
+        known: &[&str],
+        noun: &str,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        self.check_template(t, diags);
+        match crate::prompt::template_variables(&t.value) {
+            Ok(vars) => {
+                for v in vars.iter().filter(|v| !known.contains(&v.as_str())) {
+                    let at = find_word(&t.value, v).unwrap_or(0);
+                    let e = LangError::new(
+                        format!("undefined template variable `{v}`"),
+                        (at, at + v.len()),
+                    )
+                    .hint(names_hint(v, noun, known));
+                    diags.push(self.lang_diag_s(t, e));
+                }
+            }
+            Err((msg, range)) => {
+                let r = range.map(|r| (r.start, r.end)).unwrap_or((0, 0));
+                let e = LangError::new(format!("template syntax: {msg}"), r);
+                diags.push(self.lang_diag_s(t, e));
+            }
+        }
+    }
+
     pub(super) fn check_template(&self, t: &Spanned<String>, diags: &mut Vec<Diagnostic>) {
         for p in crate::prompt::template::problems(&t.value) {
             let mut e = LangError::new(p.message, (p.range.start, p.range.end));

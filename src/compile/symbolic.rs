@@ -75,7 +75,7 @@ impl Compiler {
         self.check_fact_names(spec, node, vocab, diags);
         let skill_names: Vec<&str> = spec.skills.keys().map(String::as_str).collect();
         for (skill, args) in &spec.skills {
-            if !spec.actions.contains_key(skill) && !matches!(skill.as_str(), "done" | "stop") {
+            if !spec.actions.contains_key(skill) && !crate::env::is_terminal_skill(skill) {
                 let span = key_at(node, &["skills", skill])
                     .map(|n| n.span)
                     .unwrap_or(node.span);

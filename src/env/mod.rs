@@ -557,6 +557,20 @@ pub fn implemented_skills(
     }
 }
 
+/// The skills that end an episode by their name when they take no
+/// arguments (a format's `roles: {done: FORM}` names another); they change
+/// nothing in the world.
+pub const TERMINAL_SKILLS: &[&str] = &["done", "stop"];
+
+/// Whether a skill ends the episode by its name (see [`TERMINAL_SKILLS`]).
+pub fn is_terminal_skill(skill: &str) -> bool {
+    TERMINAL_SKILLS.contains(&skill)
+}
+
+/// The SayCan affordance of ending the episode, in every backend: low, so
+/// that ending wins only when no other action is feasible.
+pub const TERMINAL_AFFORDANCE: f64 = 0.2;
+
 /// The channel that `ask human` and `listen human` need.
 pub const HUMAN_CHANNEL: &str = "human";
 
@@ -668,8 +682,20 @@ impl std::error::Error for EnvError {}
 pub struct ObserveContext {
     /// The last executed action's result.
     pub last: Option<ActResult>,
-    /// Sub-goals: (sentence as written, predicate, a, b).
-    pub goals: Vec<(String, String, String, String)>,
+    /// The planner's sub-goals.
+    pub goals: Vec<SubGoal>,
+}
+
+/// A sub-goal sentence the planner wrote, read with a format's relation
+/// patterns: `relation(a, b)`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SubGoal {
+    /// The sentence as written.
+    pub sentence: String,
+    /// `on`, `in`, `at`, or an env predicate of two parameters.
+    pub relation: String,
+    pub a: String,
+    pub b: String,
 }
 
 /// An environment backend running one episode.

@@ -399,7 +399,7 @@ fn ground(
 
 /// The terminal skills, which change nothing.
 fn terminal(skill: &str) -> bool {
-    matches!(skill, "done" | "stop")
+    super::is_terminal_skill(skill)
 }
 
 impl SymbolicEnv {
@@ -583,7 +583,7 @@ impl Environment for SymbolicEnv {
 
     fn affordance(&self, a: &Action) -> f64 {
         if terminal(&a.skill) {
-            return 0.2;
+            return super::TERMINAL_AFFORDANCE;
         }
         let affordable = match self.spec.policy.affordance.unwrap_or_default() {
             Affordance::Preconditions => self.model_step(&self.world, a).is_ok(),

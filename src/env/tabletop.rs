@@ -18,13 +18,12 @@ use std::sync::Arc;
 
 /// The shape of an object's kind.
 pub fn shape(w: &World, name: &str) -> Option<Shape> {
-    let o = w.vocab.objects.get(name)?;
-    w.vocab.kinds.get(o.kind.as_ref()?)?.shape
+    w.shape(name)
 }
 
 /// True for bowls and plates: things go in or on them and they are not picked.
 pub fn is_container(w: &World, name: &str) -> bool {
-    matches!(shape(w, name), Some(Shape::Bowl | Shape::Plate))
+    w.is_container(name)
 }
 
 pub(crate) fn is_fixed(w: &World, name: &str) -> bool {
@@ -58,7 +57,7 @@ pub(crate) fn top_of(w: &World, name: &str) -> String {
 /// The noise-free effect of pick-and-place, or why it cannot happen.
 pub fn apply(w: &World, a: &Action) -> Result<World, EnvError> {
     match a.skill.as_str() {
-        "done" | "stop" => Ok(w.clone()),
+        s if super::is_terminal_skill(s) => Ok(w.clone()),
         "pick_place" => {
             let Some(pick) = w.resolve_object(a.arg("pick")) else {
                 return Err(EnvError::Inapplicable(format!(
@@ -897,8 +896,8 @@ impl Environment for PhysicsTabletop {
                 let done: Vec<String> = ctx
                     .goals
                     .iter()
-                    .filter(|(_, pred, a, b)| self.world.relation_holds(pred, a, b))
-                    .map(|(s, ..)| s.clone())
+                    .filter(|g| self.world.relation_holds(&g.relation, &g.a, &g.b))
+                    .map(|g| g.sentence.clone())
                     .collect();
                 let mut data = Map::new();
                 data.insert("done".into(), done.into());
@@ -931,7 +930,7 @@ impl Environment for PhysicsTabletop {
 
     fn affordance(&self, a: &Action) -> f64 {
         match a.skill.as_str() {
-            "done" | "stop" => 0.2,
+            s if super::is_terminal_skill(s) => super::TERMINAL_AFFORDANCE,
             _ => {
                 let known = |v: &str| {
                     self.world.resolve_object(v).is_some()

@@ -289,6 +289,19 @@ impl Scope for World {
 }
 
 impl World {
+    /// The shape of an object's kind, if it has one.
+    pub fn shape(&self, name: &str) -> Option<crate::spec::types::Shape> {
+        let o = self.vocab.objects.get(name)?;
+        self.vocab.kinds.get(o.kind.as_ref()?)?.shape
+    }
+
+    /// True for bowls and plates: things go in or on them (and what is in
+    /// or on them can be seen), and they are not picked.
+    pub fn is_container(&self, name: &str) -> bool {
+        use crate::spec::types::Shape;
+        matches!(self.shape(name), Some(Shape::Bowl | Shape::Plate))
+    }
+
     /// The value of a name of the world's scope.
     pub fn var(&self, name: &str) -> Option<Value> {
         if let Some(v) = self.names.get(name) {

@@ -108,7 +108,11 @@ pub fn next_text(
     }
     let action = match cache.next(model, belief, goal)? {
         Some(a) => a,
-        None => Action::new(task.terminal_skill().unwrap_or("done"), &[]),
+        None => Action::new(
+            task.terminal_skill()
+                .unwrap_or(crate::env::TERMINAL_SKILLS[0]),
+            &[],
+        ),
     };
     Ok(task
         .action_text(kind, req.suffixes, &action)

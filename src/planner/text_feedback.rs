@@ -18,6 +18,7 @@ use super::lines::next_text;
 use super::search::PlanCache;
 use super::{Completion, PlanRequest, Planner, PlannerError};
 use crate::env::world::{Placed, Support, World};
+use crate::env::{Action, SubGoal};
 use crate::lang::evaluator::Value;
 use crate::record::ACT;
 use crate::record::Event;
@@ -75,6 +76,56 @@ fn forget(world: &mut World, unseen: &[Placed]) {
     }
 }
 
+/// The objects an action names (its arguments that are objects of the belief).
+fn touched(belief: &World, action: &Action) -> Vec<String> {
+    action
+        .args
+        .values()
+        .filter_map(|v| belief.resolve_object(v))
+        .map(str::to_string)
+        .collect()
+}
+
+/// Whether the robot would see an object where it is: at its location, not
+/// held, not shut inside a closed container.
+fn in_view(w: &World, name: &str) -> bool {
+    let Some(here) = w.robot.as_deref() else {
+        return false;
+    };
+    let shut_away = matches!(
+        w.object(name).map(|o| &o.support),
+        Some(Support::Inside(c)) if !w.open.iter().any(|d| d.eq_ignore_ascii_case(c))
+    );
+    w.held.as_deref() != Some(name) && !shut_away && w.base_location(name).as_deref() == Some(here)
+}
+
+/// Whether the model moves an object (to another support, or into the hand).
+fn moves(before: &World, after: &World, name: &str) -> bool {
+    let held = |w: &World| w.held.as_deref() == Some(name);
+    let support = |w: &World| w.object(name).map(|o| o.support.clone());
+    held(before) != held(after) || support(before) != support(after)
+}
+
+/// The objects the model's outcome covers that were not covered before:
+/// something comes to rest on them and they are not containers (what is in
+/// a bowl or on a plate is seen, and so is the bowl).
+fn covered(before: &World, after: &World) -> Vec<String> {
+    let under = |w: &World| -> Vec<String> {
+        w.objects
+            .iter()
+            .filter_map(|o| match &o.support {
+                Support::Object(b) if !w.is_container(b) => Some(b.clone()),
+                _ => None,
+            })
+            .collect()
+    };
+    let was = under(before);
+    under(after)
+        .into_iter()
+        .filter(|b| !was.contains(b))
+        .collect()
+}
+
 fn is_visible(e: &Event) -> bool {
     !e.silent && e.kind != ACT
 }
@@ -111,10 +162,14 @@ impl TextFeedback {
         self.seen = req.events.len();
         let fmt = &req.task.format.format;
         // The planner's own sub-goal list, if it wrote one.
-        let goals: Vec<(String, String, String, String)> = fmt
+        let goals: Vec<SubGoal> = fmt
             .subgoals(req.events)
             .into_iter()
-            .map(|(s, p, a, b)| (s, p, a.to_lowercase(), b.to_lowercase()))
+            .map(|g| SubGoal {
+                a: g.a.to_lowercase(),
+                b: g.b.to_lowercase(),
+                ..g
+            })
             .collect();
         let mut i = 0;
         while i < new.len() {
@@ -134,6 +189,7 @@ impl TextFeedback {
             let Ok(after) = req.env.model(&belief, &action) else {
                 continue;
             };
+            let touched = touched(&belief, &action);
             let mut ok = true;
             let mut scene_says: Option<bool> = None;
             let told_success = feedback.iter().any(|f| f.kind == "success");
@@ -141,44 +197,44 @@ impl TextFeedback {
                 match f.kind.as_str() {
                     "success" => ok &= f.data.get("ok").and_then(|v| v.as_bool()).unwrap_or(true),
                     "scene" if f.data.contains_key("seen") => {
-                        // What is at the robot's location settles where the object is.
-                        let here = names(f.data.get("seen"))
-                            .contains(&action.arg("object").to_lowercase());
-                        match action.skill.as_str() {
-                            "find" | "put_down" => scene_says = Some(here),
-                            "pick_up" => scene_says = Some(!here),
-                            _ => {}
+                        // What is at the robot's location settles each
+                        // object the action was to bring into view or
+                        // take out of it (found, picked up, put down).
+                        let seen = names(f.data.get("seen"));
+                        for o in &touched {
+                            let (was, will) = (in_view(&belief, o), in_view(&after, o));
+                            if was != will {
+                                let agrees = seen.contains(&o.to_lowercase()) == will;
+                                scene_says = Some(scene_says.unwrap_or(true) && agrees);
+                            }
                         }
                     }
                     // Visible objects: what the action should have covered must
                     // not be seen (unless a success line said how it went: a
                     // block set down off-centre leaves the one below in view).
-                    "objects"
-                        if f.data.contains_key("visible")
-                            && action.skill == "pick_place"
-                            && !told_success =>
-                    {
+                    "objects" if f.data.contains_key("visible") && !told_success => {
                         let visible = names(f.data.get("visible"));
-                        let place = action.arg("place").to_lowercase();
-                        let covers = belief.object(&place).is_some()
-                            && !crate::env::tabletop::is_container(&belief, &place);
-                        if covers && visible.contains(&place) {
+                        if covered(&belief, &after)
+                            .iter()
+                            .any(|c| visible.contains(&c.to_lowercase()))
+                        {
                             scene_says = Some(false);
                         }
                     }
                     "scene" if f.data.contains_key("done") => {
                         let done = names(f.data.get("done"));
-                        for (s, pred, a, b) in &goals {
-                            let reported = done.contains(&s.to_lowercase());
-                            if after.relation_holds(pred, a, b)
-                                && !belief.relation_holds(pred, a, b)
+                        for g in &goals {
+                            let (rel, a, b) = (&g.relation, &g.a, &g.b);
+                            let reported = done.contains(&g.sentence.to_lowercase());
+                            if after.relation_holds(rel, a, b)
+                                && !belief.relation_holds(rel, a, b)
                                 && !reported
                             {
                                 ok = false;
                             }
                             // A sub-goal that was done and is no longer: its object was moved.
                             if !reported
-                                && belief.relation_holds(pred, a, b)
+                                && belief.relation_holds(rel, a, b)
                                 && let Some(o) = belief.object_mut(a)
                             {
                                 o.support = Support::Table;
@@ -191,9 +247,11 @@ impl TextFeedback {
             if let Some(s) = scene_says {
                 ok = s;
             }
-            let moved_from = ["pick", "object"]
+            // Where the object the action moves was thought to rest.
+            let moved_from = touched
                 .iter()
-                .find_map(|a| belief.object(action.arg(a)))
+                .filter(|o| moves(&belief, &after, o))
+                .find_map(|o| belief.object(o))
                 .map(|o| o.support.clone());
             if ok && let Ok(after) = req.env.model(&belief, &action) {
                 belief = after;

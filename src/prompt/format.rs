@@ -384,10 +384,9 @@ impl Format {
         Ok(f)
     }
 
-    /// The sub-goals of the last sub-goal event among `events`, each as
-    /// (sentence as written, predicate, a, b); sentences no relation
-    /// pattern reads are left out.
-    pub fn subgoals(&self, events: &[Event]) -> Vec<(String, String, String, String)> {
+    /// The sub-goals of the last sub-goal event among `events`; sentences
+    /// no relation pattern reads are left out.
+    pub fn subgoals(&self, events: &[Event]) -> Vec<crate::env::SubGoal> {
         let Some(ev) = events
             .iter()
             .rev()
@@ -402,7 +401,12 @@ impl Format {
             .filter_map(|s| s.as_str())
             .filter_map(|s| {
                 self.parse_relation(s)
-                    .map(|(p, a, b)| (s.to_string(), p, a, b))
+                    .map(|(relation, a, b)| crate::env::SubGoal {
+                        sentence: s.to_string(),
+                        relation,
+                        a,
+                        b,
+                    })
             })
             .collect()
     }

@@ -216,7 +216,7 @@ impl<'t> Episode<'t> {
     }
 
     /// The planner's sub-goals, parsed with the format's relation patterns.
-    fn goals(&self) -> Vec<(String, String, String, String)> {
+    fn goals(&self) -> Vec<crate::env::SubGoal> {
         self.task.format.format.subgoals(&self.events)
     }
 

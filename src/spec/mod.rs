@@ -605,3 +605,49 @@ fn partial_schema(v: &serde_json::Value) -> serde_json::Value {
         other => other.clone(),
     }
 }
+
+/// Merges a suite variant's changes into a task's YAML: `feedback:` replaced,
+/// and with `disturbances: false` the env's disturbances cleared.
+pub fn apply_variant(node: Node, v: &VariantSpec) -> Node {
+    let span = node.span;
+    let scalar = |s: &str, span| Node {
+        value: NodeValue::Scalar(s.to_string()),
+        span,
+    };
+    let mut entries: Vec<(Node, Node)> = vec![];
+    if let Some(fb) = &v.feedback {
+        let items = fb.iter().map(|c| scalar(&c.value, c.span)).collect();
+        entries.push((
+            scalar("feedback", span),
+            Node {
+                value: NodeValue::Seq(items),
+                span,
+            },
+        ));
+    }
+    if v.disturbances == Some(false) {
+        let empty = Node {
+            value: NodeValue::Seq(vec![]),
+            span,
+        };
+        let policy = Node {
+            value: NodeValue::Map(vec![(scalar("disturbances", span), empty)]),
+            span,
+        };
+        let overrides = Node {
+            value: NodeValue::Map(vec![(scalar("policy", span), policy)]),
+            span,
+        };
+        entries.push((scalar("overrides", span), overrides));
+    }
+    if entries.is_empty() {
+        return node;
+    }
+    merge(
+        node,
+        Node {
+            value: NodeValue::Map(entries),
+            span,
+        },
+    )
+}

@@ -1,0 +1,348 @@
+//! Task specs -> [`CompiledTask`]: env and format loaded and checked against
+//! each other, the scene sampler, instruction, goal and flow checked, the
+//! flow lowered into the episode graph with a completion matcher per Plan node.
+//! This file is the order of the steps; `sampler.rs` checks the scene,
+//! `checks.rs` holds the checks of a task against its env and format.
+
+mod checks;
+mod sampler;
+
+use crate::compile::flow::Lowerer;
+use crate::compile::scope::{Scope, Want, check_expr};
+use crate::compile::{CompiledEnv, CompiledFormat, Compiler};
+use crate::env::scene::Sampler;
+use crate::error::{Diagnostic, Error, Result};
+use crate::graph::{Graph, Op};
+use crate::lang::expr::{self, Expr};
+use crate::lang::flow;
+use crate::prompt::format::Matcher;
+use crate::record::sha256_hex;
+use crate::source::{FileId, Span};
+use crate::spec::types::{HumanSpec, SpecKind, TaskSpec, VariantSpec};
+use crate::spec::yaml::Node;
+use crate::spec::{Spanned, de, normalize};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// The completion parser of one Plan node.
+#[derive(Clone, Debug)]
+pub struct PlanNode {
+    /// Parses the planner's line (main kind + suffix groups).
+    pub matcher: Matcher,
+}
+
+/// A task ready to run.
+#[derive(Clone, Debug)]
+pub struct CompiledTask {
+    /// The task's name.
+    pub name: String,
+    /// Its file.
+    pub path: PathBuf,
+    /// SHA-256 of the task file's bytes.
+    pub sha256: String,
+    pub env: CompiledEnv,
+    pub format: Arc<CompiledFormat>,
+    /// Feedback channels that are on.
+    pub feedback: Vec<String>,
+    /// The scene sampler.
+    pub sampler: Sampler,
+    /// The instruction template.
+    pub instruction: String,
+    /// The instruction template, compiled once.
+    templates: minijinja::Environment<'static>,
+    /// The goal predicate.
+    pub goal: Expr,
+    /// The goal's source text.
+    pub goal_text: String,
+    /// Step bound.
+    pub max_steps: u32,
+    /// The episode graph.
+    pub graph: Graph,
+    /// Per node of `graph`: the completion matcher of Plan nodes.
+    pub(crate) plans: Vec<Option<PlanNode>>,
+    /// The scripted human.
+    pub human: HumanSpec,
+    /// Per interjection: the goal it switches to.
+    pub interjection_goals: Vec<Option<Expr>>,
+    /// Reset parameters for a process env.
+    pub env_params: serde_json::Map<String, serde_json::Value>,
+    /// Every file it was compiled from, with its SHA-256, in first-read order.
+    pub inputs: Vec<(PathBuf, String)>,
+}
+
+impl CompiledTask {
+    /// The scene of seed `seed`, or an error naming the task and the draw
+    /// that failed.
+    pub fn scene(&self, seed: u64) -> Result<crate::env::scene::Scene> {
+        crate::env::scene::sample(&self.sampler, &self.env.vocab, seed).map_err(|e| {
+            Error::run(format!(
+                "{}: sampling the scene ({}) failed: {}",
+                self.path.display(),
+                e.field,
+                e.error.message
+            ))
+        })
+    }
+
+    /// Renders the instruction from the scene's names.
+    pub fn render_instruction(&self, ctx: minijinja::Value) -> std::result::Result<String, String> {
+        self.templates
+            .get_template("instruction")
+            .and_then(|t| t.render(ctx))
+            .map_err(|e| e.to_string())
+    }
+}
+
+impl Compiler {
+    /// Compiles a task file.
+    pub fn compile_task(&mut self, path: &Path) -> Result<CompiledTask> {
+        self.compile_task_from(path, None)
+    }
+
+    /// Compiles a task file named at `from` (for messages).
+    pub fn compile_task_from(&mut self, path: &Path, from: Option<Span>) -> Result<CompiledTask> {
+        self.compile_task_with(path, from, &VariantSpec::default())
+    }
+
+    /// Compiles a task with a suite variant's changes (feedback channels,
+    /// disturbances on or off), noting every file it reads.
+    pub fn compile_task_with(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        variant: &VariantSpec,
+    ) -> Result<CompiledTask> {
+        self.loader.track();
+        let task = self.compile_task_untracked(path, from, variant);
+        let inputs = self.loader.tracked();
+        let mut task = task?;
+        task.inputs = inputs;
+        Ok(task)
+    }
+
+    fn compile_task_untracked(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        variant: &VariantSpec,
+    ) -> Result<CompiledTask> {
+        let (file, node, spec) = self.load_task(path, from, variant)?;
+        let fpath = self.loader.resolve_spanned(&spec.format);
+        let format = self.compile_format(&fpath, Some(spec.format.span))?;
+        let epath = self.loader.resolve_spanned(&spec.env);
+        let env = self.compile_env(&epath, Some(spec.env.span), node.get("overrides"))?;
+        let sha256 = sha256_hex(self.loader.sources.file(file).text.as_bytes());
+        let mut diags: Vec<Diagnostic> = vec![];
+
+        let feedback = self.feedback_channels(&spec, &env, &mut diags);
+        self.check_segment_name(&node, &["name"], "task", &spec.name, &mut diags);
+        self.check_ranges(&node, crate::compile::ranges::TASK, &mut diags);
+        self.check_actions(&format, &env, &mut diags);
+        self.check_names_read_back(&spec, &format, &env, &mut diags);
+        self.check_relations(&format, &env, &mut diags);
+        let vocab = env.vocab.clone();
+        let (sampler, task_names, task_types) = self.sampler(&spec, &vocab, &mut diags);
+        if diags.is_empty() {
+            self.first_scene(&spec, &sampler, &vocab, &mut diags);
+        }
+        let mut template_names = task_names.clone();
+        if vocab.backend == crate::spec::types::Backend::Process {
+            template_names.push("env_task".into());
+        }
+        self.check_instruction(&spec, &template_names, &mut diags);
+        let skills: Vec<String> = env.spec.skills.keys().cloned().collect();
+        let world_scope = task_types
+            .into_iter()
+            .fold(Scope::world(&vocab, skills), |s, (n, t)| s.with(&n, t));
+        let goal = self.checked_expr(
+            &spec.goal,
+            &world_scope,
+            Want::Condition("the goal"),
+            &mut diags,
+        );
+        let interjection_goals: Vec<Option<Expr>> = spec
+            .human
+            .iter()
+            .flat_map(|h| h.interjections.iter())
+            .map(|i| {
+                i.goal.as_ref().and_then(|g| {
+                    self.checked_expr(g, &world_scope, Want::Condition("the goal"), &mut diags)
+                })
+            })
+            .collect();
+        let flow_scope = world_scope.flow(&format);
+        self.check_guards(&format, &flow_scope, &mut diags);
+        let graph = self.lower_flow(
+            &spec,
+            &node,
+            &format,
+            &env,
+            &feedback,
+            &flow_scope,
+            &mut diags,
+        );
+        if !diags.is_empty() {
+            return Err(Error::spec(diags));
+        }
+        self.warn_unhandled_stop(&format, &env, &graph);
+        let plans = self.plan_matchers(&format, &graph)?;
+        let Some(goal) = goal else {
+            return Err(Error::spec(vec![
+                self.diag(spec.goal.span, "the goal did not compile"),
+            ]));
+        };
+        let templates = self.instruction_template(&spec)?;
+        Ok(CompiledTask {
+            name: spec.name.clone(),
+            path: normalize(path),
+            sha256,
+            env,
+            format,
+            feedback,
+            sampler,
+            instruction: spec.instruction.value.clone(),
+            templates,
+            goal,
+            goal_text: spec.goal.value.clone(),
+            max_steps: spec.max_steps,
+            graph,
+            plans,
+            human: spec.human.clone().unwrap_or_default(),
+            interjection_goals,
+            env_params: spec.env_params.clone(),
+            inputs: vec![],
+        })
+    }
+
+    /// The task's YAML with the variant applied, deserialized.
+    fn load_task(
+        &mut self,
+        path: &Path,
+        from: Option<Span>,
+        variant: &VariantSpec,
+    ) -> Result<(FileId, Node, TaskSpec)> {
+        let (file, node) = self.loader.node(path, from)?;
+        let node = crate::spec::apply_variant(node, variant);
+        let kind = self.loader.kind_of(file, &node)?;
+        if kind != SpecKind::Task {
+            return Err(Error::spec(vec![self.diag(
+                from.unwrap_or(node.span),
+                format!(
+                    "`{}` is a {} spec, expected a task",
+                    normalize(path).display(),
+                    kind.name()
+                ),
+            )]));
+        }
+        let spec: TaskSpec = de::from_node(&node)
+            .map_err(|e| Error::spec(vec![self.loader.de_diag(e, node.span)]))?;
+        Ok((file, node, spec))
+    }
+
+    /// An expression parsed and checked in a scope (with diagnostics for
+    /// what is wrong); `None` only if it does not parse.
+    fn checked_expr(
+        &self,
+        s: &Spanned<String>,
+        scope: &Scope,
+        want: Want,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<Expr> {
+        match expr::parse(&s.value) {
+            Ok(e) => {
+                for err in check_expr(&e, scope, want) {
+                    diags.push(self.lang_diag_s(s, err));
+                }
+                Some(e)
+            }
+            Err(e) => {
+                diags.push(self.lang_diag_s(s, e));
+                None
+            }
+        }
+    }
+
+    /// The instruction template, compiled once.
+    fn instruction_template(&self, spec: &TaskSpec) -> Result<minijinja::Environment<'static>> {
+        let mut env = crate::prompt::template_env();
+        env.add_template_owned("instruction", spec.instruction.value.clone())
+            .map_err(|e| {
+                Error::spec(vec![
+                    self.diag(spec.instruction.span, format!("instruction template: {e}")),
+                ])
+            })?;
+        Ok(env)
+    }
+
+    /// The flow (the task's, else the format's) lowered into the episode graph.
+    fn lower_flow(
+        &self,
+        spec: &TaskSpec,
+        node: &Node,
+        format: &CompiledFormat,
+        env: &CompiledEnv,
+        feedback: &[String],
+        scope: &Scope,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Graph {
+        let Some(src) = spec.flow.as_ref().or(format.flow.as_ref()) else {
+            diags.push(
+                self.diag(
+                    node.span,
+                    "this task has no flow, and its format gives none",
+                )
+                .with_hint("add `flow: |` with the episode's statements"),
+            );
+            return Graph::default();
+        };
+        let stmts = match flow::parse(&src.value) {
+            Err(e) => {
+                diags.push(self.lang_diag_s(src, e));
+                return Graph::default();
+            }
+            Ok(stmts) if stmts.is_empty() => {
+                diags.push(
+                    self.diag(src.span, "the flow is empty")
+                        .with_hint("a flow needs at least `say instruction` and an `end`"),
+                );
+                return Graph::default();
+            }
+            Ok(stmts) => stmts,
+        };
+        let mut l = Lowerer {
+            c: self,
+            fmt: format,
+            env,
+            feedback,
+            max_steps: spec.max_steps.max(1),
+            src,
+            map: self.loader.sources.scalar_map(src.span, &src.value),
+            scope,
+            graph: Graph::default(),
+            diags: vec![],
+            loops: vec![],
+        };
+        l.lower(&stmts);
+        diags.extend(l.diags);
+        l.graph
+    }
+
+    /// A completion matcher for every Plan node.
+    fn plan_matchers(
+        &self,
+        format: &CompiledFormat,
+        graph: &Graph,
+    ) -> Result<Vec<Option<PlanNode>>> {
+        let mut plans: Vec<Option<PlanNode>> = vec![None; graph.nodes.len()];
+        for (i, n) in graph.nodes.iter().enumerate() {
+            if let Op::Plan { kind, suffixes } = &n.op {
+                let matcher = format
+                    .format
+                    .plan_matcher(*kind, suffixes)
+                    .map_err(|e| Error::spec(vec![self.diag(n.span, e)]))?;
+                plans[i] = Some(PlanNode { matcher });
+            }
+        }
+        Ok(plans)
+    }
+}
