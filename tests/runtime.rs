@@ -420,3 +420,51 @@ fn ask_and_listen_follow_the_roles() {
         "{text}"
     );
 }
+
+/// `text_feedback` knows what an action does from the env's declared
+/// effects, not from skill names: on a domain whose skills are named like
+/// no shipped env's, a grasp the scene shows failed (the vial is still
+/// there) is tried again, and every episode succeeds.
+#[test]
+fn text_feedback_recovers_on_a_domain_with_its_own_skill_names() {
+    let dir = tmp("renamed-skills");
+    let mut retried = 0;
+    for seed in 0..8 {
+        let out = dir.join(format!("s{seed}.jsonl"));
+        let o = monologue(&[
+            "run",
+            "tests/fixtures/renamed_skills/vial_to_bench.yaml",
+            "--planner",
+            "specs/planners/text_feedback.yaml",
+            "--seed",
+            &seed.to_string(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(0), "seed {seed}: {stderr}");
+        let t = Transcript::read(&out).unwrap();
+        let outcome = t.outcome.as_ref().unwrap();
+        assert!(outcome.success, "seed {seed}: {outcome:?}\n{}", o_text(&o));
+        let acts: Vec<(&str, bool)> = t
+            .events
+            .iter()
+            .filter(|e| e.kind == "act")
+            .map(|e| {
+                let skill = e.data["skill"].as_str().unwrap_or("");
+                (skill, e.data["ok"].as_bool().unwrap_or(true))
+            })
+            .collect();
+        for w in acts.windows(2) {
+            if w[0] == ("grasp", false) {
+                assert_eq!(w[1].0, "grasp", "seed {seed}: {acts:?}");
+                retried += 1;
+            }
+        }
+    }
+    assert!(retried > 0, "no seed of 0..8 failed a grasp: the test shows nothing");
+}
+
+fn o_text(o: &std::process::Output) -> String {
+    String::from_utf8_lossy(&o.stdout).to_string()
+}
