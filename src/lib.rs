@@ -5,8 +5,8 @@
 //! ([`Compiler`]), run an episode ([`run_episode`]) or a suite
 //! ([`eval_suite`]) with a [`Planner`], record it ([`Recorder`]), read it back
 //! ([`Transcript`]), replay and diff it ([`replay()`], [`diff()`]). The
-//! modules are private; [`internals`] is for this crate's own tests and
-//! benches and is not a stable interface.
+//! modules are private; `internals` (behind the feature of that name) is
+//! for this crate's own tests and benches and is not a stable interface.
 
 mod cancel;
 mod compile;
@@ -31,7 +31,7 @@ mod transcript;
 
 pub use cancel::{interrupt, interrupted};
 pub use compile::{CheckReport, CompiledSuite, CompiledTask, Compiler, check_paths};
-pub use constrain::{Line, MAX_CHOICES, Vocabulary};
+pub use constrain::{Line, MAX_CHOICES, StepNames};
 pub use env::process::close_idle as close_processes;
 pub use env::{ActResult, Action, EnvError};
 pub use error::{Diagnostic, Error, ErrorKind, Result, Severity};
@@ -43,7 +43,7 @@ pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError,
 pub use record::{EndReason, Event, Header, Outcome, OutcomeClass, Transcript};
 pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};
 pub use replay::{
-    Against, EnvMode, Report, RunReport, fork, picture_at, replay, replay_dir, task_of,
+    Against, EnvMode, ReplayReport, RunReport, fork, picture_at, replay, replay_dir, task_of,
 };
 pub use report::{Pictures, ReportOptions, ReportStats, write_report};
 pub use run::human::{Human, Scripted as ScriptedHuman, Terminal as TerminalHuman};
@@ -56,27 +56,20 @@ pub use transcript::{Exported, ImportReport, export, import};
 
 /// Every module, for this crate's tests, benches and examples. Not a stable
 /// interface: use the items at the crate root.
+/// The crate's modules, for its own tests and benches (which turn the
+/// `internals` feature on through their dev-dependency on this crate): an
+/// explicit list, off in every other build, so that rustc sees which
+/// public items nothing uses. Not a stable interface.
+#[cfg(feature = "internals")]
 #[doc(hidden)]
 pub mod internals {
-    /// See the crate's `cancel` module.
-    pub mod cancel {
-        pub use crate::cancel::*;
-    }
     /// See the crate's `compile` module.
     pub mod compile {
         pub use crate::compile::*;
     }
-    /// See the crate's `constrain` module.
-    pub mod constrain {
-        pub use crate::constrain::*;
-    }
     /// See the crate's `env` module.
     pub mod env {
         pub use crate::env::*;
-    }
-    /// See the crate's `error` module.
-    pub mod error {
-        pub use crate::error::*;
     }
     /// See the crate's `eval` module.
     pub mod eval {
@@ -89,10 +82,6 @@ pub mod internals {
     /// See the crate's `lang` module.
     pub mod lang {
         pub use crate::lang::*;
-    }
-    /// See the crate's `output` module.
-    pub mod output {
-        pub use crate::output::*;
     }
     /// See the crate's `planner` module.
     pub mod planner {
@@ -110,17 +99,9 @@ pub mod internals {
     pub mod replay {
         pub use crate::replay::*;
     }
-    /// See the crate's `report` module.
-    pub mod report {
-        pub use crate::report::*;
-    }
     /// See the crate's `run` module.
     pub mod run {
         pub use crate::run::*;
-    }
-    /// See the crate's `snap` module.
-    pub mod snap {
-        pub use crate::snap::*;
     }
     /// See the crate's `source` module.
     pub mod source {

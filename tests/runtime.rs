@@ -462,7 +462,10 @@ fn text_feedback_recovers_on_a_domain_with_its_own_skill_names() {
             }
         }
     }
-    assert!(retried > 0, "no seed of 0..8 failed a grasp: the test shows nothing");
+    assert!(
+        retried > 0,
+        "no seed of 0..8 failed a grasp: the test shows nothing"
+    );
 }
 
 fn o_text(o: &std::process::Output) -> String {

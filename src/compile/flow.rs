@@ -122,7 +122,7 @@ impl Lowerer<'_> {
                 {
                     continue;
                 }
-                let src = &self.fmt.form_sources[kind][fi];
+                let src = &self.fmt.form_source(kind, fi).pattern;
                 let given = if provided.is_empty() {
                     "nothing".to_string()
                 } else {
@@ -511,7 +511,7 @@ impl Lowerer<'_> {
             );
         }
         let kd = &self.fmt.format.kinds[k];
-        if let Some(src) = self.fmt.cue_sources[k].clone()
+        if let Some(src) = self.fmt.kind_source(k).cue.clone()
             && let Some(cue) = &kd.cue
         {
             for slot in cue.slots() {

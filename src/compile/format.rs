@@ -36,16 +36,40 @@ pub struct CompiledFormat {
     pub path: PathBuf,
     /// Its default flow.
     pub flow: Option<Spanned<String>>,
-    /// Per kind: the span of its name.
-    pub kind_spans: Vec<Span>,
-    /// Per kind: the cue's source, if any.
-    pub cue_sources: Vec<Option<PatternSource>>,
-    /// Per kind, per form: the pattern's source.
-    pub form_sources: Vec<Vec<PatternSource>>,
-    /// Per kind, per form: the guard's source.
-    pub when_sources: Vec<Vec<Option<Spanned<String>>>>,
+    /// Per kind, in the format's order: where its parts were written.
+    sources: Vec<KindSource>,
     /// Per relation: where its predicate is written.
     pub relation_spans: Vec<Span>,
+}
+
+impl CompiledFormat {
+    /// Where a kind's parts were written.
+    pub fn kind_source(&self, kind: usize) -> &KindSource {
+        &self.sources[kind]
+    }
+
+    /// Where a kind's form was written.
+    pub fn form_source(&self, kind: usize, form: usize) -> &FormSource {
+        &self.sources[kind].forms[form]
+    }
+}
+
+/// Where a kind's parts were written, for the diagnostics of later checks.
+#[derive(Clone, Debug)]
+pub struct KindSource {
+    /// The cue's source, if it has one.
+    pub cue: Option<PatternSource>,
+    /// Per form, in the kind's order.
+    pub forms: Vec<FormSource>,
+}
+
+/// Where a form's parts were written.
+#[derive(Clone, Debug)]
+pub struct FormSource {
+    /// The pattern's source.
+    pub pattern: PatternSource,
+    /// The `when` guard's source, if it has one.
+    pub when: Option<Spanned<String>>,
 }
 
 /// Variables a prompt template may use.
@@ -69,10 +93,7 @@ fn is_ident(s: &str) -> bool {
 /// A kind compiled, with where its parts were written.
 struct KindOut {
     kind: Kind,
-    name_span: Span,
-    cue_source: Option<PatternSource>,
-    form_sources: Vec<PatternSource>,
-    when_sources: Vec<Option<Spanned<String>>>,
+    source: KindSource,
 }
 
 /// A pattern that is one free slot (text, a word, a name, a list): it
@@ -172,17 +193,11 @@ impl Compiler {
             format,
             path: normalize(path),
             flow: spec.flow.clone(),
-            kind_spans: vec![],
-            cue_sources: vec![],
-            form_sources: vec![],
-            when_sources: vec![],
+            sources: vec![],
             relation_spans: spec.relations.iter().map(|r| r.predicate.span).collect(),
         };
         for k in kinds {
-            compiled.kind_spans.push(k.name_span);
-            compiled.cue_sources.push(k.cue_source);
-            compiled.form_sources.push(k.form_sources);
-            compiled.when_sources.push(k.when_sources);
+            compiled.sources.push(k.source);
         }
         Ok(Arc::new(compiled))
     }
@@ -200,7 +215,7 @@ impl Compiler {
             .unwrap_or(ks.span);
         self.check_kind_name(name, name_span, diags);
         self.check_kind_patterns(name, ks, name_span, diags);
-        let (forms, form_sources, when_sources) = self.forms(name, ks, diags);
+        let (forms, form_sources) = self.forms(name, ks, diags);
         let cue = ks
             .cue
             .as_ref()
@@ -226,13 +241,13 @@ impl Compiler {
                     blank_after: ks.blank_after,
                 },
             },
-            name_span,
-            cue_source: ks.cue.as_ref().map(|c| PatternSource {
-                span: c.span,
-                text: c.value.clone(),
-            }),
-            form_sources,
-            when_sources,
+            source: KindSource {
+                cue: ks.cue.as_ref().map(|c| PatternSource {
+                    span: c.span,
+                    text: c.value.clone(),
+                }),
+                forms: form_sources,
+            },
         }
     }
 
@@ -310,7 +325,7 @@ impl Compiler {
         name: &str,
         ks: &Spanned<KindSpec>,
         diags: &mut Vec<Diagnostic>,
-    ) -> (Vec<Form>, Vec<PatternSource>, Vec<Option<Spanned<String>>>) {
+    ) -> (Vec<Form>, Vec<FormSource>) {
         let mut entries: Vec<(String, FormSpec)> = vec![];
         if let Some(p) = &ks.pattern {
             let single = FormSpec {
@@ -326,7 +341,7 @@ impl Compiler {
             f2.pattern_span = Some(f.pattern_span.unwrap_or(f.span));
             entries.push((fname.clone(), f2));
         }
-        let (mut forms, mut sources, mut whens) = (vec![], vec![], vec![]);
+        let (mut forms, mut sources) = (vec![], vec![]);
         for (fname, form_spec) in entries {
             let FormSpec {
                 pattern: text,
@@ -361,11 +376,12 @@ impl Compiler {
                 pattern: pat,
                 when: when_expr,
             });
-            sources.push(PatternSource { span, text });
-            whens.push(when);
+            let pattern = PatternSource { span, text };
+            sources.push(FormSource { pattern, when });
         }
-        self.check_shadowed(name, &forms, &sources, diags);
-        (forms, sources, whens)
+        let patterns: Vec<PatternSource> = sources.iter().map(|s| s.pattern.clone()).collect();
+        self.check_shadowed(name, &forms, &patterns, diags);
+        (forms, sources)
     }
 
     /// No form is hidden by an earlier one: a line is read by the first

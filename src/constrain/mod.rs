@@ -68,11 +68,11 @@ pub struct Line {
     /// whether it may be left out.
     pub suffixes: Vec<(Vec<Lang>, bool)>,
     /// The vocabulary the slots' values came from.
-    pub vocab: Vocabulary,
+    pub vocab: StepNames,
 }
 
 /// The values a slot of a pattern takes now, or `None` for free text.
-fn slot_values(ty: &SlotType, vocab: &Vocabulary) -> (Lang, Option<Vec<String>>) {
+fn slot_values(ty: &SlotType, vocab: &StepNames) -> (Lang, Option<Vec<String>>) {
     let alts = |v: &[String]| {
         (
             Lang::Alt(v.iter().cloned().map(Lang::Lit).collect()),
@@ -101,7 +101,7 @@ fn slot_values(ty: &SlotType, vocab: &Vocabulary) -> (Lang, Option<Vec<String>>)
 
 /// The names a step offers, per argument type.
 #[derive(Clone, Debug, Default)]
-pub struct Vocabulary {
+pub struct StepNames {
     pub objects: Vec<String>,
     pub locations: Vec<String>,
     pub drawers: Vec<String>,
@@ -110,13 +110,13 @@ pub struct Vocabulary {
     pub actions: Option<Vec<String>>,
 }
 
-impl Vocabulary {
+impl StepNames {
     /// The vocabulary of this step: the world's objects (the scene, not the
     /// whole vocabulary), the env's locations, drawers and colors, and the
     /// valid actions of an env that lists them.
-    pub fn now(env: &dyn Environment) -> Vocabulary {
+    pub fn now(env: &dyn Environment) -> StepNames {
         let w = env.world();
-        Vocabulary {
+        StepNames {
             objects: w.objects.iter().map(|o| o.info.name.clone()).collect(),
             locations: w.vocab.locations.keys().cloned().collect(),
             drawers: w.vocab.drawers.clone(),
@@ -148,7 +148,7 @@ impl Vocabulary {
 
 type Slots = Vec<(String, SlotType, Option<Vec<String>>)>;
 
-fn pattern_lang(p: &Pattern, vocab: &Vocabulary) -> (Lang, Slots) {
+fn pattern_lang(p: &Pattern, vocab: &StepNames) -> (Lang, Slots) {
     let mut seq = vec![];
     let mut slots = vec![];
     for part in &p.parts {
@@ -170,7 +170,7 @@ impl Line {
         task: &CompiledTask,
         kind: usize,
         suffixes: &[(Vec<usize>, bool)],
-        vocab: &Vocabulary,
+        vocab: &StepNames,
     ) -> Line {
         let fmt = &task.format.format;
         let k = &fmt.kinds[kind];

@@ -13,7 +13,7 @@ use super::cache::{self, Cache};
 use super::chat;
 use super::{Completion, PlanRequest, Planner, PlannerError, PlannerOptions};
 use crate::cancel::interrupted;
-use crate::constrain::{Line, MAX_CHOICES, Vocabulary};
+use crate::constrain::{Line, MAX_CHOICES, StepNames};
 use crate::error::{Error, Result};
 use crate::spec::types::{ApiMode, Constrain, PlannerSpec, SchemaStyle};
 use rand::Rng;
@@ -523,7 +523,7 @@ impl Planner for OpenAi {
     fn complete(&mut self, req: &PlanRequest) -> std::result::Result<Completion, PlannerError> {
         let chat = self.spec.mode == ApiMode::Chat;
         let line = (!self.spec.constrain.is_none())
-            .then(|| Line::of(req.task, req.kind, req.suffixes, &Vocabulary::now(req.env)));
+            .then(|| Line::of(req.task, req.kind, req.suffixes, &StepNames::now(req.env)));
         let body = self.body(req, line.as_ref())?;
         let endpoint = if chat {
             "chat/completions"

@@ -37,17 +37,6 @@ pub struct Roles {
 }
 
 impl Roles {
-    /// The conventional kind name of each role.
-    pub const DEFAULT_NAMES: [(&'static str, &'static str); 7] = [
-        ("action", ACTION_KIND),
-        ("instruction", "instruction"),
-        ("subgoals", "goal"),
-        ("thought", "thought"),
-        ("question", "ask"),
-        ("answer", "answer"),
-        ("interjection", "interjection"),
-    ];
-
     /// Each role taken by the kind of its conventional name, if there is one.
     pub fn by_name(kinds: &[Kind]) -> Roles {
         let find = |n: &str| kinds.iter().position(|k| k.name == n);

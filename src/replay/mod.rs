@@ -38,7 +38,7 @@ pub enum EnvMode {
 
 /// The result of replaying one episode.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Report {
+pub struct ReplayReport {
     /// The transcript.
     pub path: String,
     /// The environment mode.
@@ -52,7 +52,7 @@ pub struct Report {
     pub divergence: Option<Divergence>,
 }
 
-impl Report {
+impl ReplayReport {
     /// The report as text: `identical`, or the divergence and its diff.
     pub fn text(&self) -> String {
         match &self.divergence {
@@ -307,7 +307,7 @@ pub fn replay(
     mode: EnvMode,
     path: &str,
     same_specs: bool,
-) -> Result<Report> {
+) -> Result<ReplayReport> {
     let seed = recorded
         .header
         .seed
@@ -331,7 +331,7 @@ pub fn replay(
              (docs/process-env.md); this one answered differently now than when it was recorded",
         );
     }
-    Ok(Report {
+    Ok(ReplayReport {
         path: path.to_string(),
         env: if mode == EnvMode::Live {
             "live"
@@ -544,7 +544,7 @@ pub struct RunReport {
     /// Diverged, by what and where, largest group first.
     pub groups: Vec<Group>,
     /// Every divergent episode.
-    pub diverged: Vec<Report>,
+    pub diverged: Vec<ReplayReport>,
     /// Files that could not be replayed (incomplete, unreadable, no task), and why.
     pub skipped: Vec<Skipped>,
 }

@@ -581,7 +581,7 @@ pub fn first_line(task: &CompiledTask, seed: u64) -> Result<crate::constrain::Li
     match ep.advance(&mut human, &mut sink)? {
         Stop::Plan(node) => match &task.graph.nodes[node].op {
             crate::graph::Op::Plan { kind, suffixes } => {
-                let vocab = crate::constrain::Vocabulary::now(ep.env.as_ref());
+                let vocab = crate::constrain::StepNames::now(ep.env.as_ref());
                 Ok(crate::constrain::Line::of(task, *kind, suffixes, &vocab))
             }
             _ => Err(Error::run(

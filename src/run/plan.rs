@@ -4,7 +4,7 @@
 
 use super::{Episode, Stats};
 use crate::cancel::interrupted;
-use crate::constrain::Vocabulary;
+use crate::constrain::StepNames;
 use crate::env::Action;
 use crate::error::{Error, Result};
 use crate::graph::{EndReason, Op};
@@ -70,7 +70,7 @@ impl Episode<'_> {
     fn candidates(&self, kind: usize) -> Vec<(Action, String)> {
         let task = self.task;
         let fmt = &task.format.format;
-        let vocab = Vocabulary::now(self.env.as_ref());
+        let vocab = StepNames::now(self.env.as_ref());
         let values = |ty: &ArgType| vocab.values(*ty).unwrap_or_default();
         let mut out = vec![];
         for (skill, args) in &task.env.spec.skills {

@@ -76,7 +76,7 @@ pub struct EnvSpec {
     pub units: Units,
     /// Names the planner and the tasks may use.
     #[serde(default)]
-    pub vocabulary: Vocabulary,
+    pub vocabulary: VocabularySpec,
     /// The workspace (tabletop).
     pub workspace: Option<Workspace>,
     /// Skills: name -> typed arguments.
@@ -260,7 +260,8 @@ pub enum Units {
 /// The names of things in an environment.
 #[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct Vocabulary {
+#[schemars(rename = "Vocabulary")]
+pub struct VocabularySpec {
     /// Color name -> RGB (0-255).
     #[serde(default)]
     pub colors: IndexMap<String, [u8; 3]>,

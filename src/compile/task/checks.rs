@@ -131,7 +131,7 @@ impl Compiler {
     ) {
         for (ki, k) in format.format.kinds.iter().enumerate() {
             for (fi, f) in k.forms.iter().enumerate() {
-                if let (Some(w), Some(src)) = (&f.when, &format.when_sources[ki][fi]) {
+                if let (Some(w), Some(src)) = (&f.when, &format.form_source(ki, fi).when) {
                     let guard = scope.guard(k, fi);
                     for err in check_expr(w, &guard, Want::Condition("`when`")) {
                         diags.push(self.lang_diag_s(src, err));
@@ -256,7 +256,7 @@ impl Compiler {
         };
         let skills: Vec<&str> = env.spec.skills.keys().map(String::as_str).collect();
         for (fi, form) in format.format.kinds[ai].forms.iter().enumerate() {
-            let src = &format.form_sources[ai][fi];
+            let src = &format.form_source(ai, fi).pattern;
             let Some(args) = env.spec.skills.get(&form.skill) else {
                 let d = self
                     .diag(
