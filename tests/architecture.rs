@@ -302,7 +302,8 @@ fn the_layer_order_is_the_crate_root() {
 }
 
 /// The code map: backticked `src/...` paths, and inside a bullet about a
-/// directory, the backticked file names of its sub-bullets and text.
+/// directory, the backticked file names (or paths below it) of its
+/// sub-bullets and text.
 fn code_map(doc: &str) -> (BTreeSet<String>, Vec<String>) {
     let section: String = doc
         .split("\n## ")
@@ -327,7 +328,7 @@ fn code_map(doc: &str) -> (BTreeSet<String>, Vec<String>) {
         for t in ticks {
             let path = if t.starts_with("src/") {
                 t.to_string()
-            } else if t.ends_with(".rs") && !t.contains('/') && !dir.is_empty() {
+            } else if t.ends_with(".rs") && !dir.is_empty() {
                 format!("{dir}{t}")
             } else {
                 continue;
