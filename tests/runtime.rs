@@ -471,3 +471,51 @@ fn text_feedback_recovers_on_a_domain_with_its_own_skill_names() {
 fn o_text(o: &std::process::Output) -> String {
     String::from_utf8_lossy(&o.stdout).to_string()
 }
+
+/// A disturbance rule with `fails: true` fails the action it follows, and
+/// its `says:` names what it moved (`{item}`, `{robot}`); `text_feedback`
+/// sees the vial still there and grasps again.
+#[test]
+fn a_failing_rule_says_what_slipped_and_the_planner_retries() {
+    let dir = tmp("slippery-lab");
+    let mut slipped = 0;
+    for seed in 0..8 {
+        let out = dir.join(format!("s{seed}.jsonl"));
+        let o = monologue(&[
+            "run",
+            "tests/fixtures/renamed_skills/vial_slips.yaml",
+            "--planner",
+            "specs/planners/text_feedback.yaml",
+            "--seed",
+            &seed.to_string(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "seed {seed}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let t = Transcript::read(&out).unwrap();
+        assert!(
+            t.outcome.as_ref().unwrap().success,
+            "seed {seed}\n{}",
+            o_text(&o)
+        );
+        for e in t.events.iter().filter(|e| e.kind == "act") {
+            if let Some(d) = e.data.get("disturbance").and_then(|d| d.as_str()) {
+                assert_eq!(d, "the vial slipped from the gripper at the freezer");
+                assert_eq!(
+                    e.data["ok"], false,
+                    "a rule with `fails: true` fails the act"
+                );
+                slipped += 1;
+            }
+        }
+    }
+    assert!(
+        slipped > 0,
+        "no seed of 0..8 slipped: the test shows nothing"
+    );
+}

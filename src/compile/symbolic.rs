@@ -14,6 +14,7 @@ use crate::error::{Diagnostic, names_hint};
 use crate::lang::LangError;
 use crate::lang::effect::{self, Effect};
 use crate::lang::expr::{self, Expr};
+use crate::source::Span;
 use crate::spec::Spanned;
 use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec};
 use crate::spec::yaml::Node;
@@ -42,20 +43,31 @@ impl Compiler {
                 .as_ref()
                 .and_then(|c| self.condition(c, scope, "a `fails` condition", diags));
             let span = if case.whole { written } else { case.says.span };
-            for hole in holes(&case.says.value) {
-                if !names.contains(&hole.as_str()) {
-                    diags.push(
-                        self.diag(
-                            span,
-                            format!("`{{{hole}}}` in `fails` names nothing this skill knows"),
-                        )
-                        .with_hint(names_hint(&hole, "names", &names)),
-                    );
-                }
-            }
+            let what = "`fails` names nothing this skill knows";
+            self.check_holes(&case.says.value, span, &names, what, diags);
             out.push((when, case.says.value.clone()));
         }
         out
+    }
+
+    /// Every `{name}` hole of a text the env says is one of `names`
+    /// (`what` ends the message: "`{x}` in ...").
+    fn check_holes(
+        &self,
+        text: &str,
+        span: Span,
+        names: &[&str],
+        what: &str,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        for hole in holes(text) {
+            if !names.contains(&hole.as_str()) {
+                diags.push(
+                    self.diag(span, format!("`{{{hole}}}` in {what}"))
+                        .with_hint(names_hint(&hole, "names", names)),
+                );
+            }
+        }
     }
 
     /// A symbolic env's compiled model; for other backends, errors for any
@@ -145,6 +157,12 @@ impl Compiler {
                 }
             }
             let scope = world_scope(vocab, spec).with_params(&common);
+            if let Some(says) = &d.says {
+                let mut names: Vec<&str> = common.iter().map(|(p, _)| p.as_str()).collect();
+                names.extend(["held", "robot"]);
+                let what = "a rule's `says` names nothing the rule knows (only the arguments every skill in `after` has, `held` and `robot`)";
+                self.check_holes(&says.value, says.span, &names, what, diags);
+            }
             let when = d
                 .when
                 .as_ref()

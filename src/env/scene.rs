@@ -280,6 +280,18 @@ pub fn sample(sampler: &Sampler, vocab: &Arc<Vocab>, seed: u64) -> Result<Scene,
             })?;
         }
         let Start { facts, conditions } = facts;
+        if let Some(name) = undrawn(vocab, &objects, &facts) {
+            let at = facts_of(&sampler.start, &name);
+            return Err(SampleError {
+                field: at.0,
+                error: LangError::new(
+                    format!(
+                        "the start places `{name}`, which no draw puts in the scene (it would not be there)"
+                    ),
+                    at.1,
+                ),
+            });
+        }
         if let Some(cycle) = support_cycle(vocab, &facts) {
             return Err(SampleError {
                 field: "scene.start".into(),
@@ -349,6 +361,10 @@ pub fn fact_shape_ok(e: &Expr, vocab: &Vocab) -> bool {
                 || vocab.facts.get(f).is_some_and(|p| p.len() == args.len())
                 || vocab.predicate(f, args.len()).is_some()
         }
+        // A fact or predicate of no parameters, named bare.
+        ExprKind::Var(n) => {
+            vocab.facts.get(n).is_some_and(|p| p.is_empty()) || vocab.predicate(n, 0).is_some()
+        }
         ExprKind::And(items) => items.iter().all(|i| fact_shape_ok(i, vocab)),
         ExprKind::Quant {
             all: true, body, ..
@@ -393,6 +409,14 @@ fn apply_fact(
 ) -> Result<(), LangError> {
     let out = &mut start.facts;
     match &e.kind {
+        ExprKind::Var(n) if scope.vocab.predicate(n, 0).is_some() => {
+            start.conditions.push((n.clone(), vec![]));
+            Ok(())
+        }
+        ExprKind::Var(n) if scope.vocab.facts.get(n).is_some_and(|p| p.is_empty()) => {
+            out.push(Fact::Holds(n.clone(), vec![]));
+            Ok(())
+        }
         ExprKind::Call(f, args) if scope.vocab.predicate(f, args.len()).is_some() => {
             let values = args
                 .iter()
@@ -456,6 +480,38 @@ fn apply_fact(
             e.span,
         )),
     }
+}
+
+/// An object a start fact places (or rests something on) that the draws
+/// did not put in the scene.
+fn undrawn(vocab: &Vocab, objects: &[String], facts: &[Fact]) -> Option<String> {
+    let missing = |n: &String| vocab.objects.contains_key(n) && !objects.contains(n);
+    facts.iter().find_map(|f| match f {
+        Fact::On(a, b) | Fact::In(a, b) | Fact::At(a, b) => {
+            [a, b].into_iter().find(|n| missing(n)).cloned()
+        }
+        Fact::Holds(_, args) => args.iter().find(|n| missing(n)).cloned(),
+    })
+}
+
+/// The start fact that names `name` (its field and span), for the error.
+fn facts_of(start: &[Expr], name: &str) -> (String, (usize, usize)) {
+    for (i, e) in start.iter().enumerate() {
+        let mut found = None;
+        e.walk(&mut |x| {
+            if let ExprKind::Lit(crate::lang::expr::Lit::Str(s)) = &x.kind
+                && s == name
+                && found.is_none()
+            {
+                found = Some(x.span);
+            }
+        });
+        if let Some(span) = found {
+            return (format!("scene.start[{i}]"), span);
+        }
+    }
+    let span = start.first().map(|e| e.span).unwrap_or((0, 0));
+    ("scene.start".into(), span)
 }
 
 /// Objects the start facts rest on each other in a circle (`a on b`, `b on

@@ -330,14 +330,20 @@ fn why_not(w: &World, m: &ActionModel, locals: &[(String, Value)]) -> String {
     }) else {
         return "its precondition does not hold now".into();
     };
-    fill(says, |name| match name {
+    fill(says, |name| hole(w, locals, name))
+}
+
+/// The value of a `{name}` hole in a text an env says: an argument's value,
+/// `held` or `robot`.
+fn hole(w: &World, locals: &[(String, Value)], name: &str) -> Option<String> {
+    match name {
         "held" => Some(w.held.clone().unwrap_or_else(|| "nothing".into())),
         "robot" => Some(w.robot.clone().unwrap_or_else(|| "nowhere".into())),
         _ => locals.iter().find(|(n, _)| n == name).map(|(_, v)| {
             v.as_name()
                 .map_or_else(|| v.to_json().to_string(), str::to_string)
         }),
-    })
+    }
 }
 
 /// `text` with each `{name}` replaced by `value(name)` (left as written
@@ -501,9 +507,17 @@ impl Environment for SymbolicEnv {
             }
             let mut n = self.world.clone();
             if effects.iter().all(|e| apply(&mut n, e, &locals).is_ok()) {
+                // `{name}` holes read the world before the rule changed it
+                // (`{held}` is what slipped).
+                let says = d.says.as_ref().map_or_else(
+                    || "something changed".to_string(),
+                    |s| fill(&s.value, |name| hole(&self.world, &locals, name)),
+                );
                 self.world = n;
-                result.disturbance =
-                    Some(d.says.clone().unwrap_or_else(|| "something changed".into()));
+                result.disturbance = Some(says);
+                if d.fails {
+                    result.ok = false;
+                }
             }
         }
         Ok(result)

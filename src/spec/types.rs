@@ -454,8 +454,13 @@ pub struct Disturbance {
     /// A rule's effects (symbolic envs).
     #[serde(default)]
     pub effects: Vec<Spanned<String>>,
-    /// What the act's detail says when the rule fires.
-    pub says: Option<String>,
+    /// What the act's detail says when the rule fires; `{name}` is an
+    /// argument's value, `{held}` or `{robot}`.
+    pub says: Option<Spanned<String>>,
+    /// A rule that fires fails the action (success feedback says so), as
+    /// the built-in events do.
+    #[serde(default)]
+    pub fails: bool,
     /// Probability per eligible action.
     pub rate: f64,
     /// Only after these skills (all skills when empty).
