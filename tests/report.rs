@@ -4,8 +4,13 @@
 //! summary table equals summary.json, every transcript has its link, a
 //! filter given in the URL hides exactly the other rows, an episode page
 //! shows its feedback events with their kinds and the table after each
-//! step. Screenshots of the index and a tabletop episode go to
-//! target/report-screenshots/ (shown in the README).
+//! step. At 400 CSS pixels (an iframe of a harness page: a headless
+//! window is at least 500 wide) no page scrolls sideways; the chart's
+//! labels do not overlap, with long names too; a picture links to the full
+//! picture; the search box filters the episode list as one types and a
+//! click on a header sorts it. Screenshots at 1400 and 400 px of the index
+//! and a tabletop episode go to target/report-screenshots/
+//! (`scripts/screenshots` copies them to docs/report/ for the README).
 
 mod common;
 
@@ -85,11 +90,79 @@ fn dom(profile: &Path, page: &Path, fragment: &str) -> Html {
     Html::parse_document(&html)
 }
 
-fn screenshot(profile: &Path, page: &Path, png: &Path, height: u32) {
+/// A page of the site inside a harness page: an iframe exactly `width` CSS
+/// pixels wide (headless Chromium's window is at least 500), and a script
+/// that, once the page and its own scripts have loaded, runs `script` (a
+/// function body of `w`, the page's window, and `d`, its document) and
+/// writes what it returns as JSON into the harness' DOM.
+fn harness(
+    profile: &Path,
+    page: &Path,
+    fragment: &str,
+    width: u32,
+    height: u32,
+    script: &str,
+) -> PathBuf {
+    static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let file = profile.parent().unwrap().join(format!("harness-{n}.html"));
+    let html = format!(
+        r#"<!DOCTYPE html><html><head><meta charset="utf-8"><style>html, body {{ margin: 0; overflow: hidden; }} iframe {{ border: 0; display: block; }}</style></head><body>
+<iframe id="page" src="{src}" width="{width}" height="{height}"></iframe>
+<script>
+document.getElementById("page").addEventListener("load", function () {{
+  var w = this.contentWindow, d = this.contentDocument, out;
+  try {{ out = (function (w, d) {{ {script} }})(w, d); }} catch (e) {{ out = {{ probe_error: String((e && e.stack) || e) }}; }}
+  var pre = document.createElement("pre");
+  pre.id = "probe-result";
+  pre.textContent = JSON.stringify(out === undefined ? null : out);
+  document.body.appendChild(pre);
+}});
+</script></body></html>"#,
+        src = url(page, fragment),
+    );
+    std::fs::write(&file, html).unwrap();
+    file
+}
+
+/// What `script` returns on `page` shown `width` CSS pixels wide (see
+/// `harness`).
+fn probe(profile: &Path, page: &Path, fragment: &str, width: u32, script: &str) -> Json {
+    let file = harness(profile, page, fragment, width, 900, script);
     let out = browser(profile)
-        .arg(format!("--window-size=1200,{height}"))
+        .arg("--allow-file-access-from-files")
+        .arg(format!("--window-size={},900", width.max(500) + 20))
+        .arg("--dump-dom")
+        .arg(url(&file, ""))
+        .output()
+        .expect("start chromium");
+    assert!(
+        out.status.success(),
+        "chromium failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let html = Html::parse_document(&String::from_utf8_lossy(&out.stdout));
+    let result = html
+        .select(&sel("#probe-result"))
+        .next()
+        .unwrap_or_else(|| panic!("the probe of {} wrote nothing", page.display()));
+    let v: Json = serde_json::from_str(&text(result)).unwrap();
+    if let Some(e) = v.get("probe_error") {
+        panic!("the probe of {} failed: {e}", page.display());
+    }
+    v
+}
+
+/// A screenshot of the top `height` pixels of `page` laid out `width` CSS
+/// pixels wide.
+fn screenshot(profile: &Path, page: &Path, png: &Path, width: u32, height: u32) {
+    let file = harness(profile, page, "", width, height, "return null;");
+    let window = width.max(500);
+    let out = browser(profile)
+        .arg("--allow-file-access-from-files")
+        .arg(format!("--window-size={window},{height}"))
         .arg(format!("--screenshot={}", png.display()))
-        .arg(url(page, ""))
+        .arg(url(&file, ""))
         .output()
         .expect("start chromium");
     assert!(
@@ -97,6 +170,12 @@ fn screenshot(profile: &Path, page: &Path, png: &Path, height: u32) {
         "no screenshot: {}",
         String::from_utf8_lossy(&out.stderr)
     );
+    // The window is wider than a narrow page: keep the page's part.
+    let shot = tiny_skia::Pixmap::load_png(png).unwrap();
+    let page_part = shot
+        .clone_rect(tiny_skia::IntRect::from_xywh(0, 0, width, height).unwrap())
+        .unwrap_or_else(|| panic!("a {}x{} screenshot", shot.width(), shot.height()));
+    page_part.save_png(png).unwrap();
 }
 
 fn sel(s: &str) -> Selector {
@@ -272,15 +351,39 @@ fn the_report_shows_the_run_in_a_browser() {
         assert!(page.parent().unwrap().join(src).is_file(), "{src}");
     }
 
-    let shots = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/report-screenshots");
-    std::fs::create_dir_all(&shots).unwrap();
-    screenshot(
-        &profile,
-        &site.join("index.html"),
-        &shots.join("index.png"),
-        1500,
+    // Each picture is a thumbnail that links to the full picture.
+    for img in ep.select(&sel("#pictures a.full-picture > img")) {
+        let a = scraper::ElementRef::wrap(img.parent().unwrap()).unwrap();
+        let href = a.value().attr("href").unwrap();
+        assert_eq!(Some(href), img.value().attr("src"));
+        assert!(
+            page.parent().unwrap().join(percent_decode(href)).is_file(),
+            "{href}"
+        );
+    }
+    assert_eq!(
+        ep.select(&sel("#pictures a.full-picture > img")).count(),
+        steps + 1
     );
-    screenshot(&profile, &page, &shots.join("episode.png"), 1500);
+    let sizes = probe(
+        &profile,
+        &page,
+        "",
+        1400,
+        "return Array.prototype.map.call(d.querySelectorAll('#pictures img'), function (i) {
+           return [i.naturalWidth, i.getBoundingClientRect().width, i.parentNode.href]; });",
+    );
+    let sizes = sizes.as_array().unwrap();
+    assert_eq!(sizes.len(), steps + 1);
+    for s in sizes {
+        let (natural, shown) = (s[0].as_f64().unwrap(), s[1].as_f64().unwrap());
+        assert!(
+            natural > 1.5 * shown && shown > 100.0,
+            "{s}: not a thumbnail"
+        );
+        let full = s[2].as_str().unwrap().strip_prefix("file://").unwrap();
+        assert!(Path::new(&percent_decode(full)).is_file(), "{s}");
+    }
 }
 
 #[test]
@@ -561,4 +664,330 @@ fn a_failed_episode_says_why_and_feedback_that_says_no_is_not_green() {
         }
     }
     assert!(saw_no, "no success feedback said no in 24 episodes");
+}
+
+/// Whether the page scrolls sideways, and each scroll box's widths.
+const WIDTHS: &str = "return {
+  inner: w.innerWidth,
+  page: d.scrollingElement.scrollWidth,
+  boxes: Array.prototype.map.call(d.querySelectorAll('.scroll'), function (b) {
+    return [b.scrollWidth, b.clientWidth]; })
+};";
+
+#[test]
+fn at_400_px_the_page_never_scrolls_sideways_and_a_wide_table_scrolls_in_its_box() {
+    let dir = tmp("report-narrow");
+    let profile = dir.join("profile");
+    let run = dir.join("sim");
+    eval("specs/suites/sim_paper.yaml", &run, &["--episodes", "2"]);
+    let site = dir.join("site");
+    report(&run, &site, None);
+    let episode = site.join("episodes/object/stack_blocks/seed-0000.html");
+    for page in [site.join("index.html"), site.join("episodes.html"), episode] {
+        let name = page.strip_prefix(&site).unwrap().display().to_string();
+        let narrow = probe(&profile, &page, "", 400, WIDTHS);
+        assert_eq!(narrow["inner"], 400, "{name}: {narrow}");
+        assert!(
+            narrow["page"].as_f64().unwrap() <= narrow["inner"].as_f64().unwrap(),
+            "{name} scrolls sideways at 400 px: {narrow}"
+        );
+        // The tables are wider than 400 px: they scroll inside their box.
+        let boxes = narrow["boxes"].as_array().unwrap();
+        assert!(!boxes.is_empty(), "{name}: no table");
+        if name != "episodes/object/stack_blocks/seed-0000.html" {
+            assert!(
+                boxes
+                    .iter()
+                    .any(|b| b[0].as_f64().unwrap() > b[1].as_f64().unwrap()),
+                "{name}: no table is wider than 400 px, so this test shows nothing: {narrow}"
+            );
+        }
+        // At 1400 px nothing scrolls, not even inside a box.
+        let wide = probe(&profile, &page, "", 1400, WIDTHS);
+        assert_eq!(wide["inner"], 1400, "{name}: {wide}");
+        assert!(
+            wide["page"].as_f64().unwrap() <= wide["inner"].as_f64().unwrap(),
+            "{name}: {wide}"
+        );
+        for b in wide["boxes"].as_array().unwrap() {
+            assert!(
+                b[0].as_f64().unwrap() <= b[1].as_f64().unwrap(),
+                "{name}: {wide}"
+            );
+        }
+    }
+}
+
+/// The boxes of the chart's labels and bars, and of the chart itself.
+const CHART_BOXES: &str = "var box = function (e) { var r = e.getBoundingClientRect();
+  return [r.left, r.top, r.right, r.bottom]; };
+return {
+  chart: box(d.getElementById('chart')),
+  labels: Array.prototype.map.call(d.querySelectorAll('#chart text'), function (t) {
+    return { text: t.textContent, lines: t.querySelectorAll('tspan').length, box: box(t) }; }),
+  bars: Array.prototype.map.call(d.querySelectorAll('#chart rect.bar'), box)
+};";
+
+fn intersect(a: &Json, b: &Json) -> bool {
+    let f = |v: &Json, i: usize| v[i].as_f64().unwrap();
+    f(a, 0) < f(b, 2) && f(b, 0) < f(a, 2) && f(a, 1) < f(b, 3) && f(b, 1) < f(a, 3)
+}
+
+fn inside(a: &Json, outer: &Json) -> bool {
+    let f = |v: &Json, i: usize| v[i].as_f64().unwrap();
+    let e = 0.5;
+    f(a, 0) >= f(outer, 0) - e
+        && f(a, 1) >= f(outer, 1) - e
+        && f(a, 2) <= f(outer, 2) + e
+        && f(a, 3) <= f(outer, 3) + e
+}
+
+#[test]
+fn chart_labels_never_overlap_even_with_long_names() {
+    let dir = tmp("report-chart");
+    let profile = dir.join("profile");
+    let run = dir.join("long");
+    eval("tests/fixtures/suite_long_names.yaml", &run, &[]);
+    let site = dir.join("site");
+    report(&run, &site, None);
+    let sim = dir.join("sim");
+    eval("specs/suites/sim_paper.yaml", &sim, &["--episodes", "1"]);
+    let sim_site = dir.join("sim-site");
+    report(&sim, &sim_site, None);
+    for (index, families, variants) in [
+        (site.join("index.html"), 4, 4),
+        (sim_site.join("index.html"), 9, 3),
+    ] {
+        for width in [1400, 400] {
+            let got = probe(&profile, &index, "", width, CHART_BOXES);
+            let labels = got["labels"].as_array().unwrap();
+            let bars = got["bars"].as_array().unwrap();
+            assert_eq!(bars.len(), families * variants, "{got}");
+            // 5 ticks, a heading per family, a name and a rate per bar.
+            assert_eq!(labels.len(), 5 + families + 2 * bars.len(), "{got}");
+            for (i, a) in labels.iter().enumerate() {
+                assert!(
+                    inside(&a["box"], &got["chart"]),
+                    "at {width} px, {a} is not inside the chart {}",
+                    got["chart"]
+                );
+                for b in &labels[i + 1..] {
+                    assert!(
+                        !intersect(&a["box"], &b["box"]),
+                        "at {width} px, {a} overlaps {b}"
+                    );
+                }
+                for bar in bars {
+                    assert!(
+                        !intersect(&a["box"], bar),
+                        "at {width} px, {a} overlaps the bar {bar}"
+                    );
+                }
+            }
+            if families == 4 {
+                // The long names were wrapped, not cut.
+                assert!(
+                    labels.iter().any(|l| l["lines"].as_u64() > Some(1)),
+                    "{got}"
+                );
+                let all: String = labels.iter().map(|l| l["text"].as_str().unwrap()).collect();
+                for name in [
+                    "manipulation_of_the_objects_on_the_kitchen_counter_by_a_mobile_robot_with_one_arm",
+                    "im_success_feedback_with_adversarial_disturbances_switched_on",
+                    "WWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWWW",
+                ] {
+                    assert!(all.contains(name), "{name} is not whole in the chart");
+                }
+            }
+        }
+    }
+}
+
+/// The episode list as the script leaves it after `steps` (JS statements
+/// on `d`; `type(text)` types into the search box, `click(header)` clicks
+/// a column's header): each row shown, in order, as [task, seed, outcome,
+/// steps], with the counts above the table.
+fn after(profile: &Path, page: &Path, steps: &str) -> Json {
+    let script = format!(
+        "var type = function (text) {{
+           var s = d.getElementById('search'); s.focus(); s.value = '';
+           for (var i = 0; i < text.length; i++) {{
+             s.value += text[i];
+             s.dispatchEvent(new w.InputEvent('input', {{ bubbles: true, data: text[i], inputType: 'insertText' }}));
+           }}
+         }};
+         var click = function (name) {{
+           var th = Array.prototype.find.call(d.querySelectorAll('#episodes thead th'),
+             function (th) {{ return th.textContent.trim() === name; }});
+           th.querySelector('button').click();
+           return th.getAttribute('aria-sort');
+         }};
+         var sorted = [];
+         {steps}
+         return {{
+           sorted: sorted,
+           shown: d.getElementById('shown-count').textContent,
+           hash: w.location.hash,
+           rows: Array.prototype.filter.call(d.querySelectorAll('tr.episode'), function (r) {{ return !r.hidden; }})
+             .map(function (r) {{ return [r.cells[0].textContent.trim(), +r.cells[2].getAttribute('data-sort'),
+               r.cells[3].textContent.trim(), +r.cells[6].textContent]; }})
+         }};"
+    );
+    probe(profile, page, "", 1400, &script)
+}
+
+#[test]
+fn the_episode_list_searches_as_you_type_and_sorts_by_a_clicked_header() {
+    let dir = tmp("report-search");
+    let profile = dir.join("profile");
+    let run = dir.join("sim");
+    eval("specs/suites/sim_paper.yaml", &run, &["--episodes", "2"]);
+    let site = dir.join("site");
+    report(&run, &site, None);
+    let list = site.join("episodes.html");
+    let all = after(&profile, &list, "");
+    let rows = all["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), transcripts(&run));
+
+    // One word: the rows that have it, and only those.
+    let got = after(&profile, &list, "type('matching_bowls');");
+    let shown = got["rows"].as_array().unwrap();
+    assert_eq!(shown.len(), 6, "{got}");
+    assert!(shown.iter().all(|r| r[0] == "matching_bowls"), "{got}");
+    assert_eq!(got["shown"], "6");
+    assert_eq!(got["hash"], "#q=matching_bowls");
+    // Every word must be in the row, in any case and any order.
+    let got = after(&profile, &list, "type('FAILURE   stack_blocks');");
+    let shown = got["rows"].as_array().unwrap();
+    let expected = rows
+        .iter()
+        .filter(|r| r[0] == "stack_blocks" && r[2] == "failure")
+        .count();
+    assert!(expected > 0 && shown.len() == expected, "{got}");
+    assert!(
+        shown
+            .iter()
+            .all(|r| r[0] == "stack_blocks" && r[2] == "failure")
+    );
+    // A word in the why column, and a search nothing has.
+    let got = after(&profile, &list, "type('stacked(blocks)');");
+    assert!(
+        got["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|r| r[2] == "failure"),
+        "{got}"
+    );
+    let got = after(&profile, &list, "type('no such episode');");
+    assert_eq!(got["rows"].as_array().unwrap().len(), 0, "{got}");
+    assert_eq!(got["shown"], "0");
+    // The search from a link.
+    let linked = dom(&profile, &list, "#q=matching_bowls");
+    let shown = linked
+        .select(&sel("tr.episode"))
+        .filter(|r| r.value().attr("hidden").is_none())
+        .count();
+    assert_eq!(shown, 6);
+
+    // A click on a header sorts by it, a second click the other way.
+    let steps = |got: &Json| -> Vec<u64> {
+        got["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r[3].as_u64().unwrap())
+            .collect()
+    };
+    let got = after(&profile, &list, "sorted.push(click('steps'));");
+    assert_eq!(got["sorted"][0], "ascending");
+    let up = steps(&got);
+    assert!(up.windows(2).all(|p| p[0] <= p[1]), "{up:?}");
+    assert!(up.first() < up.last(), "every episode took {up:?} steps");
+    let got = after(
+        &profile,
+        &list,
+        "click('steps'); sorted.push(click('steps'));",
+    );
+    assert_eq!(got["sorted"][0], "descending");
+    let down = steps(&got);
+    assert!(down.windows(2).all(|p| p[0] >= p[1]), "{down:?}");
+    // Text as text, numbers as numbers (seed 10 after seed 9), and a sort
+    // keeps the search.
+    let got = after(
+        &profile,
+        &list,
+        "click('seed'); sorted.push(click('task'));",
+    );
+    let tasks: Vec<&str> = got["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r[0].as_str().unwrap())
+        .collect();
+    let mut expected = tasks.clone();
+    expected.sort();
+    assert_eq!(tasks, expected);
+    let got = after(&profile, &list, "type('pick_and_place'); click('seed');");
+    let seeds: Vec<u64> = got["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r[1].as_u64().unwrap())
+        .collect();
+    assert_eq!(seeds, [0, 0, 0, 1, 1, 1], "{got}");
+}
+
+#[test]
+fn the_readme_screenshots_at_1400_and_400_px_show_no_path_of_this_machine() {
+    let dir = tmp("report-shots");
+    let profile = dir.join("profile");
+    let run = dir.join("sim");
+    eval("specs/suites/sim_paper.yaml", &run, &["--episodes", "2"]);
+    let site = dir.join("site");
+    // The report as a user makes it: pictures of the failures only.
+    let o = monologue(&[
+        "report",
+        run.to_str().unwrap(),
+        "--out",
+        site.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let index = site.join("index.html");
+    let episode = site.join("episodes/object/stack_blocks/seed-0000.html");
+    let project = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .canonicalize()
+        .unwrap();
+    // The temp and project directories, also as a relative path would
+    // name them (`../../work/monologue/specs/...`), and the home directory.
+    let mut machine: Vec<String> = [dir.clone(), dir.canonicalize().unwrap(), project]
+        .iter()
+        .map(|p| p.display().to_string().trim_start_matches('/').to_string())
+        .collect();
+    if let Some(home) = std::env::var_os("HOME").filter(|h| h.len() > 1) {
+        machine.push(format!("{}/", home.to_string_lossy()));
+    }
+    for page in [&index, &episode] {
+        let seen = text(dom(&profile, page, "").select(&sel("body")).next().unwrap());
+        for path in &machine {
+            assert!(
+                !seen.contains(path.as_str()),
+                "{} shows {path}",
+                page.display()
+            );
+        }
+    }
+    let shots = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/report-screenshots");
+    std::fs::create_dir_all(&shots).unwrap();
+    for (page, name, width, height) in [
+        (&index, "index-1400.png", 1400, 1200),
+        (&index, "index-400.png", 400, 1400),
+        (&episode, "episode-1400.png", 1400, 1500),
+        (&episode, "episode-400.png", 400, 1400),
+    ] {
+        let png = shots.join(name);
+        screenshot(&profile, page, &png, width, height);
+        let shot = tiny_skia::Pixmap::load_png(&png).unwrap();
+        assert_eq!((shot.width(), shot.height()), (width, height), "{name}");
+    }
 }

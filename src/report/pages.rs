@@ -362,11 +362,11 @@ fn manifest_view(run: &Run) -> Value {
     let tasks: Vec<Value> = m
         .tasks
         .iter()
-        .map(|t| context! { family => t.family.clone(), path => t.path.clone() })
+        .map(|t| context! { family => t.family.clone(), path => project_path(&run.dir, &t.path) })
         .collect();
     context! {
         suite_name => m.suite_name.clone(),
-        suite_path => m.suite.path.clone(),
+        suite_path => project_path(&run.dir, &m.suite.path),
         planner_name => m.planner.get("name").and_then(Json::as_str).unwrap_or("?"),
         planner_json => serde_json::to_string_pretty(&m.planner).unwrap_or_default(),
         monologue => m.monologue.clone(),
@@ -374,6 +374,27 @@ fn manifest_view(run: &Run) -> Value {
         variants => variants,
         tasks => tasks,
     }
+}
+
+/// A path the manifest recorded (relative to the run directory) as people
+/// know it: from the root of the project it is in (the directory holding
+/// `specs/`), else as recorded. The report then shows no path of the
+/// machine that made it (`../../../home/me/monologue/specs/...`).
+fn project_path(run_dir: &Path, recorded: &str) -> String {
+    let Ok(file) = std::path::absolute(run_dir.join(recorded)) else {
+        return recorded.to_string();
+    };
+    let file = crate::spec::normalize(&file);
+    file.ancestors()
+        .skip(1)
+        .find(|a| {
+            ["envs", "formats", "tasks"]
+                .iter()
+                .any(|k| a.join("specs").join(k).is_dir())
+        })
+        .and_then(|root| file.strip_prefix(root).ok())
+        .map(|rel| rel.display().to_string())
+        .unwrap_or_else(|| recorded.to_string())
 }
 
 /// The index: manifest, summary table and chart, task x variant grid.
