@@ -155,27 +155,42 @@ fn probe(profile: &Path, page: &Path, fragment: &str, width: u32, script: &str) 
 
 /// A screenshot of the top `height` pixels of `page` laid out `width` CSS
 /// pixels wide.
-fn screenshot(profile: &Path, page: &Path, png: &Path, width: u32, height: u32) {
+fn screenshot(profile: &Path, page: &Path, to: &Path, width: u32, height: u32) {
     let file = harness(profile, page, "", width, height, "return null;");
     let window = width.max(500);
     let out = browser(profile)
         .arg("--allow-file-access-from-files")
         .arg(format!("--window-size={window},{height}"))
-        .arg(format!("--screenshot={}", png.display()))
+        .arg(format!("--screenshot={}", to.display()))
         .arg(url(&file, ""))
         .output()
         .expect("start chromium");
     assert!(
-        out.status.success() && png.is_file(),
+        out.status.success() && to.is_file(),
         "no screenshot: {}",
         String::from_utf8_lossy(&out.stderr)
     );
     // The window is wider than a narrow page: keep the page's part.
-    let shot = tiny_skia::Pixmap::load_png(png).unwrap();
+    let shot = tiny_skia::Pixmap::load_png(to).unwrap();
     let page_part = shot
         .clone_rect(tiny_skia::IntRect::from_xywh(0, 0, width, height).unwrap())
         .unwrap_or_else(|| panic!("a {}x{} screenshot", shot.width(), shot.height()));
-    page_part.save_png(png).unwrap();
+    // Opaque: saved as RGB, compressed hard (a third of Chromium's size).
+    let rgb: Vec<u8> = page_part
+        .data()
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    let file = std::io::BufWriter::new(std::fs::File::create(to).unwrap());
+    let mut enc = png::Encoder::new(file, width, height);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_compression(png::Compression::Best);
+    enc.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
+    enc.write_header()
+        .unwrap()
+        .write_image_data(&rgb)
+        .unwrap();
 }
 
 fn sel(s: &str) -> Selector {
