@@ -187,10 +187,7 @@ fn screenshot(profile: &Path, page: &Path, to: &Path, width: u32, height: u32) {
     enc.set_depth(png::BitDepth::Eight);
     enc.set_compression(png::Compression::Best);
     enc.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
-    enc.write_header()
-        .unwrap()
-        .write_image_data(&rgb)
-        .unwrap();
+    enc.write_header().unwrap().write_image_data(&rgb).unwrap();
 }
 
 fn sel(s: &str) -> Selector {
