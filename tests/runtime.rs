@@ -519,3 +519,41 @@ fn a_failing_rule_says_what_slipped_and_the_planner_retries() {
         "no seed of 0..8 slipped: the test shows nothing"
     );
 }
+
+/// `scene.unsolved` redraws a scene whose goal already holds at the start:
+/// the oracle finishes at once on a third of the seeds without it, on none
+/// with it.
+#[test]
+fn an_unsolved_scene_never_starts_at_its_goal() {
+    let dir = tmp("unsolved");
+    let first_steps = |task: &str| -> usize {
+        (0..12)
+            .filter(|seed| {
+                let out = dir.join(format!("{task}-{seed}.jsonl"));
+                let o = monologue(&[
+                    "run",
+                    &format!("tests/fixtures/renamed_skills/{task}.yaml"),
+                    "--planner",
+                    "specs/planners/oracle.yaml",
+                    "--seed",
+                    &seed.to_string(),
+                    "--out",
+                    out.to_str().unwrap(),
+                ]);
+                assert_eq!(
+                    o.status.code(),
+                    Some(0),
+                    "{}",
+                    String::from_utf8_lossy(&o.stderr)
+                );
+                let t = Transcript::read(&out).unwrap();
+                !t.events.iter().any(|e| e.kind == "act")
+            })
+            .count()
+    };
+    assert!(
+        first_steps("vial_anywhere") > 0,
+        "no seed starts solved: the test shows nothing"
+    );
+    assert_eq!(first_steps("vial_anywhere_unsolved"), 0);
+}

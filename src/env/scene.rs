@@ -27,6 +27,9 @@ pub struct Sampler {
     pub require: Option<Expr>,
     /// Instruction slots, in order.
     pub slots: Vec<(String, Expr)>,
+    /// The task's goal, when the scene must not already meet it
+    /// (`scene.unsolved`): redraw while it holds in the start's world.
+    pub unsolved: Option<Expr>,
 }
 
 /// A fact that holds at the start of an episode.
@@ -335,20 +338,37 @@ pub fn sample(sampler: &Sampler, vocab: &Arc<Vocab>, seed: u64) -> Result<Scene,
             };
             names.insert(name.clone(), v);
         }
-        return Ok(Scene {
+        let scene = Scene {
             objects,
             facts,
             names,
             attempts: attempt,
-        });
+        };
+        if let Some(goal) = &sampler.unsolved
+            && solved_at_start(vocab, &scene, goal)
+        {
+            continue;
+        }
+        return Ok(scene);
     }
+    let (field, what, span) = match (&sampler.require, &sampler.unsolved) {
+        (None, Some(g)) => ("goal", "an unsolved goal (`scene.unsolved`)", g.span),
+        (Some(r), Some(_)) => (
+            "scene.require",
+            "`require`, the start's conditions and an unsolved goal (`scene.unsolved`)",
+            r.span,
+        ),
+        (r, None) => (
+            "scene.require",
+            "`require` and the start's conditions",
+            r.as_ref().map(|r| r.span).unwrap_or((0, 0)),
+        ),
+    };
     Err(SampleError {
-        field: "scene.require".into(),
+        field: field.into(),
         error: LangError::new(
-            format!(
-                "no scene satisfied `require` and the start's conditions in {MAX_ATTEMPTS} draws"
-            ),
-            sampler.require.as_ref().map(|r| r.span).unwrap_or((0, 0)),
+            format!("no scene satisfied {what} in {MAX_ATTEMPTS} draws"),
+            span,
         ),
     })
 }
@@ -512,6 +532,15 @@ fn facts_of(start: &[Expr], name: &str) -> (String, (usize, usize)) {
     }
     let span = start.first().map(|e| e.span).unwrap_or((0, 0));
     ("scene.start".into(), span)
+}
+
+/// Whether the goal already holds in the world the scene starts as (for a
+/// symbolic env, after its own `start:` effects; on the tabletop, as the
+/// facts place things, before physics settles them). A goal that cannot be
+/// evaluated there counts as not solved.
+fn solved_at_start(vocab: &Arc<Vocab>, scene: &Scene, goal: &Expr) -> bool {
+    let (world, _) = super::symbolic::start_world(vocab, scene);
+    evaluator::eval(goal, &mut super::world::Reading(&world)).is_ok_and(|v| v.truthy())
 }
 
 /// Objects the start facts rest on each other in a circle (`a on b`, `b on

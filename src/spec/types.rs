@@ -820,6 +820,10 @@ pub struct SceneSpec {
     pub start: Vec<Spanned<String>>,
     /// Redraw until this holds.
     pub require: Option<Spanned<String>>,
+    /// Redraw until the task's goal does not hold at the start, so that no
+    /// episode is solved before its first step.
+    #[serde(default)]
+    pub unsolved: bool,
 }
 
 /// A scripted human.

@@ -141,10 +141,8 @@ impl Compiler {
         self.check_names_read_back(&spec, &format, &env, &mut diags);
         self.check_relations(&format, &env, &mut diags);
         let vocab = env.vocab.clone();
-        let (sampler, task_names, task_types) = self.sampler(&spec, &vocab, &mut diags);
-        if diags.is_empty() {
-            self.first_scene(&spec, &sampler, &vocab, &mut diags);
-        }
+        let (mut sampler, task_names, task_types) = self.sampler(&spec, &vocab, &mut diags);
+        let sampler_ok = diags.is_empty();
         let mut template_names = task_names.clone();
         if vocab.backend == crate::spec::types::Backend::Process {
             template_names.push("env_task".into());
@@ -160,6 +158,10 @@ impl Compiler {
             Want::Condition("the goal"),
             &mut diags,
         );
+        sampler.unsolved = self.unsolved(&spec, &node, &vocab, goal.as_ref(), &mut diags);
+        if sampler_ok {
+            self.first_scene(&spec, &sampler, &vocab, &mut diags);
+        }
         let interjection_goals: Vec<Option<Expr>> = spec
             .human
             .iter()

@@ -1,18 +1,43 @@
 //! A task's scene: the sampler's draws, start facts, requirement and
 //! slots checked in their scopes, and seed 0's scene drawn at check time.
 
-use crate::compile::Compiler;
 use crate::compile::names;
 use crate::compile::scope::{Scope, Want};
 use crate::compile::types::{Names, Ty};
+use crate::compile::{Compiler, key_at};
 use crate::env::Vocab;
 use crate::env::scene::{Sampler, fact_shape_ok};
 use crate::error::Diagnostic;
 use crate::lang::LangError;
-use crate::spec::types::TaskSpec;
+use crate::lang::expr::Expr;
+use crate::spec::types::{Backend, TaskSpec};
+use crate::spec::yaml::Node;
 use indexmap::IndexMap;
 
 impl Compiler {
+    /// The goal the scene must not meet at the start (`scene.unsolved`),
+    /// where the start has a world to read it in.
+    pub(super) fn unsolved(
+        &self,
+        spec: &TaskSpec,
+        node: &Node,
+        vocab: &Vocab,
+        goal: Option<&Expr>,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<Expr> {
+        if !spec.scene.unsolved {
+            return None;
+        }
+        if vocab.backend == Backend::Process {
+            diags.push(
+                self.diag(key_at(node, &["scene", "unsolved"]).map_or(spec.goal.span, |k| k.span), "`scene.unsolved` needs a start whose world the goal can be read in, and a process env's goal reads what the env reports after an answer")
+                    .with_hint("leave `unsolved` out for a process env (its game decides its start)"),
+            );
+            return None;
+        }
+        goal.cloned()
+    }
+
     /// The scene sampler (draws, start facts, requirement, slots), the
     /// names it defines for the instruction, goal and flow, and their types.
     pub(super) fn sampler(
@@ -101,6 +126,8 @@ impl Compiler {
             spec.scene.start.first()
         } else if e.field == "scene.require" {
             spec.scene.require.as_ref()
+        } else if e.field == "goal" {
+            Some(&spec.goal)
         } else if let Some(d) = e.field.strip_prefix("scene.draw.") {
             spec.scene.draw.get(d)
         } else if let Some(d) = e.field.strip_prefix("slots.") {

@@ -1,0 +1,5 @@
+kind: task
+extends: ../fixtures/process/guess.yaml
+name: bad_unsolved
+scene:
+  unsolved: true
