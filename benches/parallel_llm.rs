@@ -48,6 +48,7 @@ fn main() {
             progress: false,
             retry_errors: false,
             force_resume: false,
+            shard: None,
         };
         let before = server.requests();
         let t = Instant::now();

@@ -120,6 +120,7 @@ fn eval_throughput(c: &mut Criterion) {
                     progress: false,
                     retry_errors: false,
                     force_resume: false,
+                    shard: None,
                 };
                 let done =
                     monologue::internals::eval::run(&units, suite.spec.seeds, &opts).unwrap();

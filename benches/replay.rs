@@ -27,6 +27,7 @@ fn record_run(out: &Path, planner: PlannerType) {
             progress: false,
             retry_errors: false,
             force_resume: false,
+            shard: None,
         };
         monologue::internals::eval::eval_suite(&mut c, &s, &opts).unwrap();
     }

@@ -301,6 +301,26 @@ enum Command {
         /// (failures as failures, errors as errors).
         #[arg(long, value_name = "FILE")]
         junit: Option<PathBuf>,
+        /// Run only shard I of N (from 0) of the episodes, for a job array:
+        /// I/N, `auto` (a Slurm array: $SLURM_ARRAY_TASK_ID of
+        /// $SLURM_ARRAY_TASK_COUNT) or `auto/N` (a Kubernetes Indexed Job:
+        /// $JOB_COMPLETION_INDEX of N completions). `monologue merge` joins
+        /// the shards into one run (docs/cluster.md).
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
+    },
+    /// Join the shards of one run (`eval --shard`) into one run directory,
+    /// as a single eval of the suite would have written it.
+    Merge {
+        /// The shard directories (each an `eval --shard I/N --out`).
+        shards: Vec<PathBuf>,
+        /// The merged run directory.
+        #[arg(long)]
+        out: PathBuf,
+        /// Merge episodes that ended in an error, counted as errors (else
+        /// the merge is refused and names them).
+        #[arg(long)]
+        allow_errors: bool,
     },
     /// A run as a static HTML site: summary, episodes, episode pages, and a comparison with another run.
     Report {
@@ -711,17 +731,29 @@ fn run(cmd: Command) -> Result<ExitCode> {
             resume,
             llm,
             junit,
-        } => eval(
-            &suite,
+            shard,
+        } => {
+            let shard = shard
+                .map(|s| monologue::parse_shard(&s, &|k| std::env::var(k).ok()))
+                .transpose()?;
+            eval(
+                &suite,
+                out,
+                episodes,
+                jobs,
+                planner,
+                report,
+                resume,
+                &llm,
+                junit.as_deref(),
+                shard,
+            )
+        }
+        Command::Merge {
+            shards,
             out,
-            episodes,
-            jobs,
-            planner,
-            report,
-            resume,
-            &llm,
-            junit.as_deref(),
-        ),
+            allow_errors,
+        } => merge(&shards, out, allow_errors),
         Command::Report {
             run,
             against,
@@ -982,6 +1014,7 @@ fn eval(
     resume: ResumeArgs,
     llm: &LlmArgs,
     junit: Option<&Path>,
+    shard: Option<monologue::Shard>,
 ) -> Result<ExitCode> {
     let mut c = Compiler::new();
     let s = c.compile_suite(suite)?;
@@ -996,6 +1029,7 @@ fn eval(
         progress: !style::quiet(),
         retry_errors: resume.retry_errors,
         force_resume: resume.force_resume,
+        shard,
     };
     on_ctrl_c();
     let summary = eval_suite(&mut c, &s, &opts)?;
@@ -1033,6 +1067,28 @@ fn eval(
     } else {
         ExitCode::SUCCESS
     })
+}
+
+fn merge(shards: &[PathBuf], out: PathBuf, allow_errors: bool) -> Result<ExitCode> {
+    let opts = monologue::MergeOptions {
+        out: out.clone(),
+        allow_errors,
+    };
+    let summary = monologue::merge_shards(shards, &opts)?;
+    out!("{}", summary.markdown());
+    note!(
+        "{} shards merged into {}; summaries in {}/summary.md, .json, .csv",
+        shards.len(),
+        out.display(),
+        out.display()
+    );
+    if summary.errors > 0 {
+        warn!(
+            "{} episodes of the merged run ended in an error (merged as errors: --allow-errors)",
+            summary.errors
+        );
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 /// The exit code of `run` and `eval` when an episode ended in an error.

@@ -258,6 +258,7 @@ fn two_runs(dir: &Path, suite: &str) -> (PathBuf, PathBuf) {
             progress: false,
             retry_errors: false,
             force_resume: false,
+            shard: None,
         };
         monologue::internals::eval::eval_suite(&mut Compiler::new(), &suite, &opts).unwrap();
         dir.join(name)

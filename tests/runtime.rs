@@ -67,6 +67,7 @@ fn closed_loop_feedback_beats_feedback_off_under_disturbances() {
         progress: false,
         retry_errors: false,
         force_resume: false,
+        shard: None,
     };
     let s = monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap();
     let total = |v: &str| {
@@ -146,6 +147,7 @@ fn oracle_eval(suite: &str, dir: &Path) -> monologue::internals::eval::Summary {
         progress: false,
         retry_errors: false,
         force_resume: false,
+        shard: None,
     };
     monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap()
 }

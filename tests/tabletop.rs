@@ -193,6 +193,7 @@ fn feedback_raises_success_as_in_table_1() {
         progress: false,
         retry_errors: false,
         force_resume: false,
+        shard: None,
     };
     let s = monologue::internals::eval::eval_suite(&mut c, &suite, &opts).unwrap();
     let total = |v: &str| {

@@ -191,6 +191,7 @@ fn an_interrupted_episode_is_an_error_not_a_failure() {
         progress: false,
         retry_errors: false,
         force_resume: false,
+        shard: None,
     };
     let s = summarize("small", &units, &tallies, 3, &opts, 0.0, 0);
     let row = &s.tasks[0];

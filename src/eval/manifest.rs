@@ -51,6 +51,30 @@ pub struct Manifest {
     /// Runs that re-ran the errored episodes (`--retry-errors`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub retries: Vec<Retry>,
+    /// The shard of the run this directory holds (`eval --shard I/N`);
+    /// none for a whole run (a single eval, or a merge of shards).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<ShardRecord>,
+}
+
+/// A shard in a manifest: which one, and the run's units by name in
+/// single-eval order (what `merge` needs to find each episode's owner
+/// without compiling the suite).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShardRecord {
+    pub index: u32,
+    pub count: u32,
+    pub units: Vec<super::UnitName>,
+}
+
+impl ShardRecord {
+    pub fn shard(&self) -> super::Shard {
+        super::Shard {
+            index: self.index,
+            count: self.count,
+        }
+    }
 }
 
 /// A resume that went on although inputs had changed.
@@ -138,6 +162,15 @@ impl Manifest {
         }
         if self.seeds != other.seeds {
             return d("seeds", self.seeds.to_string(), other.seeds.to_string());
+        }
+        let shard = |m: &Manifest| match &m.shard {
+            Some(s) => format!("shard {}", s.shard()),
+            None => "the whole run (no --shard)".to_string(),
+        };
+        if self.shard.as_ref().map(ShardRecord::shard)
+            != other.shard.as_ref().map(ShardRecord::shard)
+        {
+            return d("shard", shard(self), shard(other));
         }
         None
     }
@@ -238,7 +271,7 @@ pub fn claim(out: &Path, manifest: &Manifest, force: bool) -> Result<Manifest> {
             if let Some((field, was, now)) = existing.difference(manifest) {
                 return Err(Error::input(format!(
                     "{} holds another run: its {field} is {was}, this eval's is {now}; \
-                     resume only with the same suite, tasks, planner, variants and seeds, \
+                     resume only with the same suite, tasks, planner, variants, seeds and shard, \
                      or write this one to a new --out",
                     out.display()
                 )));

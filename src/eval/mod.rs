@@ -4,9 +4,12 @@
 //! (its manifest) and one writer at a time (its lock).
 
 pub mod manifest;
+pub mod merge;
+pub mod shard;
 mod summary;
 
-pub use summary::{Row, Summary, Tally, row, summarize, wilson};
+pub use shard::Shard;
+pub use summary::{Row, Summary, Tally, UnitName, row, summarize, summarize_named, wilson};
 
 use crate::cancel::interrupted;
 use crate::compile::{CompiledSuite, CompiledTask, Compiler};
@@ -71,6 +74,8 @@ pub struct EvalOptions {
     pub retry_errors: bool,
     /// Resume although inputs changed (recorded in the manifest).
     pub force_resume: bool,
+    /// Run only this shard of the episodes (`--shard I/N`).
+    pub shard: Option<Shard>,
 }
 
 /// What a run of a suite did.
@@ -176,7 +181,12 @@ fn seeds_of(suite_seeds: u32, opts: &EvalOptions) -> Result<u32> {
 /// million-episode suite allocates nothing per episode up front.
 pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> {
     let seeds = seeds_of(suite_seeds, opts)?;
-    let total = units.len() as u64 * u64::from(seeds);
+    let all = units.len() as u64 * u64::from(seeds);
+    // The j-th episode this eval runs is episode `nth(j)` of the whole run.
+    let (total, nth): (u64, Box<dyn Fn(u64) -> u64 + Sync>) = match opts.shard {
+        Some(s) => (s.count_in(0, all), Box::new(move |j| s.episode(j))),
+        None => (all, Box::new(|j| j)),
+    };
     let bar = progress_bar(opts.progress, total);
     let next = AtomicU64::new(0);
     let stop = AtomicBool::new(false);
@@ -211,10 +221,11 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
                     if stop.load(Ordering::SeqCst) || interrupted() {
                         return;
                     }
-                    let k = next.fetch_add(1, Ordering::SeqCst);
-                    if k >= total {
+                    let j = next.fetch_add(1, Ordering::SeqCst);
+                    if j >= total {
                         return;
                     }
+                    let k = nth(j);
                     let (i, seed) = ((k / u64::from(seeds)) as usize, k % u64::from(seeds));
                     let unit = &units[i];
                     let path = episode_path(&opts.out, unit, seed);
@@ -381,6 +392,18 @@ pub fn manifest_of(
         inputs,
         forced: vec![],
         retries: vec![],
+        shard: opts.shard.map(|s| manifest::ShardRecord {
+            index: s.index,
+            count: s.count,
+            units: units
+                .iter()
+                .map(|u| UnitName {
+                    family: u.family.clone(),
+                    task: u.task.name.clone(),
+                    variant: u.variant.clone(),
+                })
+                .collect(),
+        }),
     })
 }
 

@@ -2,10 +2,10 @@
 //! the success rate with its Wilson 95% interval, end reasons, steps, planner
 //! calls; as markdown, JSON and CSV.
 
-use super::{EvalOptions, Unit};
+use super::{EvalOptions, Shard, Unit};
 use crate::error::{Error, Result};
 use crate::record::{Outcome, OutcomeClass};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -189,6 +189,10 @@ pub struct Summary {
     /// of this run were not all made from the same files.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub forced: Vec<String>,
+    /// The shard of the run these episodes are (`eval --shard`); a merged
+    /// run has none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shard: Option<Shard>,
     /// Variants, in suite order.
     pub variants: Vec<String>,
     /// Per task and variant.
@@ -197,8 +201,18 @@ pub struct Summary {
     pub families: Vec<Row>,
 }
 
+/// A unit of a run by name: what a summary row is of.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnitName {
+    pub family: String,
+    pub task: String,
+    pub variant: String,
+}
+
 /// Builds the summary of a run from the tally of each unit (`tallies[i]`
-/// for `units[i]`), `seeds` episodes each expected.
+/// for `units[i]`), `seeds` episodes each expected (of a shard, the
+/// shard's share of them).
 pub fn summarize(
     suite: &str,
     units: &[Unit],
@@ -208,9 +222,49 @@ pub fn summarize(
     wall_s: f64,
     errors_kept: usize,
 ) -> Summary {
+    let names: Vec<UnitName> = units
+        .iter()
+        .map(|u| UnitName {
+            family: u.family.clone(),
+            task: u.task.name.clone(),
+            variant: u.variant.clone(),
+        })
+        .collect();
+    let seeds = u64::from(seeds);
+    let expected: Vec<u64> = (0..units.len() as u64)
+        .map(|i| match opts.shard {
+            Some(s) => s.count_in(i * seeds, (i + 1) * seeds),
+            None => seeds,
+        })
+        .collect();
+    let mut summary = summarize_named(
+        suite,
+        &names,
+        &expected,
+        tallies,
+        opts.planner.record(),
+        opts.planner.workers(opts.jobs),
+        wall_s,
+    );
+    summary.errors_kept = errors_kept;
+    summary.shard = opts.shard;
+    summary
+}
+
+/// The summary of the units `names`, of which `expected[i]` episodes each
+/// were to run and `tallies[i]` finished; `jobs` and `wall_s` as measured.
+pub fn summarize_named(
+    suite: &str,
+    names: &[UnitName],
+    expected: &[u64],
+    tallies: &[Tally],
+    planner: serde_json::Value,
+    jobs: usize,
+    wall_s: f64,
+) -> Summary {
     let mut variants: Vec<String> = vec![];
     let mut families: Vec<String> = vec![];
-    for u in units {
+    for u in names {
         if !variants.contains(&u.variant) {
             variants.push(u.variant.clone());
         }
@@ -220,28 +274,21 @@ pub fn summarize(
     }
     let empty = Tally::default();
     let tally = |i: usize| tallies.get(i).unwrap_or(&empty);
-    let tasks: Vec<Row> = units
+    let expect = |i: usize| expected.get(i).copied().unwrap_or(0);
+    let tasks: Vec<Row> = names
         .iter()
         .enumerate()
-        .map(|(i, u)| {
-            row(
-                &u.family,
-                &u.task.name,
-                &u.variant,
-                tally(i),
-                u64::from(seeds),
-            )
-        })
+        .map(|(i, u)| row(&u.family, &u.task, &u.variant, tally(i), expect(i)))
         .collect();
     let mut fam_rows = vec![];
     for f in families.iter().map(Some).chain(std::iter::once(None)) {
         for v in &variants {
             let mut t = Tally::default();
             let mut n = 0u64;
-            for (i, u) in units.iter().enumerate() {
+            for (i, u) in names.iter().enumerate() {
                 if u.variant == *v && f.is_none_or(|f| u.family == *f) {
                     t.merge(tally(i));
-                    n += u64::from(seeds);
+                    n += expect(i);
                 }
             }
             fam_rows.push(row(f.map(String::as_str).unwrap_or("total"), "*", v, &t, n));
@@ -252,14 +299,15 @@ pub fn summarize(
     let errors = tasks.iter().map(|r| r.errors as usize).sum();
     Summary {
         suite: suite.into(),
-        planner: opts.planner.record(),
-        jobs: opts.planner.workers(opts.jobs),
+        planner,
+        jobs,
         wall_s,
         ran,
         not_run,
         errors,
-        errors_kept,
+        errors_kept: 0,
         forced: vec![],
+        shard: None,
         variants,
         tasks,
         families: fam_rows,
@@ -294,6 +342,12 @@ impl Summary {
     /// The summary as markdown.
     pub fn markdown(&self) -> String {
         let mut s = format!("# {}\n\n", self.suite);
+        if let Some(sh) = self.shard {
+            s.push_str(&format!(
+                "Shard {sh} of the run (`eval --shard`): its share of the episodes only; `monologue merge` makes the whole run of all {} shards.\n\n",
+                sh.count
+            ));
+        }
         let planner = self
             .planner
             .get("name")
