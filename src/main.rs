@@ -513,9 +513,11 @@ impl From<PicturesArg> for monologue::Pictures {
 /// Options of LLM planners.
 #[derive(clap::Args, Clone, Debug)]
 struct LlmArgs {
-    /// Base URL of an OpenAI-compatible server (overrides OPENAI_BASE_URL and the planner file).
-    #[arg(long)]
-    base_url: Option<String>,
+    /// Base URL of an OpenAI-compatible server (overrides OPENAI_BASE_URL
+    /// and the planner file); repeated or separated by commas, replicas of
+    /// one model, each request to the least busy.
+    #[arg(long, value_name = "URL")]
+    base_url: Vec<String>,
     /// Model name (overrides the planner file).
     #[arg(long)]
     model: Option<String>,
@@ -527,7 +529,7 @@ struct LlmArgs {
 impl LlmArgs {
     fn options(&self) -> PlannerOptions {
         PlannerOptions {
-            base_url: self.base_url.clone(),
+            base_url: (!self.base_url.is_empty()).then(|| self.base_url.join(",")),
             model: self.model.clone(),
             no_cache: self.no_cache,
             cache_path: None,

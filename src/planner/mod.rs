@@ -278,7 +278,14 @@ impl PlannerConfig {
         if let Some(o) = v.as_object_mut() {
             o.remove("completions");
             if let Some(url) = &self.spec.base_url {
-                o.insert("base_url".into(), without_credentials(url).into());
+                let urls = base_urls(url);
+                let shown = if urls.len() > 1 {
+                    let urls: Vec<String> = urls.iter().map(|u| without_credentials(u)).collect();
+                    urls.join(",")
+                } else {
+                    without_credentials(url)
+                };
+                o.insert("base_url".into(), shown.into());
             }
             if let Some(p) = &self.path {
                 o.insert("path".into(), p.display().to_string().into());
@@ -317,6 +324,15 @@ impl PlannerConfig {
 }
 
 /// A URL without the `user:password@` part it may carry.
+/// The base URLs of a `base_url` text: one, or replicas separated by
+/// commas (blanks around them dropped).
+pub fn base_urls(text: &str) -> Vec<String> {
+    text.split(',')
+        .map(|u| u.trim().to_string())
+        .filter(|u| !u.is_empty())
+        .collect()
+}
+
 pub fn without_credentials(url: &str) -> String {
     let Some((scheme, rest)) = url.split_once("://") else {
         return url.to_string();

@@ -8,6 +8,13 @@
 //! Retry-After), 5xx, dropped connections, timeouts and malformed bodies, up
 //! to the planner's `attempts`. Valid responses are cached. The API key is
 //! read from the environment and only ever sent as a header.
+//!
+//! `base_url` may name several replicas of one model. Every client of the
+//! same list in the process (one per eval worker) shares one [`Pool`]: a
+//! request goes to the replica with the fewest requests out, a replica
+//! whose attempt fails (as above) is taken out for [`REPLICA_COOLDOWN`]
+//! and the request tried again at once on another one that is in. The
+//! cache key is the list's (sorted), never the replica that answered.
 
 use super::cache::{self, Cache};
 use super::chat;
@@ -18,6 +25,9 @@ use crate::error::{Error, Result};
 use crate::spec::types::{ApiMode, Constrain, PlannerSpec, SchemaStyle};
 use rand::Rng;
 use serde_json::{Value as Json, json};
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 /// Longest wait between two attempts.
@@ -25,9 +35,121 @@ const MAX_BACKOFF: Duration = Duration::from_secs(30);
 /// Most stop sequences the OpenAI API takes.
 const MAX_STOPS: usize = 4;
 
+/// How long a replica that failed is left out (unless none is in).
+pub const REPLICA_COOLDOWN: Duration = Duration::from_secs(10);
+
+/// The replicas of one model, shared by every client of the same list.
+pub struct Pool {
+    replicas: Vec<Replica>,
+    /// Turns among replicas equally busy.
+    turn: AtomicUsize,
+}
+
+struct Replica {
+    base: String,
+    outstanding: AtomicUsize,
+    /// Out until then, after a failure.
+    out_until: Mutex<Option<Instant>>,
+}
+
+/// A request out to a replica; counted until dropped.
+struct Out<'a>(&'a Replica);
+
+impl Drop for Out<'_> {
+    fn drop(&mut self) {
+        self.0.outstanding.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
+impl Pool {
+    /// The process's pool of these base URLs (made on first use).
+    pub fn of(bases: &[String]) -> Arc<Pool> {
+        static POOLS: OnceLock<Mutex<HashMap<Vec<String>, Arc<Pool>>>> = OnceLock::new();
+        let mut pools = POOLS
+            .get_or_init(Default::default)
+            .lock()
+            .unwrap_or_else(|e| e.into_inner());
+        pools
+            .entry(bases.to_vec())
+            .or_insert_with(|| {
+                Arc::new(Pool {
+                    replicas: bases
+                        .iter()
+                        .map(|b| Replica {
+                            base: b.clone(),
+                            outstanding: AtomicUsize::new(0),
+                            out_until: Mutex::new(None),
+                        })
+                        .collect(),
+                    turn: AtomicUsize::new(0),
+                })
+            })
+            .clone()
+    }
+
+    fn out_until(&self, i: usize) -> Option<Instant> {
+        *self.replicas[i]
+            .out_until
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+    }
+
+    fn is_in(&self, i: usize, now: Instant) -> bool {
+        self.out_until(i).is_none_or(|t| t <= now)
+    }
+
+    /// The replica with the fewest requests out among those in (equally
+    /// busy ones in turn); when all are out, the one back soonest.
+    fn pick(&self) -> usize {
+        let now = Instant::now();
+        let n = self.replicas.len();
+        let start = self.turn.fetch_add(1, Ordering::Relaxed);
+        let up = (0..n)
+            .map(|k| (start + k) % n)
+            .filter(|&i| self.is_in(i, now))
+            .min_by_key(|&i| self.replicas[i].outstanding.load(Ordering::SeqCst));
+        up.unwrap_or_else(|| {
+            (0..n)
+                .min_by_key(|&i| self.out_until(i).unwrap_or(now))
+                .unwrap_or(0)
+        })
+    }
+
+    fn take(&self, i: usize) -> Out<'_> {
+        let r = &self.replicas[i];
+        r.outstanding.fetch_add(1, Ordering::SeqCst);
+        Out(r)
+    }
+
+    /// Takes replica `i` out for a while.
+    fn failed(&self, i: usize) {
+        *self.replicas[i]
+            .out_until
+            .lock()
+            .unwrap_or_else(|e| e.into_inner()) = Some(Instant::now() + REPLICA_COOLDOWN);
+    }
+
+    fn answered(&self, i: usize) {
+        *self.replicas[i]
+            .out_until
+            .lock()
+            .unwrap_or_else(|e| e.into_inner()) = None;
+    }
+
+    /// Some replica other than `i` is in.
+    fn another_in(&self, i: usize) -> bool {
+        let now = Instant::now();
+        (0..self.replicas.len()).any(|j| j != i && self.is_in(j, now))
+    }
+}
+
 /// The OpenAI-compatible planner.
 pub struct OpenAi {
     agent: ureq::Agent,
+    /// The replicas (one for a single server).
+    pool: Arc<Pool>,
+    /// What the cache key and messages name: the URL, or the replicas'
+    /// URLs sorted and joined by commas.
     base: String,
     spec: PlannerSpec,
     key: Option<String>,
@@ -45,10 +167,24 @@ enum Failure {
 impl OpenAi {
     /// Builds the client; the base URL and the model must be known.
     pub fn new(spec: &PlannerSpec, options: &PlannerOptions) -> Result<OpenAi> {
-        let base = spec
+        let bases: Vec<String> = spec
             .base_url
-            .clone()
-            .ok_or_else(|| Error::input(format!("planner `{}` has no base URL: set `base_url` in the planner file, OPENAI_BASE_URL, or --base-url", spec.name)))?;
+            .as_deref()
+            .map(super::base_urls)
+            .unwrap_or_default()
+            .iter()
+            .map(|b| b.trim_end_matches('/').to_string())
+            .collect();
+        if bases.is_empty() {
+            return Err(Error::input(format!(
+                "planner `{}` has no base URL: set `base_url` in the planner file, OPENAI_BASE_URL, or --base-url",
+                spec.name
+            )));
+        }
+        let mut sorted = bases.clone();
+        sorted.sort();
+        sorted.dedup();
+        let base = sorted.join(",");
         if spec.model.is_none() {
             return Err(Error::input(format!(
                 "planner `{}` has no model: set `model` in the planner file or --model",
@@ -73,7 +209,8 @@ impl OpenAi {
         };
         Ok(OpenAi {
             agent,
-            base: base.trim_end_matches('/').to_string(),
+            pool: Pool::of(&sorted),
+            base,
             spec: spec.clone(),
             key,
             cache,
@@ -105,17 +242,26 @@ impl OpenAi {
                 },
             ));
         }
-        let url = format!("{}/{endpoint}", self.base);
         // What errors say: the endpoint without credentials.
-        let shown = format!("{}/{endpoint}", super::without_credentials(&self.base));
+        let shown_of = |base: &str| format!("{}/{endpoint}", super::without_credentials(base));
+        let mut shown = shown_of(&self.base);
         let mut last = String::new();
         let mut rng = rand::rng();
         for attempt in 1..=self.spec.attempts.max(1) {
             if interrupted() {
                 return Err(PlannerError::Interrupted);
             }
-            let wait = match self.attempt(&url, body, check) {
+            let i = self.pool.pick();
+            let replica = &self.pool.replicas[i].base;
+            let url = format!("{replica}/{endpoint}");
+            shown = shown_of(replica);
+            let result = {
+                let _out = self.pool.take(i);
+                self.attempt(&url, body, check)
+            };
+            let wait = match result {
                 Ok((v, text)) => {
+                    self.pool.answered(i);
                     if let Some(c) = &self.cache {
                         c.put(&key, &text);
                     }
@@ -136,11 +282,16 @@ impl OpenAi {
                 }
                 Err(Failure::Retry(why, after)) => {
                     last = why;
+                    self.pool.failed(i);
                     after
                 }
             };
             if attempt == self.spec.attempts.max(1) {
                 break;
+            }
+            // Another replica is in: try it at once.
+            if self.pool.another_in(i) {
+                continue;
             }
             let backoff = Duration::from_millis(
                 self.spec

@@ -844,6 +844,54 @@ pub struct Interjection {
 
 // ---------------------------------------------------------------- planner
 
+/// What `base_url:` may be written as (for the schema).
+#[derive(JsonSchema)]
+#[serde(untagged)]
+#[allow(dead_code)]
+enum UrlOrUrls {
+    /// One URL, or several separated by commas.
+    One(String),
+    /// Several replicas of one model.
+    Many(Vec<String>),
+}
+
+/// `base_url:` as one text: a URL, URLs separated by commas, or a list of
+/// them (joined by commas).
+fn one_or_many_urls<'de, D: Deserializer<'de>>(d: D) -> Result<Option<String>, D::Error> {
+    struct V;
+    impl<'de> Visitor<'de> for V {
+        type Value = Option<String>;
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("a base URL, or a list of base URLs (replicas of one model)")
+        }
+        fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+            Ok(Some(v.to_string()))
+        }
+        fn visit_unit<E: de::Error>(self) -> Result<Self::Value, E> {
+            Ok(None)
+        }
+        fn visit_none<E: de::Error>(self) -> Result<Self::Value, E> {
+            Ok(None)
+        }
+        fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
+            let mut urls = vec![];
+            while let Some(u) = seq.next_element::<String>()? {
+                if u.contains(',') {
+                    return Err(de::Error::custom(format!(
+                        "`{u}`: one URL per list item (a comma separates replicas)"
+                    )));
+                }
+                urls.push(u);
+            }
+            if urls.is_empty() {
+                return Err(de::Error::custom("an empty list of base URLs"));
+            }
+            Ok(Some(urls.join(",")))
+        }
+    }
+    d.deserialize_any(V)
+}
+
 /// A planner configuration.
 #[derive(Clone, Debug, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -859,8 +907,15 @@ pub struct PlannerSpec {
     /// Which planner.
     #[serde(rename = "type")]
     pub planner: PlannerType,
-    /// OpenAI-compatible base URL (`.../v1`).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// OpenAI-compatible base URL (`.../v1`), or several replicas of one
+    /// model: a list, or URLs separated by commas (kept as one
+    /// comma-separated text; requests go to the least busy replica).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "one_or_many_urls"
+    )]
+    #[schemars(with = "Option<UrlOrUrls>")]
     pub base_url: Option<String>,
     /// Model name.
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -23,6 +23,12 @@ pub enum Reply {
     Status(u16, Option<String>),
     /// Wait this long before answering with the next reply.
     Stall(Duration, Box<Reply>),
+    /// Work this long, one request at a time (a server with room for one:
+    /// the others queue), then answer with the next reply.
+    Busy(Duration, Box<Reply>),
+    /// The first, third, fifth... request get the first reply; the others
+    /// the second.
+    Alternate(Box<Reply>, Box<Reply>),
     /// Close the connection without answering.
     Drop,
     /// Send the headers and half of a JSON body, then close.
@@ -50,6 +56,8 @@ pub struct Server {
     fallback: Arc<Mutex<Option<Reply>>>,
     /// Every request, in arrival order.
     pub seen: Arc<Mutex<Vec<Seen>>>,
+    /// Statuses sent that were not 200, and dropped connections.
+    pub failed: Arc<Mutex<usize>>,
 }
 
 impl Server {
@@ -60,12 +68,19 @@ impl Server {
         let script = Arc::new(Mutex::new(VecDeque::from(script)));
         let fallback = Arc::new(Mutex::new(fallback));
         let seen = Arc::new(Mutex::new(vec![]));
-        let (s, f, v) = (script.clone(), fallback.clone(), seen.clone());
+        let failed = Arc::new(Mutex::new(0));
+        let busy = Arc::new(Mutex::new(()));
+        let (s, f, v, x) = (
+            script.clone(),
+            fallback.clone(),
+            seen.clone(),
+            failed.clone(),
+        );
         std::thread::spawn(move || {
             for conn in listener.incoming() {
                 let Ok(conn) = conn else { continue };
-                let (s, f, v) = (s.clone(), f.clone(), v.clone());
-                std::thread::spawn(move || handle(conn, s, f, v));
+                let (s, f, v, x, b) = (s.clone(), f.clone(), v.clone(), x.clone(), busy.clone());
+                std::thread::spawn(move || handle(conn, s, f, v, x, b));
             }
         });
         Server {
@@ -73,12 +88,18 @@ impl Server {
             script,
             fallback,
             seen,
+            failed,
         }
     }
 
     /// Requests seen so far.
     pub fn requests(&self) -> usize {
         self.seen.lock().expect("lock").len()
+    }
+
+    /// Requests answered with an error status or dropped so far.
+    pub fn failures(&self) -> usize {
+        *self.failed.lock().expect("lock")
     }
 }
 
@@ -87,6 +108,8 @@ fn handle(
     script: Arc<Mutex<VecDeque<Reply>>>,
     fallback: Arc<Mutex<Option<Reply>>>,
     seen: Arc<Mutex<Vec<Seen>>>,
+    failed: Arc<Mutex<usize>>,
+    busy: Arc<Mutex<()>>,
 ) {
     let mut reader = BufReader::new(conn.try_clone().expect("clone"));
     let mut line = String::new();
@@ -112,20 +135,44 @@ fn handle(
     let mut body = vec![0u8; len];
     let _ = reader.read_exact(&mut body);
     let body: Value = serde_json::from_slice(&body).unwrap_or(Value::Null);
-    seen.lock().expect("lock").push(Seen {
-        path: path.clone(),
-        auth,
-        body: body.clone(),
-    });
+    let n = {
+        let mut seen = seen.lock().expect("lock");
+        seen.push(Seen {
+            path: path.clone(),
+            auth,
+            body: body.clone(),
+        });
+        seen.len()
+    };
     let mut reply = script
         .lock()
         .expect("lock")
         .pop_front()
         .or_else(|| fallback.lock().expect("lock").clone())
         .unwrap_or(Reply::Status(500, None));
-    while let Reply::Stall(d, next) = reply {
-        std::thread::sleep(d);
-        reply = *next;
+    let reply = loop {
+        reply = match reply {
+            Reply::Stall(d, next) => {
+                std::thread::sleep(d);
+                *next
+            }
+            Reply::Busy(d, next) => {
+                let _one_at_a_time = busy.lock().unwrap_or_else(|e| e.into_inner());
+                std::thread::sleep(d);
+                *next
+            }
+            Reply::Alternate(a, b) => {
+                if n % 2 == 1 {
+                    *a
+                } else {
+                    *b
+                }
+            }
+            other => break other,
+        };
+    };
+    if matches!(reply, Reply::Drop) || matches!(reply, Reply::Status(c, _) if c != 200) {
+        *failed.lock().expect("lock") += 1;
     }
     let chat = path.ends_with("/chat/completions");
     let send = |conn: &mut TcpStream, status: u16, extra: &str, body: &str| {
@@ -201,7 +248,7 @@ fn handle(
             }}]});
             send(&mut conn, 200, "", &v.to_string());
         }
-        Reply::Stall(..) => {}
+        Reply::Stall(..) | Reply::Busy(..) | Reply::Alternate(..) => {}
     }
     std::thread::sleep(Duration::from_millis(5));
 }
