@@ -197,7 +197,7 @@ fn every_subcommand_has_help() {
     assert!(monologue(&["--help"]).status.success());
 }
 
-/// The README's test command on a machine without Java and Chromium, and
+/// The README's test command on a machine without Java, Chromium and Slurm, and
 /// without the rights to install them: it stops at once, before any build,
 /// with the one command to run.
 #[test]
@@ -226,22 +226,24 @@ fn scripts_test_stops_at_once_with_the_install_command_when_it_cannot_install() 
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let said = stderr(&o);
     assert!(
-        said.contains("missing: default-jre-headless chromium fonts-dejavu-core"),
+        said.contains("missing: default-jre-headless chromium fonts-dejavu-core slurm-wlm munge"),
         "{said}"
     );
     assert!(
-        said.contains("sudo apt-get install --no-install-recommends default-jre-headless chromium fonts-dejavu-core"),
+        said.contains("sudo apt-get install --no-install-recommends default-jre-headless chromium fonts-dejavu-core slurm-wlm munge"),
         "{said}"
     );
     assert!(started.elapsed().as_secs() < 10, "not at once");
-    // With both on PATH (stand-ins), it goes past them to the venv.
+    // With them all on PATH (stand-ins), it goes past them to the venv.
     std::fs::write(
         bin.join("java"),
         "#!/bin/sh\necho 'openjdk version \"17.0.2\" 2022-01-18' >&2\n",
     )
     .unwrap();
-    std::fs::write(bin.join("chromium"), "#!/bin/sh\n").unwrap();
-    for f in ["java", "chromium"] {
+    for f in ["chromium", "slurmctld", "slurmd", "munged"] {
+        std::fs::write(bin.join(f), "#!/bin/sh\n").unwrap();
+    }
+    for f in ["java", "chromium", "slurmctld", "slurmd", "munged"] {
         use std::os::unix::fs::PermissionsExt;
         std::fs::set_permissions(bin.join(f), std::fs::Permissions::from_mode(0o755)).unwrap();
     }

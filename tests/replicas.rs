@@ -121,12 +121,18 @@ fn transcripts(dir: &Path, no_url: bool) -> BTreeMap<PathBuf, Vec<Value>> {
 }
 
 #[test]
-fn replicas_share_the_work_and_cover_a_failing_one() {
+fn replicas_share_the_work_and_cover_failing_ones() {
     let t = tmp("replicas");
     let healthy: Vec<Server> = (0..3).map(|_| replica(40)).collect();
     let bad = flaky(40);
+    // And one that is down: a port nothing listens on any more.
+    let dead = {
+        let l = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+        format!("http://127.0.0.1:{}/v1", l.local_addr().unwrap().port())
+    };
     let mut urls: Vec<&str> = healthy.iter().map(|s| s.base_url.as_str()).collect();
     urls.insert(1, &bad.base_url);
+    urls.push(&dead);
     let planner = planner_file(&t, &urls);
     let out = t.join("run");
     ok(&eval(&out, &planner, &["--no-cache"]));

@@ -11,10 +11,12 @@
 //!
 //! `base_url` may name several replicas of one model. Every client of the
 //! same list in the process (one per eval worker) shares one [`Pool`]: a
-//! request goes to the replica with the fewest requests out, a replica
-//! whose attempt fails (as above) is taken out for [`REPLICA_COOLDOWN`]
-//! and the request tried again at once on another one that is in. The
-//! cache key is the list's (sorted), never the replica that answered.
+//! request goes to the replica with the fewest requests out; an attempt
+//! that fails (as above) is tried again at once on a replica this request
+//! has not tried, and a replica that refuses connections, or fails
+//! [`EJECT_AFTER`] attempts in a row, is taken out for
+//! [`REPLICA_COOLDOWN`]. The cache key is the list's (sorted), never the
+//! replica that answered.
 
 use super::cache::{self, Cache};
 use super::chat;
@@ -26,7 +28,7 @@ use crate::spec::types::{ApiMode, Constrain, PlannerSpec, SchemaStyle};
 use rand::Rng;
 use serde_json::{Value as Json, json};
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU32, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
@@ -35,8 +37,12 @@ const MAX_BACKOFF: Duration = Duration::from_secs(30);
 /// Most stop sequences the OpenAI API takes.
 const MAX_STOPS: usize = 4;
 
-/// How long a replica that failed is left out (unless none is in).
+/// How long a replica taken out is left out (unless none is in).
 pub const REPLICA_COOLDOWN: Duration = Duration::from_secs(10);
+/// Failed attempts in a row that take a replica out (one that refuses
+/// connections is out at once): a replica failing now and then still
+/// serves, its failed requests answered by the others.
+pub const EJECT_AFTER: u32 = 3;
 
 /// The replicas of one model, shared by every client of the same list.
 pub struct Pool {
@@ -48,6 +54,8 @@ pub struct Pool {
 struct Replica {
     base: String,
     outstanding: AtomicUsize,
+    /// Failed attempts since its last answer.
+    failures: AtomicU32,
     /// Out until then, after a failure.
     out_until: Mutex<Option<Instant>>,
 }
@@ -78,6 +86,7 @@ impl Pool {
                         .map(|b| Replica {
                             base: b.clone(),
                             outstanding: AtomicUsize::new(0),
+                            failures: AtomicU32::new(0),
                             out_until: Mutex::new(None),
                         })
                         .collect(),
@@ -98,17 +107,20 @@ impl Pool {
         self.out_until(i).is_none_or(|t| t <= now)
     }
 
-    /// The replica with the fewest requests out among those in (equally
-    /// busy ones in turn); when all are out, the one back soonest.
-    fn pick(&self) -> usize {
+    /// The replica with the fewest requests out among those in that this
+    /// request has not `tried` (else among those in; equally busy ones in
+    /// turn); when all are out, the one back soonest.
+    fn pick(&self, tried: &[usize]) -> usize {
         let now = Instant::now();
         let n = self.replicas.len();
         let start = self.turn.fetch_add(1, Ordering::Relaxed);
-        let up = (0..n)
-            .map(|k| (start + k) % n)
-            .filter(|&i| self.is_in(i, now))
-            .min_by_key(|&i| self.replicas[i].outstanding.load(Ordering::SeqCst));
-        up.unwrap_or_else(|| {
+        let least = |fresh: bool| {
+            (0..n)
+                .map(|k| (start + k) % n)
+                .filter(|&i| self.is_in(i, now) && !(fresh && tried.contains(&i)))
+                .min_by_key(|&i| self.replicas[i].outstanding.load(Ordering::SeqCst))
+        };
+        least(true).or_else(|| least(false)).unwrap_or_else(|| {
             (0..n)
                 .min_by_key(|&i| self.out_until(i).unwrap_or(now))
                 .unwrap_or(0)
@@ -121,25 +133,29 @@ impl Pool {
         Out(r)
     }
 
-    /// Takes replica `i` out for a while.
-    fn failed(&self, i: usize) {
-        *self.replicas[i]
-            .out_until
-            .lock()
-            .unwrap_or_else(|e| e.into_inner()) = Some(Instant::now() + REPLICA_COOLDOWN);
+    /// Counts a failed attempt of replica `i`, and takes it out for a
+    /// while if it refused the connection or failed too often in a row.
+    fn failed(&self, i: usize, refused: bool) {
+        let r = &self.replicas[i];
+        let n = r.failures.fetch_add(1, Ordering::SeqCst) + 1;
+        if refused || n >= EJECT_AFTER {
+            *r.out_until.lock().unwrap_or_else(|e| e.into_inner()) =
+                Some(Instant::now() + REPLICA_COOLDOWN);
+        }
     }
 
     fn answered(&self, i: usize) {
+        self.replicas[i].failures.store(0, Ordering::SeqCst);
         *self.replicas[i]
             .out_until
             .lock()
             .unwrap_or_else(|e| e.into_inner()) = None;
     }
 
-    /// Some replica other than `i` is in.
-    fn another_in(&self, i: usize) -> bool {
+    /// Some replica this request has not `tried` is in.
+    fn untried_in(&self, tried: &[usize]) -> bool {
         let now = Instant::now();
-        (0..self.replicas.len()).any(|j| j != i && self.is_in(j, now))
+        (0..self.replicas.len()).any(|j| !tried.contains(&j) && self.is_in(j, now))
     }
 }
 
@@ -247,11 +263,13 @@ impl OpenAi {
         let mut shown = shown_of(&self.base);
         let mut last = String::new();
         let mut rng = rand::rng();
+        let mut tried: Vec<usize> = vec![];
         for attempt in 1..=self.spec.attempts.max(1) {
             if interrupted() {
                 return Err(PlannerError::Interrupted);
             }
-            let i = self.pool.pick();
+            let i = self.pool.pick(&tried);
+            tried.push(i);
             let replica = &self.pool.replicas[i].base;
             let url = format!("{replica}/{endpoint}");
             shown = shown_of(replica);
@@ -281,16 +299,16 @@ impl OpenAi {
                     });
                 }
                 Err(Failure::Retry(why, after)) => {
+                    self.pool.failed(i, why.starts_with(COULD_NOT_CONNECT));
                     last = why;
-                    self.pool.failed(i);
                     after
                 }
             };
             if attempt == self.spec.attempts.max(1) {
                 break;
             }
-            // Another replica is in: try it at once.
-            if self.pool.another_in(i) {
+            // A replica this request has not tried is in: try it at once.
+            if self.pool.untried_in(&tried) {
                 continue;
             }
             let backoff = Duration::from_millis(
@@ -575,12 +593,15 @@ fn seconds(s: f64) -> Duration {
     Duration::try_from_secs_f64(s.clamp(0.001, 86_400.0)).unwrap_or(Duration::from_secs(86_400))
 }
 
+/// What a failed connection is called (a replica that refuses is out at once).
+const COULD_NOT_CONNECT: &str = "could not connect";
+
 fn describe(e: &ureq::Error) -> String {
     match e {
         ureq::Error::Timeout(_) => "timed out".into(),
-        ureq::Error::ConnectionFailed | ureq::Error::HostNotFound => "could not connect".into(),
+        ureq::Error::ConnectionFailed | ureq::Error::HostNotFound => COULD_NOT_CONNECT.into(),
         ureq::Error::Io(io) if io.kind() == std::io::ErrorKind::ConnectionRefused => {
-            "could not connect".into()
+            COULD_NOT_CONNECT.into()
         }
         other => {
             let mut s = other.to_string();
