@@ -8,6 +8,15 @@
 //! Retry-After), 5xx, dropped connections, timeouts and malformed bodies, up
 //! to the planner's `attempts`. Valid responses are cached. The API key is
 //! read from the environment and only ever sent as a header.
+//!
+//! `base_url` may name several replicas of one model. Every client of the
+//! same list in the process (one per eval worker) shares one [`Pool`]: a
+//! request goes to the replica with the fewest requests out; an attempt
+//! that fails (as above) is tried again at once on a replica this request
+//! has not tried, and a replica that refuses connections, or fails
+//! [`EJECT_AFTER`] attempts in a row, is taken out for
+//! [`REPLICA_COOLDOWN`]. The cache key is the list's (sorted), never the
+//! replica that answered.
 
 use super::cache::{self, Cache};
 use super::chat;
@@ -18,6 +27,9 @@ use crate::error::{Error, Result};
 use crate::spec::types::{ApiMode, Constrain, PlannerSpec, SchemaStyle};
 use rand::Rng;
 use serde_json::{Value as Json, json};
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicU32, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 /// Longest wait between two attempts.
@@ -25,9 +37,135 @@ const MAX_BACKOFF: Duration = Duration::from_secs(30);
 /// Most stop sequences the OpenAI API takes.
 const MAX_STOPS: usize = 4;
 
+/// How long a replica taken out is left out (unless none is in).
+pub const REPLICA_COOLDOWN: Duration = Duration::from_secs(10);
+/// Failed attempts in a row that take a replica out (one that refuses
+/// connections is out at once): a replica failing now and then still
+/// serves, its failed requests answered by the others.
+pub const EJECT_AFTER: u32 = 3;
+
+/// The replicas of one model, shared by every client of the same list.
+pub struct Pool {
+    replicas: Vec<Replica>,
+    /// Turns among replicas equally busy.
+    turn: AtomicUsize,
+}
+
+struct Replica {
+    base: String,
+    outstanding: AtomicUsize,
+    /// Failed attempts since its last answer.
+    failures: AtomicU32,
+    /// Out until then, after a failure.
+    out_until: Mutex<Option<Instant>>,
+}
+
+/// A request out to a replica; counted until dropped.
+struct Out<'a>(&'a Replica);
+
+impl Drop for Out<'_> {
+    fn drop(&mut self) {
+        self.0.outstanding.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
+impl Pool {
+    /// The process's pool of these base URLs (made on first use).
+    pub fn of(bases: &[String]) -> Arc<Pool> {
+        static POOLS: OnceLock<Mutex<HashMap<Vec<String>, Arc<Pool>>>> = OnceLock::new();
+        let mut pools = POOLS
+            .get_or_init(Default::default)
+            .lock()
+            .unwrap_or_else(|e| e.into_inner());
+        pools
+            .entry(bases.to_vec())
+            .or_insert_with(|| {
+                Arc::new(Pool {
+                    replicas: bases
+                        .iter()
+                        .map(|b| Replica {
+                            base: b.clone(),
+                            outstanding: AtomicUsize::new(0),
+                            failures: AtomicU32::new(0),
+                            out_until: Mutex::new(None),
+                        })
+                        .collect(),
+                    turn: AtomicUsize::new(0),
+                })
+            })
+            .clone()
+    }
+
+    fn out_until(&self, i: usize) -> Option<Instant> {
+        *self.replicas[i]
+            .out_until
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+    }
+
+    fn is_in(&self, i: usize, now: Instant) -> bool {
+        self.out_until(i).is_none_or(|t| t <= now)
+    }
+
+    /// The replica with the fewest requests out among those in that this
+    /// request has not `tried` (else among those in; equally busy ones in
+    /// turn); when all are out, the one back soonest.
+    fn pick(&self, tried: &[usize]) -> usize {
+        let now = Instant::now();
+        let n = self.replicas.len();
+        let start = self.turn.fetch_add(1, Ordering::Relaxed);
+        let least = |fresh: bool| {
+            (0..n)
+                .map(|k| (start + k) % n)
+                .filter(|&i| self.is_in(i, now) && !(fresh && tried.contains(&i)))
+                .min_by_key(|&i| self.replicas[i].outstanding.load(Ordering::SeqCst))
+        };
+        least(true).or_else(|| least(false)).unwrap_or_else(|| {
+            (0..n)
+                .min_by_key(|&i| self.out_until(i).unwrap_or(now))
+                .unwrap_or(0)
+        })
+    }
+
+    fn take(&self, i: usize) -> Out<'_> {
+        let r = &self.replicas[i];
+        r.outstanding.fetch_add(1, Ordering::SeqCst);
+        Out(r)
+    }
+
+    /// Counts a failed attempt of replica `i`, and takes it out for a
+    /// while if it refused the connection or failed too often in a row.
+    fn failed(&self, i: usize, refused: bool) {
+        let r = &self.replicas[i];
+        let n = r.failures.fetch_add(1, Ordering::SeqCst) + 1;
+        if refused || n >= EJECT_AFTER {
+            *r.out_until.lock().unwrap_or_else(|e| e.into_inner()) =
+                Some(Instant::now() + REPLICA_COOLDOWN);
+        }
+    }
+
+    fn answered(&self, i: usize) {
+        self.replicas[i].failures.store(0, Ordering::SeqCst);
+        *self.replicas[i]
+            .out_until
+            .lock()
+            .unwrap_or_else(|e| e.into_inner()) = None;
+    }
+
+    /// Some replica this request has not `tried` is in.
+    fn untried_in(&self, tried: &[usize]) -> bool {
+        let now = Instant::now();
+        (0..self.replicas.len()).any(|j| !tried.contains(&j) && self.is_in(j, now))
+    }
+}
+
 /// The OpenAI-compatible planner.
 pub struct OpenAi {
     agent: ureq::Agent,
+    /// The replicas (one for a single server).
+    pool: Arc<Pool>,
+    /// What the cache key and messages name: the URL, or the replicas'
+    /// URLs sorted and joined by commas.
     base: String,
     spec: PlannerSpec,
     key: Option<String>,
@@ -45,10 +183,24 @@ enum Failure {
 impl OpenAi {
     /// Builds the client; the base URL and the model must be known.
     pub fn new(spec: &PlannerSpec, options: &PlannerOptions) -> Result<OpenAi> {
-        let base = spec
+        let bases: Vec<String> = spec
             .base_url
-            .clone()
-            .ok_or_else(|| Error::input(format!("planner `{}` has no base URL: set `base_url` in the planner file, OPENAI_BASE_URL, or --base-url", spec.name)))?;
+            .as_deref()
+            .map(super::base_urls)
+            .unwrap_or_default()
+            .iter()
+            .map(|b| b.trim_end_matches('/').to_string())
+            .collect();
+        if bases.is_empty() {
+            return Err(Error::input(format!(
+                "planner `{}` has no base URL: set `base_url` in the planner file, OPENAI_BASE_URL, or --base-url",
+                spec.name
+            )));
+        }
+        let mut sorted = bases.clone();
+        sorted.sort();
+        sorted.dedup();
+        let base = sorted.join(",");
         if spec.model.is_none() {
             return Err(Error::input(format!(
                 "planner `{}` has no model: set `model` in the planner file or --model",
@@ -73,7 +225,8 @@ impl OpenAi {
         };
         Ok(OpenAi {
             agent,
-            base: base.trim_end_matches('/').to_string(),
+            pool: Pool::of(&sorted),
+            base,
             spec: spec.clone(),
             key,
             cache,
@@ -105,17 +258,28 @@ impl OpenAi {
                 },
             ));
         }
-        let url = format!("{}/{endpoint}", self.base);
         // What errors say: the endpoint without credentials.
-        let shown = format!("{}/{endpoint}", super::without_credentials(&self.base));
+        let shown_of = |base: &str| format!("{}/{endpoint}", super::without_credentials(base));
+        let mut shown = shown_of(&self.base);
         let mut last = String::new();
         let mut rng = rand::rng();
+        let mut tried: Vec<usize> = vec![];
         for attempt in 1..=self.spec.attempts.max(1) {
             if interrupted() {
                 return Err(PlannerError::Interrupted);
             }
-            let wait = match self.attempt(&url, body, check) {
+            let i = self.pool.pick(&tried);
+            tried.push(i);
+            let replica = &self.pool.replicas[i].base;
+            let url = format!("{replica}/{endpoint}");
+            shown = shown_of(replica);
+            let result = {
+                let _out = self.pool.take(i);
+                self.attempt(&url, body, check)
+            };
+            let wait = match result {
                 Ok((v, text)) => {
+                    self.pool.answered(i);
                     if let Some(c) = &self.cache {
                         c.put(&key, &text);
                     }
@@ -135,12 +299,17 @@ impl OpenAi {
                     });
                 }
                 Err(Failure::Retry(why, after)) => {
+                    self.pool.failed(i, why.starts_with(COULD_NOT_CONNECT));
                     last = why;
                     after
                 }
             };
             if attempt == self.spec.attempts.max(1) {
                 break;
+            }
+            // A replica this request has not tried is in: try it at once.
+            if self.pool.untried_in(&tried) {
+                continue;
             }
             let backoff = Duration::from_millis(
                 self.spec
@@ -424,12 +593,15 @@ fn seconds(s: f64) -> Duration {
     Duration::try_from_secs_f64(s.clamp(0.001, 86_400.0)).unwrap_or(Duration::from_secs(86_400))
 }
 
+/// What a failed connection is called (a replica that refuses is out at once).
+const COULD_NOT_CONNECT: &str = "could not connect";
+
 fn describe(e: &ureq::Error) -> String {
     match e {
         ureq::Error::Timeout(_) => "timed out".into(),
-        ureq::Error::ConnectionFailed | ureq::Error::HostNotFound => "could not connect".into(),
+        ureq::Error::ConnectionFailed | ureq::Error::HostNotFound => COULD_NOT_CONNECT.into(),
         ureq::Error::Io(io) if io.kind() == std::io::ErrorKind::ConnectionRefused => {
-            "could not connect".into()
+            COULD_NOT_CONNECT.into()
         }
         other => {
             let mut s = other.to_string();
