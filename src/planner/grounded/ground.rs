@@ -236,26 +236,22 @@ pub(super) fn adds(
     Ok(())
 }
 
-/// The variables a condition reads (`None`: any of them).
-fn reads(c: &Cond, out: &mut HashSet<u32>, n_objects: usize) -> bool {
+/// Whether a condition may read one of the `written` variables (an opaque
+/// expression may read anything; the derived relations read the supports,
+/// the gripper and the robot). Linear in the condition, not in the scene.
+fn reads_any(c: &Cond, written: &HashSet<u32>, n_objects: usize) -> bool {
     match c {
-        Cond::True | Cond::False => true,
-        Cond::Is(v, _) => {
-            out.insert(*v);
-            true
-        }
+        Cond::True | Cond::False => false,
+        Cond::Is(v, _) => written.contains(v),
         Cond::On(..)
         | Cond::AtLoc(..)
         | Cond::NoLoc(_)
         | Cond::Stacked(_)
         | Cond::Bottom(..)
-        | Cond::Same(..) => {
-            out.extend(0..=n_objects as u32 + 1);
-            true
-        }
-        Cond::Not(c) => reads(c, out, n_objects),
-        Cond::And(xs) | Cond::Or(xs) => xs.iter().all(|c| reads(c, out, n_objects)),
-        Cond::Opaque(_) => false,
+        | Cond::Same(..) => written.iter().any(|v| *v <= n_objects as u32 + 1),
+        Cond::Not(c) => reads_any(c, written, n_objects),
+        Cond::And(xs) | Cond::Or(xs) => xs.iter().any(|c| reads_any(c, written, n_objects)),
+        Cond::Opaque(_) => true,
     }
 }
 
@@ -445,9 +441,7 @@ pub fn build(
                         ))
                     })?;
                     for (g, _) in &mut mine {
-                        let mut r = HashSet::new();
-                        let known = reads(g, &mut r, c.t.objects.len());
-                        if !known || r.iter().any(|v| written.contains(v)) {
+                        if reads_any(g, &written, c.t.objects.len()) {
                             *g = Cond::True;
                         }
                     }

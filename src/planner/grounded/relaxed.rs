@@ -20,6 +20,8 @@ use std::collections::{BinaryHeap, HashMap};
 /// A cost no relaxed plan reaches.
 pub const INF: u32 = u32::MAX;
 const NONE: u32 = u32::MAX;
+/// Largest domain whose `v != x` is one disjunction of the other values.
+const CHAIN_FROM: usize = 64;
 /// Largest `stacked` list the graph spells out.
 const MAX_STACKED: usize = 12;
 
@@ -80,6 +82,8 @@ struct Queue {
     cur: usize,
     /// The highest bucket used since the last clear.
     top: usize,
+    /// The buckets pushed to since the last clear.
+    used: Vec<u32>,
     heap: BinaryHeap<Reverse<(u32, u32)>>,
 }
 
@@ -87,9 +91,10 @@ const BUCKETS: usize = 1 << 14;
 
 impl Queue {
     fn clear(&mut self) {
-        for b in self.buckets.iter_mut().take(self.top + 1) {
-            b.clear();
+        for &i in &self.used {
+            self.buckets[i as usize].clear();
         }
+        self.used.clear();
         self.cur = 0;
         self.top = 0;
         self.heap.clear();
@@ -100,6 +105,9 @@ impl Queue {
         if i < BUCKETS {
             if i >= self.buckets.len() {
                 self.buckets.resize_with(i + 1, Vec::new);
+            }
+            if self.buckets[i].is_empty() {
+                self.used.push(i as u32);
             }
             self.buckets[i].push(n);
             self.top = self.top.max(i);
@@ -120,6 +128,10 @@ impl Queue {
     }
 }
 
+/// A variable's sorted values, and the prefix and suffix disjunctions of
+/// their atoms.
+type Chain = (Vec<u32>, Vec<u32>, Vec<u32>);
+
 struct Builder<'t> {
     t: &'t Task,
     kind: Vec<Kind>,
@@ -130,6 +142,11 @@ struct Builder<'t> {
     pending: Vec<(Derived, u32)>,
     yes: u32,
     no: u32,
+    /// Per variable with a large domain: its atoms as prefix and suffix
+    /// disjunctions (`v != x` is the prefix before x or the suffix after
+    /// it: two edges, not one per other value; the gripper's variable over
+    /// 6,000 objects would otherwise make `held != x` quadratic).
+    chains: HashMap<u32, Chain>,
 }
 
 impl Builder<'_> {
@@ -172,6 +189,58 @@ impl Builder<'_> {
         }
     }
 
+    /// `v != x`: one of v's other values.
+    fn not_eq(&mut self, v: u32, x: u32) -> u32 {
+        let t = self.t;
+        let dom = &t.domains[v as usize];
+        if dom.len() <= CHAIN_FROM {
+            let kids = dom
+                .iter()
+                .filter(|y| **y != x)
+                .map(|&y| self.atom(v, y))
+                .collect();
+            return self.or(kids);
+        }
+        if !self.chains.contains_key(&v) {
+            let mut values = dom.clone();
+            values.sort_unstable();
+            let atoms: Vec<u32> = values.iter().map(|&y| self.atom(v, y)).collect();
+            let mut prefix = Vec::with_capacity(atoms.len());
+            for (i, &a) in atoms.iter().enumerate() {
+                let p = if i == 0 {
+                    a
+                } else {
+                    self.add(Kind::Or, vec![prefix[i - 1], a])
+                };
+                prefix.push(p);
+            }
+            let mut suffix = vec![0; atoms.len()];
+            for i in (0..atoms.len()).rev() {
+                suffix[i] = if i + 1 == atoms.len() {
+                    atoms[i]
+                } else {
+                    self.add(Kind::Or, vec![suffix[i + 1], atoms[i]])
+                };
+            }
+            self.chains.insert(v, (values, prefix, suffix));
+        }
+        let (values, prefix, suffix) = &self.chains[&v];
+        let kids = match values.binary_search(&x) {
+            Ok(k) => {
+                let mut kids = vec![];
+                if k > 0 {
+                    kids.push(prefix[k - 1]);
+                }
+                if k + 1 < values.len() {
+                    kids.push(suffix[k + 1]);
+                }
+                kids
+            }
+            Err(_) => vec![*prefix.last().unwrap_or(&self.no)],
+        };
+        self.or(kids)
+    }
+
     fn derived(&mut self, d: Derived) -> u32 {
         if let Some(&n) = self.derived.get(&d) {
             return n;
@@ -205,13 +274,7 @@ impl Builder<'_> {
                 if let Some(&n) = self.noteq.get(&(*v, *x)) {
                     return n;
                 }
-                let others: Vec<u32> = t.domains[*v as usize]
-                    .iter()
-                    .filter(|y| *y != x)
-                    .copied()
-                    .collect();
-                let kids = others.into_iter().map(|y| self.atom(*v, y)).collect();
-                let n = self.or(kids);
+                let n = self.not_eq(*v, *x);
                 self.noteq.insert((*v, *x), n);
                 n
             }
@@ -408,6 +471,7 @@ impl Graph {
             pending: vec![],
             yes: 0,
             no: 1,
+            chains: HashMap::new(),
         };
         b.add(Kind::And, vec![]);
         b.add(Kind::Or, vec![]);
