@@ -174,15 +174,27 @@ impl Compiler {
             .collect();
         let flow_scope = world_scope.flow(&format);
         self.check_guards(&format, &flow_scope, &mut diags);
-        let graph = self.lower_flow(
-            &spec,
-            &node,
-            &format,
-            &env,
-            &feedback,
-            &flow_scope,
-            &mut diags,
-        );
+        let graph = match self.flow_statements(&spec, &node, &format, &mut diags) {
+            None => Graph::default(),
+            Some((src, stmts)) => {
+                let mut l = Lowerer {
+                    c: self,
+                    fmt: &format,
+                    env: &env,
+                    feedback: &feedback,
+                    max_steps: spec.max_steps.max(1),
+                    src,
+                    map: self.loader.sources.scalar_map(src.span, &src.value),
+                    scope: &flow_scope,
+                    graph: Graph::default(),
+                    diags: vec![],
+                    loops: vec![],
+                };
+                l.lower(&stmts);
+                diags.extend(l.diags);
+                l.graph
+            }
+        };
         if !diags.is_empty() {
             return Err(Error::spec(diags));
         }
@@ -276,17 +288,15 @@ impl Compiler {
         Ok(env)
     }
 
-    /// The flow (the task's, else the format's) lowered into the episode graph.
-    fn lower_flow(
+    /// The flow's source (the task's, else the format's) and its
+    /// statements, parsed; `None` with a diagnostic if there are none.
+    fn flow_statements<'s>(
         &self,
-        spec: &TaskSpec,
+        spec: &'s TaskSpec,
         node: &Node,
-        format: &CompiledFormat,
-        env: &CompiledEnv,
-        feedback: &[String],
-        scope: &Scope,
+        format: &'s CompiledFormat,
         diags: &mut Vec<Diagnostic>,
-    ) -> Graph {
+    ) -> Option<(&'s Spanned<String>, Vec<flow::Stmt>)> {
         let Some(src) = spec.flow.as_ref().or(format.flow.as_ref()) else {
             diags.push(
                 self.diag(
@@ -295,38 +305,22 @@ impl Compiler {
                 )
                 .with_hint("add `flow: |` with the episode's statements"),
             );
-            return Graph::default();
+            return None;
         };
-        let stmts = match flow::parse(&src.value) {
+        match flow::parse(&src.value) {
             Err(e) => {
                 diags.push(self.lang_diag_s(src, e));
-                return Graph::default();
+                None
             }
             Ok(stmts) if stmts.is_empty() => {
                 diags.push(
                     self.diag(src.span, "the flow is empty")
                         .with_hint("a flow needs at least `say instruction` and an `end`"),
                 );
-                return Graph::default();
+                None
             }
-            Ok(stmts) => stmts,
-        };
-        let mut l = Lowerer {
-            c: self,
-            fmt: format,
-            env,
-            feedback,
-            max_steps: spec.max_steps.max(1),
-            src,
-            map: self.loader.sources.scalar_map(src.span, &src.value),
-            scope,
-            graph: Graph::default(),
-            diags: vec![],
-            loops: vec![],
-        };
-        l.lower(&stmts);
-        diags.extend(l.diags);
-        l.graph
+            Ok(stmts) => Some((src, stmts)),
+        }
     }
 
     /// A completion matcher for every Plan node.
