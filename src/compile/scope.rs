@@ -13,10 +13,12 @@ use crate::env::{
     BUILTIN_FUNCTIONS, FACT_FUNCTIONS, HUMAN_CHANNEL, Param, Predicate, SAMPLER_FUNCTIONS,
     Signature, Vocab, WORLD_FUNCTIONS, channels, kind_functions, world_vars,
 };
+use crate::error::Diagnostic;
 use crate::lang::LangError;
-use crate::lang::expr::Expr;
+use crate::lang::expr::{self, Expr};
 use crate::lang::flow::STATEMENT_WORDS;
 use crate::record::ACT;
+use crate::spec::Spanned;
 use crate::spec::types::ArgType;
 use indexmap::IndexMap;
 use std::collections::HashMap;
@@ -42,20 +44,8 @@ impl PredicateSig {
     pub fn typed(name: &str, params: impl IntoIterator<Item = ArgType>) -> PredicateSig {
         PredicateSig {
             name: name.to_string(),
-            params: params.into_iter().map(param_of).collect(),
+            params: params.into_iter().map(Param::of).collect(),
         }
-    }
-}
-
-/// What a typed parameter's literals must name.
-fn param_of(t: ArgType) -> Param {
-    match t {
-        ArgType::Object => Param::Object,
-        ArgType::Location => Param::Location,
-        ArgType::Place => Param::Place,
-        ArgType::Drawer => Param::Drawer,
-        ArgType::Color => Param::Color,
-        ArgType::Str | ArgType::Int | ArgType::Action => Param::Any,
     }
 }
 
@@ -287,4 +277,29 @@ fn fact_sigs(vocab: &Vocab) -> Vec<PredicateSig> {
         .iter()
         .map(|(name, params)| PredicateSig::typed(name, params.iter().map(|(_, t)| *t)))
         .collect()
+}
+
+impl super::Compiler {
+    /// An expression parsed and checked in a scope (with diagnostics for
+    /// what is wrong); `None` only if it does not parse.
+    pub(super) fn checked_expr(
+        &self,
+        s: &Spanned<String>,
+        scope: &Scope,
+        want: Want,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<Expr> {
+        match expr::parse(&s.value) {
+            Ok(e) => {
+                for err in check_expr(&e, scope, want) {
+                    diags.push(self.lang_diag_s(s, err));
+                }
+                Some(e)
+            }
+            Err(e) => {
+                diags.push(self.lang_diag_s(s, e));
+                None
+            }
+        }
+    }
 }

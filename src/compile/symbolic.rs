@@ -13,7 +13,7 @@ use crate::env::{Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions};
 use crate::error::{Diagnostic, names_hint};
 use crate::lang::LangError;
 use crate::lang::effect::{self, Effect};
-use crate::lang::expr::{self, Expr};
+use crate::lang::expr::Expr;
 use crate::source::Span;
 use crate::spec::Spanned;
 use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec};
@@ -298,17 +298,9 @@ impl Compiler {
         want: Want,
         diags: &mut Vec<Diagnostic>,
     ) -> Option<Expr> {
-        let e = match expr::parse(&s.value) {
-            Ok(e) => e,
-            Err(e) => {
-                diags.push(self.lang_diag_s(s, e));
-                return None;
-            }
-        };
-        let errs = check_expr(&e, scope, want);
-        let ok = errs.is_empty();
-        diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
-        ok.then_some(e)
+        let before = diags.len();
+        let e = self.checked_expr(s, scope, want, diags)?;
+        (diags.len() == before).then_some(e)
     }
 
     fn condition(

@@ -67,18 +67,7 @@ pub struct Predicate {
 impl Predicate {
     /// The parameters as a signature's parameter kinds.
     pub fn param_kinds(&self) -> Vec<Param> {
-        use crate::spec::types::ArgType;
-        self.params
-            .iter()
-            .map(|(_, t)| match t {
-                ArgType::Object => Param::Object,
-                ArgType::Location => Param::Location,
-                ArgType::Place => Param::Place,
-                ArgType::Drawer => Param::Drawer,
-                ArgType::Color => Param::Color,
-                ArgType::Str | ArgType::Int | ArgType::Action => Param::Any,
-            })
-            .collect()
+        self.params.iter().map(|(_, t)| Param::of(*t)).collect()
     }
 }
 
@@ -218,6 +207,20 @@ pub enum ValueKind {
     FirstArg,
     /// An item of the first argument's list (`choice`).
     ItemOfFirstArg,
+}
+
+impl Param {
+    /// What a typed parameter's literals must name.
+    pub fn of(t: ArgType) -> Param {
+        match t {
+            ArgType::Object => Param::Object,
+            ArgType::Location => Param::Location,
+            ArgType::Place => Param::Place,
+            ArgType::Drawer => Param::Drawer,
+            ArgType::Color => Param::Color,
+            ArgType::Str | ArgType::Int | ArgType::Action => Param::Any,
+        }
+    }
 }
 
 /// A function signature: name, parameters, how many are optional, what it

@@ -301,20 +301,11 @@ pub const UNKNOWN_PLACE: &str = "(somewhere)";
 /// not moved here: after a failed move the robot may not be where the belief
 /// has it, and the scene is of where it really is.)
 fn relocate(belief: &mut World, seen: &[String]) {
-    let Some(here) = belief.robot.clone() else {
-        return;
-    };
     let names: Vec<String> = belief.objects.iter().map(|o| o.info.name.clone()).collect();
     for name in names {
         let is_seen = seen.contains(&name.to_lowercase());
-        // Inside a closed container it could not be seen anyway.
-        let shut_away = matches!(
-            belief.object(&name).map(|o| &o.support),
-            Some(Support::Inside(c)) if !belief.open.iter().any(|d| d.eq_ignore_ascii_case(c))
-        );
-        let believed_here = belief.held.as_deref() != Some(name.as_str())
-            && !shut_away
-            && belief.base_location(&name).as_deref() == Some(here.as_str());
+        // Held, or inside a closed container, it could not be seen anyway.
+        let believed_here = in_view(belief, &name);
         let Some(o) = belief.object_mut(&name) else {
             continue;
         };

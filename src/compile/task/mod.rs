@@ -8,12 +8,12 @@ mod checks;
 mod sampler;
 
 use crate::compile::flow::Lowerer;
-use crate::compile::scope::{Scope, Want, check_expr};
+use crate::compile::scope::{Scope, Want};
 use crate::compile::{CompiledEnv, CompiledFormat, Compiler};
 use crate::env::scene::Sampler;
 use crate::error::{Diagnostic, Error, Result};
 use crate::graph::{Graph, Op};
-use crate::lang::expr::{self, Expr};
+use crate::lang::expr::Expr;
 use crate::lang::flow;
 use crate::prompt::format::Matcher;
 use crate::record::sha256_hex;
@@ -251,29 +251,6 @@ impl Compiler {
         let spec: TaskSpec = de::from_node(&node)
             .map_err(|e| Error::spec(vec![self.loader.de_diag(e, node.span)]))?;
         Ok((file, node, spec))
-    }
-
-    /// An expression parsed and checked in a scope (with diagnostics for
-    /// what is wrong); `None` only if it does not parse.
-    fn checked_expr(
-        &self,
-        s: &Spanned<String>,
-        scope: &Scope,
-        want: Want,
-        diags: &mut Vec<Diagnostic>,
-    ) -> Option<Expr> {
-        match expr::parse(&s.value) {
-            Ok(e) => {
-                for err in check_expr(&e, scope, want) {
-                    diags.push(self.lang_diag_s(s, err));
-                }
-                Some(e)
-            }
-            Err(e) => {
-                diags.push(self.lang_diag_s(s, e));
-                None
-            }
-        }
     }
 
     /// The instruction template, compiled once.
