@@ -423,6 +423,30 @@ fn ask_and_listen_follow_the_roles() {
     );
 }
 
+/// Runs a task of `tests/fixtures/renamed_skills/` at a seed with a shipped
+/// planner; asserts exit 0 and returns the transcript and the printed text.
+fn run_lab(task: &str, planner: &str, seed: u64, dir: &Path) -> (Transcript, String) {
+    let out = dir.join(format!("{task}-{seed}.jsonl"));
+    let o = monologue(&[
+        "run",
+        &format!("tests/fixtures/renamed_skills/{task}.yaml"),
+        "--planner",
+        &format!("specs/planners/{planner}.yaml"),
+        "--seed",
+        &seed.to_string(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{task} seed {seed}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let t = Transcript::read(&out).unwrap();
+    (t, String::from_utf8_lossy(&o.stdout).to_string())
+}
+
 /// `text_feedback` knows what an action does from the env's declared
 /// effects, not from skill names: on a domain whose skills are named like
 /// no shipped env's, a grasp the scene shows failed (the vial is still
@@ -432,22 +456,9 @@ fn text_feedback_recovers_on_a_domain_with_its_own_skill_names() {
     let dir = tmp("renamed-skills");
     let mut retried = 0;
     for seed in 0..8 {
-        let out = dir.join(format!("s{seed}.jsonl"));
-        let o = monologue(&[
-            "run",
-            "tests/fixtures/renamed_skills/vial_to_bench.yaml",
-            "--planner",
-            "specs/planners/text_feedback.yaml",
-            "--seed",
-            &seed.to_string(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        let stderr = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(0), "seed {seed}: {stderr}");
-        let t = Transcript::read(&out).unwrap();
+        let (t, text) = run_lab("vial_to_bench", "text_feedback", seed, &dir);
         let outcome = t.outcome.as_ref().unwrap();
-        assert!(outcome.success, "seed {seed}: {outcome:?}\n{}", o_text(&o));
+        assert!(outcome.success, "seed {seed}: {outcome:?}\n{text}");
         let acts: Vec<(&str, bool)> = t
             .events
             .iter()
@@ -470,10 +481,6 @@ fn text_feedback_recovers_on_a_domain_with_its_own_skill_names() {
     );
 }
 
-fn o_text(o: &std::process::Output) -> String {
-    String::from_utf8_lossy(&o.stdout).to_string()
-}
-
 /// A disturbance rule with `fails: true` fails the action it follows, and
 /// its `says:` names what it moved (`{item}`, `{robot}`); `text_feedback`
 /// sees the vial still there and grasps again.
@@ -482,29 +489,8 @@ fn a_failing_rule_says_what_slipped_and_the_planner_retries() {
     let dir = tmp("slippery-lab");
     let mut slipped = 0;
     for seed in 0..8 {
-        let out = dir.join(format!("s{seed}.jsonl"));
-        let o = monologue(&[
-            "run",
-            "tests/fixtures/renamed_skills/vial_slips.yaml",
-            "--planner",
-            "specs/planners/text_feedback.yaml",
-            "--seed",
-            &seed.to_string(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(
-            o.status.code(),
-            Some(0),
-            "seed {seed}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let t = Transcript::read(&out).unwrap();
-        assert!(
-            t.outcome.as_ref().unwrap().success,
-            "seed {seed}\n{}",
-            o_text(&o)
-        );
+        let (t, text) = run_lab("vial_slips", "text_feedback", seed, &dir);
+        assert!(t.outcome.as_ref().unwrap().success, "seed {seed}\n{text}");
         for e in t.events.iter().filter(|e| e.kind == "act") {
             if let Some(d) = e.data.get("disturbance").and_then(|d| d.as_str()) {
                 assert_eq!(d, "the vial slipped from the gripper at the freezer");
@@ -531,24 +517,7 @@ fn an_unsolved_scene_never_starts_at_its_goal() {
     let first_steps = |task: &str| -> usize {
         (0..12)
             .filter(|seed| {
-                let out = dir.join(format!("{task}-{seed}.jsonl"));
-                let o = monologue(&[
-                    "run",
-                    &format!("tests/fixtures/renamed_skills/{task}.yaml"),
-                    "--planner",
-                    "specs/planners/oracle.yaml",
-                    "--seed",
-                    &seed.to_string(),
-                    "--out",
-                    out.to_str().unwrap(),
-                ]);
-                assert_eq!(
-                    o.status.code(),
-                    Some(0),
-                    "{}",
-                    String::from_utf8_lossy(&o.stderr)
-                );
-                let t = Transcript::read(&out).unwrap();
+                let (t, _) = run_lab(task, "oracle", *seed, &dir);
                 !t.events.iter().any(|e| e.kind == "act")
             })
             .count()
