@@ -5,7 +5,7 @@
 //! which one fails every other request. Prints wall times; run with
 //! `cargo bench --bench parallel_llm`.
 
-#[path = "../tests/common/server.rs"]
+#[path = "../tests/it/common/server.rs"]
 mod server;
 
 use monologue::internals::compile::Compiler;

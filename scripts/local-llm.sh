@@ -10,7 +10,7 @@
 #   scripts/local-llm.sh start   [DIR] [--model M]   install if needed, start on 127.0.0.1, print the base URL
 #   scripts/local-llm.sh stop    [DIR] [--model M]   stop that model's server
 #   scripts/local-llm.sh status  [DIR] [--model M]   running or not, and the base URL
-#   scripts/local-llm.sh env     [DIR] [--model M]   the variables tests/real_llm.rs reads
+#   scripts/local-llm.sh env     [DIR] [--model M]   the variables tests/it/real_llm.rs reads
 #
 # DIR defaults to $MONOLOGUE_LLM_DIR, else ~/.local/share/monologue/llm; the
 # port to $MONOLOGUE_LLM_PORT, else 8765 (smollm2) or 8766 (gemma3), so both
@@ -171,7 +171,7 @@ case "$cmd" in
         fi
         ;;
     env)
-        # For the integration test (tests/real_llm.rs): the server, and the
+        # For the integration test (tests/it/real_llm.rs): the server, and the
         # Python and model the reference scores are computed with.
         # With --model gemma3, the Gemma server's URL (the constrained tests
         # run against both models).

@@ -56,12 +56,9 @@ pub use spec::types::{SpecKind, VariantSpec};
 pub use spec::{project_specs, schema};
 pub use transcript::{Exported, ImportReport, export, import};
 
-/// Every module, for this crate's tests, benches and examples. Not a stable
-/// interface: use the items at the crate root.
-/// The crate's modules, for its own tests and benches (which turn the
-/// `internals` feature on through their dev-dependency on this crate): an
-/// explicit list, off in every other build, so that rustc sees which
-/// public items nothing uses. Not a stable interface.
+/// The crate's modules, for its own tests and benches: an explicit list,
+/// behind the default feature `internals` (on by default so that the binary
+/// and the tests share one build of the library). Not a stable interface.
 #[cfg(feature = "internals")]
 #[doc(hidden)]
 pub mod internals {

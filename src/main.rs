@@ -240,6 +240,13 @@ enum Command {
         /// Scene seed.
         #[arg(long, default_value_t = 0)]
         seed: u64,
+        /// The suite whose variant to render the task under (with --variant).
+        #[arg(long, requires = "variant", value_name = "FILE")]
+        suite: Option<PathBuf>,
+        /// The task as it runs under this variant of --suite: its feedback
+        /// channels, and the few-shot prefix without the channels it turns off.
+        #[arg(long, requires = "suite", value_name = "NAME")]
+        variant: Option<String>,
     },
     /// The language of the planner's first line, as constrained decoding takes it.
     Grammar {
@@ -704,7 +711,12 @@ fn run(cmd: Command) -> Result<ExitCode> {
             out!("{}", String::from_utf8_lossy(&buf));
             Ok(ExitCode::SUCCESS)
         }
-        Command::Render { task, seed } => render(&task, seed),
+        Command::Render {
+            task,
+            seed,
+            suite,
+            variant,
+        } => render(&task, seed, suite.as_deref().zip(variant.as_deref())),
         Command::Grammar { task, seed, form } => grammar(&task, seed, form),
         Command::Run {
             task,
@@ -875,8 +887,13 @@ fn check(paths: Vec<PathBuf>, json: bool, junit: Option<&Path>) -> Result<ExitCo
     }
 }
 
-fn render(task: &Path, seed: u64) -> Result<ExitCode> {
-    let t = Compiler::new().compile_task(task)?;
+fn render(task: &Path, seed: u64, variant: Option<(&Path, &str)>) -> Result<ExitCode> {
+    let mut c = Compiler::new();
+    let variant = match variant {
+        Some((suite, name)) => c.suite_variant(suite, name)?,
+        None => VariantSpec::default(),
+    };
+    let t = c.compile_task_with(task, None, &variant)?;
     out!("{}", first_prompt(&t, seed)?);
     Ok(ExitCode::SUCCESS)
 }

@@ -494,6 +494,28 @@ impl Compiler {
         Ok(loaded.spec)
     }
 
+    /// The variant `name` of a suite, for rendering a task as it runs under
+    /// it (`render --suite S --variant V`).
+    pub fn suite_variant(&mut self, suite: &Path, name: &str) -> Result<VariantSpec> {
+        let loaded: Loaded<SuiteSpec> = self.loader.load(suite, None, SpecKind::Suite)?;
+        if let Some(v) = loaded.spec.variants.get(name) {
+            return Ok(v.clone());
+        }
+        let names: Vec<&str> = loaded.spec.variants.keys().map(String::as_str).collect();
+        let valid = if names.is_empty() {
+            "it has none".to_string()
+        } else {
+            format!("its variants: {}", names.join(", "))
+        };
+        let hint = crate::error::did_you_mean(name, names.iter().copied())
+            .map(|d| format!(" ({d})"))
+            .unwrap_or_default();
+        Err(Error::input(format!(
+            "the suite {} has no variant `{name}`{hint}; {valid}",
+            normalize(suite).display()
+        )))
+    }
+
     /// Loads a suite and checks that its files exist and are tasks and a planner.
     pub fn compile_suite(&mut self, path: &Path) -> Result<CompiledSuite> {
         let loaded: Loaded<SuiteSpec> = self.loader.load(path, None, SpecKind::Suite)?;

@@ -131,7 +131,7 @@ mod tests {
             content: "Human: pick up a soda\n---\nnot a header\n".into(),
         };
         assert_eq!(SnapFile::parse(&f.render()).unwrap(), Some(f));
-        let insta = "---\nsource: tests/snapshots.rs\nexpression: x\n---\nbody\n";
+        let insta = "---\nsource: tests/it/snapshots.rs\nexpression: x\n---\nbody\n";
         assert_eq!(SnapFile::parse(insta).unwrap(), None);
         assert!(SnapFile::parse("no header").is_err());
     }

@@ -7,7 +7,7 @@
 //! `.snap.new` beside the accepted ones until accepted or rejected.
 //!
 //! The project's own snapshots of the shipped specs are made and checked by
-//! this module (tests/snapshots.rs calls [`run`]).
+//! this module (tests/it/snapshots.rs calls [`run`]).
 
 mod file;
 

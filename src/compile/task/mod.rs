@@ -5,6 +5,7 @@
 //! `checks.rs` holds the checks of a task against its env and format.
 
 mod checks;
+mod prefix;
 mod sampler;
 
 use crate::compile::flow::Lowerer;
@@ -206,6 +207,7 @@ impl Compiler {
             ]));
         };
         let templates = self.instruction_template(&spec)?;
+        let format = self.variant_prefix(format, &env, &feedback, variant)?;
         Ok(CompiledTask {
             name: spec.name.clone(),
             path: normalize(path),
@@ -226,6 +228,37 @@ impl Compiler {
             env_params: spec.env_params.clone(),
             inputs: vec![],
         })
+    }
+
+    /// The format with the prefix a variant's feedback shows
+    /// ([`prefix::for_feedback`]); a task file's own feedback keeps the
+    /// prefix as written.
+    fn variant_prefix(
+        &self,
+        format: Arc<CompiledFormat>,
+        env: &CompiledEnv,
+        feedback: &[String],
+        variant: &VariantSpec,
+    ) -> Result<Arc<CompiledFormat>> {
+        let Some(channels) = &variant.feedback else {
+            return Ok(format);
+        };
+        let text = prefix::for_feedback(&format.format, &env.vocab, feedback).map_err(|e| {
+            let what = format!(
+                "the few-shot prefix of {} without the channels this variant turns off does not render: {e}",
+                format.path.display()
+            );
+            match channels.first() {
+                Some(c) => Error::spec(vec![self.diag(c.span, what)]),
+                None => Error::input(what),
+            }
+        })?;
+        if text == format.format.prefix {
+            return Ok(format);
+        }
+        let mut f = (*format).clone();
+        f.format.prefix = text;
+        Ok(Arc::new(f))
     }
 
     /// The task's YAML with the variant applied, deserialized.

@@ -1,8 +1,8 @@
 //! The `monologue` binary: exit codes, output shapes, help on every subcommand.
 
-mod common;
+use crate::common;
 
-use common::{bin, monologue, tmp};
+use crate::common::{bin, monologue, tmp};
 
 use std::process::Output;
 
@@ -94,6 +94,50 @@ fn render_prints_prefix_opening_and_cue() {
         sim.ends_with("Human: Stack all the blocks.\nRobot thought:"),
         "{sim}"
     );
+}
+
+#[test]
+fn render_under_a_variant_shows_the_prefix_with_only_its_feedback() {
+    let task = "specs/tasks/kitchen/pick_up_soda.yaml";
+    let suite = "specs/suites/kitchen_paper.yaml";
+    let under = |v: &str| {
+        let o = monologue(&["render", task, "--suite", suite, "--variant", v]);
+        assert!(o.status.success(), "{v}: {}", stderr(&o));
+        stdout(&o)
+    };
+    let prefix = std::fs::read_to_string("prompts/kitchen.txt").unwrap();
+    // The task's own feedback (success and scene): the prefix as written.
+    let own = stdout(&monologue(&["render", task]));
+    assert!(own.starts_with(&prefix), "{own}");
+    assert_eq!(under("im_object_success"), own);
+    // No feedback: no feedback line in the examples, every other line kept.
+    let none = under("saycan");
+    assert!(
+        !none.contains("[success:") && !none.contains("[scene:"),
+        "{none}"
+    );
+    let stripped: String = prefix
+        .lines()
+        .map(|l| l.find('[').map_or(l, |i| &l[..i]))
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(none.starts_with(&stripped), "{none}");
+    // Success only: success lines stay, scene lines go.
+    let success = under("im_success+disturbed");
+    assert!(
+        success.contains("[success: no]") && !success.contains("[scene:"),
+        "{success}"
+    );
+    // A misspelt variant names the valid ones; --variant needs --suite.
+    let o = monologue(&["render", task, "--suite", suite, "--variant", "im_succes"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("did you mean `im_success`?"),
+        "{}",
+        stderr(&o)
+    );
+    let o = monologue(&["render", task, "--variant", "saycan"]);
+    assert_eq!(o.status.code(), Some(2));
 }
 
 #[test]

@@ -4,9 +4,7 @@
 //! MONOLOGUE_TWX_PYTHON). Without them these tests fail, saying so: they
 //! never pass without the games.
 
-mod common;
-
-use common::{monologue, tmp};
+use crate::common::{monologue, tmp};
 
 fn twx_python() -> String {
     let p = std::env::var("MONOLOGUE_TWX_PYTHON").unwrap_or_else(|_| {

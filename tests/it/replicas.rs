@@ -3,10 +3,8 @@
 //! its requests answered by another, and transcripts and cache keys that
 //! do not depend on which replica answered.
 
-mod common;
-
-use common::server::{Reply, Server};
-use common::{bin, tmp};
+use crate::common::server::{Reply, Server};
+use crate::common::{bin, tmp};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

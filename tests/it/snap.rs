@@ -4,9 +4,7 @@
 //! episodes, review through a pseudo-terminal, broken snapshots and specs,
 //! pruning.
 
-mod common;
-
-use common::{bin, tmp};
+use crate::common::{bin, tmp};
 use std::path::{Path, PathBuf};
 use std::process::Output;
 

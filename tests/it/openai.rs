@@ -2,11 +2,9 @@
 //! injects faults: every episode recovers or ends with the right recorded
 //! reason, transcripts stay valid JSON, and the API key is written nowhere.
 
-mod common;
+use crate::common::{run, tmp};
 
-use common::{run, tmp};
-
-use common::server::{Reply, Server};
+use crate::common::server::{Reply, Server};
 use monologue::internals::compile::{CompiledTask, Compiler};
 use monologue::internals::graph::EndReason;
 use monologue::internals::planner::{PlannerConfig, PlannerOptions};

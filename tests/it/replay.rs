@@ -4,9 +4,7 @@
 //! the first feedback that differs; forks continue with another planner; runs
 //! are replayed and diffed as wholes; the output is snapshot-tested.
 
-mod common;
-
-use common::{bin, planner, record, tmp};
+use crate::common::{bin, planner, record, tmp};
 
 use monologue::internals::compile::Compiler;
 use monologue::internals::record::Transcript;
@@ -436,7 +434,7 @@ fn cli_exit_codes() {
 
 fn snapshot_settings() -> insta::Settings {
     let mut s = insta::Settings::clone_current();
-    s.set_snapshot_path("../snapshots");
+    s.set_snapshot_path("../../snapshots");
     s.set_prepend_module_to_snapshot(false);
     s
 }

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 fn settings() -> insta::Settings {
     let mut s = insta::Settings::clone_current();
-    s.set_snapshot_path("../snapshots");
+    s.set_snapshot_path("../../snapshots");
     s.set_prepend_module_to_snapshot(false);
     s
 }
@@ -44,7 +44,7 @@ fn shipped_specs_match_their_snapshots() {
 #[test]
 fn bad_spec_diagnostics() {
     settings().bind(|| {
-        insta::glob!("../tests/bad", "*.yaml", |path| {
+        insta::glob!("../bad", "*.yaml", |path| {
             let report = check_paths(&[relative(path)]).unwrap();
             let (ok, diags) = (report.ok, report.errors);
             assert_eq!(

@@ -2,9 +2,9 @@
 //! feedback under disturbances, episodes are deterministic, evals resume,
 //! humans answer and interject, and the CLI's exit codes mean what they say.
 
-mod common;
+use crate::common;
 
-use common::{monologue, run, tmp};
+use crate::common::{monologue, run, tmp};
 
 use monologue::internals::compile::Compiler;
 use monologue::internals::graph::EndReason;

@@ -12,9 +12,7 @@
 //! and a tabletop episode go to target/report-screenshots/
 //! (`scripts/screenshots` copies them to docs/report/ for the README).
 
-mod common;
-
-use common::{monologue, tmp};
+use crate::common::{monologue, tmp};
 use scraper::{Html, Selector};
 use serde_json::Value as Json;
 use std::path::{Path, PathBuf};

@@ -4,10 +4,8 @@
 //! directory replays and reports wherever it is copied, and a replay
 //! compares the outcome.
 
-mod common;
-
-use common::server::{Reply, Server};
-use common::{bin, monologue, tmp};
+use crate::common::server::{Reply, Server};
+use crate::common::{bin, monologue, tmp};
 use monologue::internals::record::{EndReason, Transcript};
 use serde_json::Value as Json;
 use std::path::Path;

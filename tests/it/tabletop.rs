@@ -3,9 +3,7 @@
 //! every task without noise, feedback raises success as in the paper's
 //! table 1, and hidden objects are reported when revealed.
 
-mod common;
-
-use common::run;
+use crate::common::run;
 
 use monologue::internals::compile::{CompiledTask, Compiler};
 use monologue::internals::env::{Action, Environment};

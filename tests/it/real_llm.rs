@@ -1,7 +1,7 @@
 //! A real model in the loop: SmolLM2-135M on the local llama-cpp-python
 //! server (`scripts/local-llm.sh start`). Opt-in and slow: the tests are
 //! `#[ignore]`d with the reason, and run with
-//! `eval "$(scripts/local-llm.sh env)"; cargo test --release --test real_llm -- --ignored`
+//! `eval "$(scripts/local-llm.sh env)"; cargo test --release --test it real_llm:: -- --ignored`
 //! (which sets `MONOLOGUE_LLM_URL` and the two below). Run without a server
 //! they fail, saying so; they never pass without one.
 //!
@@ -12,9 +12,7 @@
 //! are checked against log-likelihoods computed with the llama_cpp Python API
 //! directly (scripts/reference_scores.py).
 
-mod common;
-
-use common::{record, tmp};
+use crate::common::{record, tmp};
 
 use monologue::internals::compile::Compiler;
 use monologue::internals::planner::{PlannerConfig, PlannerOptions};
@@ -28,7 +26,7 @@ use std::process::{Command, Stdio};
 /// on what it decoded before: the tests take turns.
 static SERVER: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-const NEEDS_SERVER: &str = "needs the local LLM server: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test real_llm -- --ignored";
+const NEEDS_SERVER: &str = "needs the local LLM server: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test it real_llm:: -- --ignored";
 
 fn server() -> String {
     std::env::var("MONOLOGUE_LLM_URL")
@@ -53,7 +51,7 @@ const TASKS: [(&str, u64); 2] = [
 ];
 
 #[test]
-#[ignore = "needs the local LLM server: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test real_llm -- --ignored"]
+#[ignore = "needs the local LLM server: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test it real_llm:: -- --ignored"]
 fn a_real_model_runs_replays_and_is_cached() {
     let url = server();
     let _turn = SERVER.lock().unwrap_or_else(|e| e.into_inner());
@@ -111,7 +109,7 @@ fn a_real_model_runs_replays_and_is_cached() {
 }
 
 #[test]
-#[ignore = "needs the local LLM server: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test real_llm -- --ignored"]
+#[ignore = "needs the local LLM server: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test it real_llm:: -- --ignored"]
 fn saycan_scores_match_the_models_own_log_likelihoods() {
     let url = server();
     let (Ok(python), Ok(model)) = (
@@ -210,7 +208,7 @@ const NEEDS_GEMMA: &str = "needs both local LLM servers: eval \"$(scripts/local-
 /// event in any episode, with SmolLM2 and Gemma 3, a grammar and a JSON
 /// Schema, on a kitchen and a sim task.
 #[test]
-#[ignore = "needs both local LLM servers: scripts/local-llm.sh start [--model gemma3], eval their env, cargo test --release --test real_llm -- --ignored"]
+#[ignore = "needs both local LLM servers: scripts/local-llm.sh start [--model gemma3], eval their env, cargo test --release --test it real_llm:: -- --ignored"]
 fn constrained_lines_always_parse() {
     let smol = server();
     let gemma = std::env::var("MONOLOGUE_GEMMA_URL")
@@ -249,7 +247,7 @@ fn constrained_lines_always_parse() {
 /// Every shipped task's first-line grammar loads in llama.cpp's own GBNF
 /// parser (`LlamaGrammar.from_string`, which refuses what the server would).
 #[test]
-#[ignore = "needs the local LLM server's Python: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test real_llm -- --ignored"]
+#[ignore = "needs the local LLM server's Python: eval \"$(scripts/local-llm.sh env)\" then cargo test --release --test it real_llm:: -- --ignored"]
 fn every_grammar_loads_in_llama_cpp() {
     let python = std::env::var("MONOLOGUE_LLM_PYTHON")
         .unwrap_or_else(|_| panic!("MONOLOGUE_LLM_PYTHON is not set: {NEEDS_SERVER}"));

@@ -5,9 +5,7 @@
 //! (its daemons, config, state and logs all in a temp dir) running an
 //! array of four shards of sim_paper.
 
-mod common;
-
-use common::{bin, tmp};
+use crate::common::{bin, tmp};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

@@ -3,9 +3,7 @@
 //! seeds 0..19, and every episode replays identically against its
 //! recorded feedback and against the env run again.
 
-mod common;
-
-use common::{planner, record, tmp};
+use crate::common::{planner, record, tmp};
 use monologue::internals::compile::Compiler;
 use monologue::internals::replay::{EnvMode, replay, task_of};
 use monologue::internals::spec::types::PlannerType;

@@ -5,11 +5,9 @@
 //! file-size limits are clear errors, names and numbers read back, an
 //! inherited command runs from the file that wrote it, and every reproducer
 //! ends plainly under a memory limit. (What `check` now refuses is in
-//! tests/bad/, with snapshots; hostile process envs are in tests/process.rs.)
+//! tests/bad/, with snapshots; hostile process envs are in tests/it/process.rs.)
 
-mod common;
-
-use common::{bin, tmp};
+use crate::common::{bin, tmp};
 use std::os::unix::fs::FileTypeExt;
 use std::os::unix::process::ExitStatusExt;
 use std::path::{Path, PathBuf};

@@ -4,9 +4,9 @@
 //! pictures whose labels do not collide. (The bad-spec corpus in tests/bad/
 //! covers the new `check` errors, with snapshots.)
 
-mod common;
+use crate::common;
 
-use common::{bin, monologue, record, tmp};
+use crate::common::{bin, monologue, record, tmp};
 use monologue::internals::compile::Compiler;
 use monologue::internals::eval::manifest::DirLock;
 use monologue::internals::planner::PlannerConfig;

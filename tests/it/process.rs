@@ -4,9 +4,9 @@
 //! writes garbage or reports an error ends only its episode, and recorded
 //! episodes replay without the program.
 
-mod common;
+use crate::common;
 
-use common::{monologue, tmp};
+use crate::common::{monologue, tmp};
 use monologue::internals::compile::Compiler;
 use monologue::internals::planner::PlannerConfig;
 use monologue::internals::record::{EndReason, Transcript};
