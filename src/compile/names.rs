@@ -167,6 +167,11 @@ fn walk(e: &Expr, scope: &Scope, locals: &mut Vec<String>, errs: &mut Vec<LangEr
         }
         ExprKind::Quant {
             var, domain, body, ..
+        }
+        | ExprKind::Filter {
+            var,
+            domain,
+            cond: body,
         } => {
             walk(domain, scope, locals, errs);
             locals.push(var.clone());
@@ -291,7 +296,10 @@ pub fn is_constant(e: &Expr) -> bool {
     let mut ok = true;
     e.walk(&mut |x| match &x.kind {
         ExprKind::Var(n) if n != "channels" => ok = false,
-        ExprKind::Call(..) | ExprKind::Quant { .. } | ExprKind::Index(..) => ok = false,
+        ExprKind::Call(..)
+        | ExprKind::Quant { .. }
+        | ExprKind::Filter { .. }
+        | ExprKind::Index(..) => ok = false,
         _ => {}
     });
     ok

@@ -213,7 +213,10 @@ fn calls<'a>(e: &'a Expr, out: &mut Vec<&'a str>) {
         ExprKind::List(items) | ExprKind::And(items) | ExprKind::Or(items) => {
             items.iter().for_each(|i| calls(i, out))
         }
-        ExprKind::Quant { domain, body, .. } => {
+        ExprKind::Quant { domain, body, .. }
+        | ExprKind::Filter {
+            domain, cond: body, ..
+        } => {
             calls(domain, out);
             calls(body, out);
         }

@@ -140,6 +140,18 @@ impl Scope<'_> {
             }
             ExprKind::Call(name, args) => {
                 let tys: Vec<Ty> = args.iter().map(|a| self.ty(a, locals, errs)).collect();
+                if matches!(name.as_str(), "count" | "first")
+                    && let ([a], [t]) = (args.as_slice(), tys.as_slice())
+                    && !matches!(t, Ty::List(_) | Ty::Any)
+                {
+                    errs.push(
+                        LangError::new(
+                            format!("`{name}` takes a list, but this is {}", t.describe()),
+                            a.span,
+                        )
+                        .hint("give it a list: a kind's plural (`pallets`), a list `[a, b]` or a filter `[p in pallets if on(p, s)]`"),
+                    );
+                }
                 self.call_ty(name, &tys)
             }
             ExprKind::List(items) => {
@@ -164,6 +176,23 @@ impl Scope<'_> {
             ExprKind::Cmp(op, a, b) => {
                 let (ta, tb) = (self.ty(a, locals, errs), self.ty(b, locals, errs));
                 self.check_literals(*op, (a, &ta), (b, &tb), errs);
+                let number = |t: &Ty| matches!(t, Ty::Int | Ty::Num | Ty::Any);
+                if matches!(op, CmpOp::Lt | CmpOp::Le | CmpOp::Gt | CmpOp::Ge)
+                    && !(number(&ta) && number(&tb))
+                {
+                    let bad = if number(&ta) { b } else { a };
+                    errs.push(
+                        LangError::new(
+                            format!(
+                                "cannot order {} and {}: `<`, `<=`, `>`, `>=` compare numbers",
+                                ta.describe(),
+                                tb.describe()
+                            ),
+                            bad.span,
+                        )
+                        .hint("compare counts or integers, e.g. `count([p in pallets if on(p, s)]) < 2`; test names with `==` / `!=`"),
+                    );
+                }
                 Ty::Bool
             }
             ExprKind::Arith(op, a, b) => {
@@ -200,21 +229,44 @@ impl Scope<'_> {
             } => {
                 let d = self.ty(domain, locals, errs).element();
                 locals.push((var.clone(), d));
-                self.condition_in(body, locals, errs);
+                self.condition_in(body, "the body of `all` / `any`", locals, errs);
                 locals.pop();
                 Ty::Bool
+            }
+            ExprKind::Filter { var, domain, cond } => {
+                let td = self.ty(domain, locals, errs);
+                if !matches!(td, Ty::List(_) | Ty::Any) {
+                    errs.push(
+                        LangError::new(
+                            format!(
+                                "`[{var} in ... if ...]` ranges over a list, but this is {}",
+                                td.describe()
+                            ),
+                            domain.span,
+                        )
+                        .hint("range over a kind's plural (`pallets`), `objects`, `tagged('shelf')` or a list `[a, b]`"),
+                    );
+                }
+                let d = td.element();
+                locals.push((var.clone(), d.clone()));
+                self.condition_in(cond, "the condition of a filter", locals, errs);
+                locals.pop();
+                Ty::List(Box::new(d))
             }
         }
     }
 
-    fn condition_in(&self, e: &Expr, locals: &mut Vec<(String, Ty)>, errs: &mut Vec<LangError>) {
+    fn condition_in(
+        &self,
+        e: &Expr,
+        what: &str,
+        locals: &mut Vec<(String, Ty)>,
+        errs: &mut Vec<LangError>,
+    ) {
         let t = self.ty(e, locals, errs);
         if !matches!(t, Ty::Bool | Ty::Any) {
             errs.push(LangError::new(
-                format!(
-                    "the body of `all` / `any` must be true or false, but this is {}",
-                    t.describe()
-                ),
+                format!("{what} must be true or false, but this is {}", t.describe()),
                 e.span,
             ));
         }

@@ -267,6 +267,20 @@ pub const BUILTIN_FUNCTIONS: &[Signature] = &[
         "the number of items of a list (or characters of a text)",
     ),
     sig(
+        "count",
+        &[Param::Any],
+        0,
+        ValueKind::Int,
+        "the number of items of a list, e.g. of a filter `[x in xs if ...]`",
+    ),
+    sig(
+        "first",
+        &[Param::Any],
+        0,
+        ValueKind::ItemOfFirstArg,
+        "the first item of a list, or none if it is empty",
+    ),
+    sig(
         "distinct",
         &[Param::Any],
         0,

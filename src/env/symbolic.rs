@@ -104,6 +104,11 @@ pub fn free_names(e: &Expr, bound: &mut Vec<String>, out: &mut Vec<String>) {
         }
         ExprKind::Quant {
             var, domain, body, ..
+        }
+        | ExprKind::Filter {
+            var,
+            domain,
+            cond: body,
         } => {
             free_names(domain, bound, out);
             bound.push(var.clone());

@@ -353,6 +353,27 @@ impl Evaluator<'_> {
                 }
                 Value::Bool(*all)
             }
+            ExprKind::Filter { var, domain, cond } => {
+                let d = self.eval(domain)?;
+                let Value::List(items) = d else {
+                    return Err(err(format!(
+                        "`[{var} in ... if ...]` needs a list to range over, found {}",
+                        d.type_name()
+                    )));
+                };
+                let mut kept = vec![];
+                for item in items {
+                    self.locals.push((var.clone(), item));
+                    let r = self.eval(cond);
+                    let item = self.locals.pop().map(|(_, v)| v);
+                    if r?.truthy()
+                        && let Some(item) = item
+                    {
+                        kept.push(item);
+                    }
+                }
+                Value::List(kept)
+            }
         })
     }
 }
@@ -433,6 +454,12 @@ pub fn builtin(name: &str, args: &[Value]) -> Option<Result<Value, String>> {
         ("len", [Value::List(l)]) => Ok(Value::Int(l.len() as i64)),
         ("len", [Value::Str(s)]) => Ok(Value::Int(s.chars().count() as i64)),
         ("len", [other]) => Err(format!("len() needs a list, found {}", other.type_name())),
+        ("count", [Value::List(l)]) => Ok(Value::Int(l.len() as i64)),
+        ("count", [other]) => Err(format!("count() needs a list, found {}", other.type_name())),
+        // The first item, or none for an empty list (as `held` is none
+        // when nothing is held): never an error for a list.
+        ("first", [Value::List(l)]) => Ok(l.first().cloned().unwrap_or(Value::None)),
+        ("first", [other]) => Err(format!("first() needs a list, found {}", other.type_name())),
         ("distinct", [Value::List(l)]) => Ok(Value::Bool(
             l.iter()
                 .enumerate()
@@ -488,6 +515,26 @@ mod tests {
         assert_eq!(ev("all b in blocks: red(b)"), Value::Bool(false));
         assert_eq!(ev("held in [\"coke\", \"tea\"]"), Value::Bool(true));
         assert_eq!(ev("len(blocks - [blocks[0]])"), Value::Int(1));
+    }
+
+    #[test]
+    fn filters_count_and_first() {
+        assert_eq!(
+            ev("[b in blocks if red(b)]"),
+            Value::List(vec![Value::Obj("red block".into())])
+        );
+        assert_eq!(ev("count([b in blocks if not red(b)])"), Value::Int(1));
+        assert_eq!(ev("count([b in blocks if red(b)]) < 2"), Value::Bool(true));
+        assert_eq!(ev("first([b in blocks if not red(b)])"), Value::Obj("blue block".into()));
+        assert_eq!(ev("first([b in blocks if false])"), Value::None);
+        assert_eq!(ev("first([])"), Value::None);
+        // The bound name is the filter's own: outside, `b` is unknown again.
+        let e = eval(&parse("[b in blocks if red(b)] + [b]").unwrap(), &mut S).unwrap_err();
+        assert!(e.message.contains("`b`"), "{}", e.message);
+        let e = eval(&parse("[b in held if true]").unwrap(), &mut S).unwrap_err();
+        assert!(e.message.contains("needs a list"), "{}", e.message);
+        let e = eval(&parse("count(held)").unwrap(), &mut S).unwrap_err();
+        assert!(e.message.contains("count() needs a list"), "{}", e.message);
     }
 
     #[test]

@@ -56,6 +56,15 @@ pub enum ExprKind {
         /// The predicate.
         body: Box<Expr>,
     },
+    /// `[x in s if p]`: the items of `s` for which `p` holds, in order.
+    Filter {
+        /// The bound name.
+        var: String,
+        /// The list it ranges over.
+        domain: Box<Expr>,
+        /// What an item must meet.
+        cond: Box<Expr>,
+    },
 }
 
 /// Literals.
@@ -122,7 +131,10 @@ impl Expr {
                     a.walk(f);
                 }
             }
-            ExprKind::Quant { domain, body, .. } => {
+            ExprKind::Quant { domain, body, .. }
+            | ExprKind::Filter {
+                domain, cond: body, ..
+            } => {
                 domain.walk(f);
                 body.walk(f);
             }
@@ -164,7 +176,10 @@ fn shift(e: &mut Expr, by: usize) {
             shift(b, by);
         }
         Call(_, xs) | List(xs) | And(xs) | Or(xs) => xs.iter_mut().for_each(|x| shift(x, by)),
-        Quant { domain, body, .. } => {
+        Quant { domain, body, .. }
+        | Filter {
+            domain, cond: body, ..
+        } => {
             shift(domain, by);
             shift(body, by);
         }
@@ -316,6 +331,18 @@ fn build(p: Pair<Rule>) -> Result<Expr, LangError> {
                 body: Box::new(body),
             })
         }
+        Rule::filter => {
+            let mut it = p.into_inner().filter(|q| !matches!(q.as_rule(), Rule::kw_in | Rule::kw_if));
+            let bad = || LangError::new("malformed filter", s);
+            let var = it.next().ok_or_else(bad)?.as_str().to_string();
+            let domain = build(it.next().ok_or_else(bad)?)?;
+            let cond = build(it.next().ok_or_else(bad)?)?;
+            mk(ExprKind::Filter {
+                var,
+                domain: Box::new(domain),
+                cond: Box::new(cond),
+            })
+        }
         Rule::call => {
             let mut it = p.into_inner();
             let name = it
@@ -391,6 +418,31 @@ mod tests {
     fn not_in_and_fields() {
         let e = parse("action.form not in [\"done\", 'stop']").unwrap();
         assert!(matches!(e.kind, ExprKind::Cmp(CmpOp::NotIn, _, _)));
+    }
+
+    #[test]
+    fn filters_and_plain_lists() {
+        let e = parse("count([p in pallets if on(p, s)]) < 2").unwrap();
+        let ExprKind::Cmp(CmpOp::Lt, a, _) = e.kind else {
+            panic!("not a comparison")
+        };
+        let ExprKind::Call(f, args) = a.kind else {
+            panic!("not a call")
+        };
+        assert_eq!(f, "count");
+        let ExprKind::Filter { var, domain, cond } = &args[0].kind else {
+            panic!("not a filter: {:?}", args[0])
+        };
+        assert_eq!(var, "p");
+        assert!(matches!(&domain.kind, ExprKind::Var(n) if n == "pallets"));
+        assert!(matches!(&cond.kind, ExprKind::Call(n, _) if n == "on"));
+        // Without `if` it is a list of one membership test.
+        let e = parse("[p in pallets]").unwrap();
+        assert!(matches!(&e.kind, ExprKind::List(items) if items.len() == 1));
+        // A name that starts with `if` is a name.
+        let e = parse("[p in pallets if iffy]").unwrap();
+        assert!(matches!(&e.kind, ExprKind::Filter { cond, .. } if matches!(&cond.kind, ExprKind::Var(n) if n == "iffy")));
+        assert!(parse("[p in pallets if]").is_err());
     }
 
     #[test]

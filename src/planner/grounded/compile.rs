@@ -27,6 +27,9 @@ const MAX_CASES: usize = 100_000;
 /// Deepest nesting of predicate calls (the compiler refuses recursion; this
 /// is a guard).
 const MAX_INLINE: usize = 64;
+/// Most items of a filter `[x in xs if c]` whose condition the state
+/// decides (the list is one case per combination of them).
+const MAX_FILTER_OPEN: usize = 10;
 
 /// What no effect of the model changes.
 #[derive(Clone, Debug, Default)]
@@ -569,6 +572,70 @@ impl<'a> Compiler<'a> {
                 }
                 bool_val(if *all { and(acc) } else { or(acc) })
             }
+            ExprKind::Filter { var, domain, cond } => {
+                let items = match self.val(domain, l)? {
+                    Val::Static(Value::List(items)) => items,
+                    Val::Static(_) | Val::Error => return Ok(Val::Error),
+                    _ => return Err(Unsup),
+                };
+                // The evaluator tests every item: an error in one is an
+                // error of the whole list.
+                let mut parts: Vec<(Value, Cond)> = vec![];
+                for item in items {
+                    l.push((var.clone(), Val::Static(item.clone())));
+                    let r = self.val(cond, l);
+                    l.pop();
+                    match r? {
+                        Val::Error => return Ok(Val::Error),
+                        v => parts.push((item, self.truth(v))),
+                    }
+                }
+                self.filtered(parts)?
+            }
+        })
+    }
+
+    /// The list of the items whose conditions hold: one case per
+    /// combination of the conditions the state decides (at most
+    /// 2^`MAX_FILTER_OPEN`; past that the evaluator decides).
+    fn filtered(&self, parts: Vec<(Value, Cond)>) -> Result<Val, Unsup> {
+        let open: Vec<usize> = (0..parts.len())
+            .filter(|&i| !matches!(parts[i].1, Cond::True | Cond::False))
+            .collect();
+        if open.len() > MAX_FILTER_OPEN {
+            return Err(Unsup);
+        }
+        let mut cases: Vec<(Value, Vec<Cond>)> = vec![];
+        for mask in 0u32..(1u32 << open.len()) {
+            let mut conds = vec![];
+            let mut kept = vec![];
+            for (i, (item, c)) in parts.iter().enumerate() {
+                let keep = match open.iter().position(|&j| j == i) {
+                    None => *c == Cond::True,
+                    Some(bit) => {
+                        let keep = mask & (1 << bit) != 0;
+                        conds.push(if keep { c.clone() } else { not(c.clone()) });
+                        keep
+                    }
+                };
+                if keep {
+                    kept.push(item.clone());
+                }
+            }
+            let c = and(conds);
+            if c == Cond::False {
+                continue;
+            }
+            let v = Value::List(kept);
+            match cases.iter_mut().find(|(x, _)| *x == v) {
+                Some((_, cs)) => cs.push(c),
+                None => cases.push((v, vec![c])),
+            }
+        }
+        let cases: Vec<(Value, Cond)> = cases.into_iter().map(|(x, cs)| (x, or(cs))).collect();
+        Ok(match cases.as_slice() {
+            [(x, Cond::True)] => Val::Static(x.clone()),
+            _ => Val::Cases(cases),
         })
     }
 
@@ -716,7 +783,7 @@ impl<'a> Compiler<'a> {
     /// A function call, as the evaluator makes it: builtins, then the world's
     /// functions, facts and predicates.
     fn call(&mut self, name: &str, args: &[Val]) -> Result<Val, Unsup> {
-        if args.len() == 1 && matches!(name, "len" | "distinct" | "name") {
+        if args.len() == 1 && matches!(name, "len" | "count" | "first" | "distinct" | "name") {
             let name = name.to_string();
             return self.map(args, |_, v| {
                 Ok(match builtin(&name, v) {
