@@ -32,14 +32,20 @@ fn domain(name: &str) {
     .map(PathBuf::from)
     .chain(tasks(name))
     .collect();
-    let report = monologue::check_paths(&files).unwrap();
+    checks_solves_and_replays(name, &files, &tasks(name));
+}
+
+/// `files` check clean; the oracle solves each of `tasks` at seeds 0..19,
+/// and every episode replays identically, recorded and live.
+fn checks_solves_and_replays(name: &str, files: &[PathBuf], tasks: &[PathBuf]) {
+    let report = monologue::check_paths(files).unwrap();
     assert!(report.errors.is_empty(), "{:?}", report.errors);
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);
     let dir = tmp(name);
     let mut c = Compiler::new();
     let cfg = planner(PlannerType::Oracle);
-    for path in tasks(name) {
-        let task = c.compile_task(&path).unwrap();
+    for path in tasks {
+        let task = c.compile_task(path).unwrap();
         for seed in 0..20 {
             let out = dir.join(format!("{}-{seed}.jsonl", task.name));
             let t = record(&task, seed, &cfg, &out);
@@ -68,6 +74,97 @@ fn blocksworld_checks_solves_and_replays() {
 #[test]
 fn household_checks_solves_and_replays() {
     domain("household");
+}
+
+/// The warehouse of `tests/fixtures/warehouse/`, declared with filters: a
+/// capacity (`count([...]) < 2` in a predicate a precondition calls), the
+/// front pallet (`first([...])`), a rule whose condition counts, a channel
+/// of filtered lists and a count, and goals over them.
+#[test]
+fn a_warehouse_declared_with_filters_checks_solves_and_replays() {
+    let dir = Path::new("tests/fixtures/warehouse");
+    let tasks = [
+        dir.join("fill_the_shelves.yaml"),
+        dir.join("red_in_front.yaml"),
+    ];
+    let mut files = vec![
+        dir.join("warehouse.yaml"),
+        dir.join("warehouse_format.yaml"),
+    ];
+    files.extend(tasks.iter().cloned());
+    checks_solves_and_replays("warehouse", &files, &tasks);
+}
+
+/// The warehouse's channel renders the filters' lists and counts as the
+/// world has them: every line's count of shelves with room agrees with its
+/// lists, a pallet that slid off a full shelf (the rule fails the action)
+/// is gone from that shelf's list on the next line, and every episode ends
+/// with two pallets on each shelf.
+#[test]
+fn the_warehouse_channel_shows_what_the_filters_select() {
+    let mut c = Compiler::new();
+    let task = c
+        .compile_task(Path::new("tests/fixtures/warehouse/fill_the_shelves.yaml"))
+        .unwrap();
+    let dir = tmp("warehouse-channel");
+    let cfg = planner(PlannerType::Oracle);
+    let mut slid = 0;
+    for seed in 0..20 {
+        let t = record(&task, seed, &cfg, &dir.join(format!("{seed}.jsonl")));
+        assert!(t.outcome.as_ref().unwrap().success, "seed {seed}");
+        let mut lines = vec![];
+        let mut pending: Option<(String, String)> = None;
+        for e in &t.events {
+            let d = &e.data;
+            if e.kind == "act"
+                && let Some(why) = d.get("disturbance").and_then(|v| v.as_str())
+                && let Some((pallet, shelf)) = why.split_once(" slid off the shelf ")
+            {
+                assert_eq!(d["ok"], false, "seed {seed}: {d:?}");
+                pending = Some((
+                    pallet.trim_start_matches("the ").to_string(),
+                    shelf.to_string(),
+                ));
+                slid += 1;
+            }
+            if e.kind != "shelves" {
+                continue;
+            }
+            let items = |k: &str| -> Vec<String> {
+                d[k].as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_str().unwrap().to_string())
+                    .collect()
+            };
+            let (a, b) = (items("a"), items("b"));
+            let free = d["free"].as_i64().unwrap();
+            assert_eq!(
+                free,
+                (a.len() < 2) as i64 + (b.len() < 2) as i64,
+                "seed {seed}: {d:?}"
+            );
+            if let Some((pallet, shelf)) = pending.take() {
+                let list = if shelf == "a" { &a } else { &b };
+                assert!(
+                    !list.contains(&pallet),
+                    "seed {seed}: {pallet} still on {shelf}: {d:?}"
+                );
+                assert_eq!(list.len(), 1, "seed {seed}: {d:?}");
+            }
+            lines.push((a, b, free));
+        }
+        let (a, b, free) = lines.last().unwrap();
+        let mut all: Vec<&String> = a.iter().chain(b).collect();
+        all.sort();
+        all.dedup();
+        assert_eq!(
+            (a.len(), b.len(), *free, all.len()),
+            (2, 2, 0, 4),
+            "seed {seed}"
+        );
+    }
+    assert!(slid > 0, "no pallet slid off a full shelf in 20 seeds");
 }
 
 /// A ReAct-style format with its own kind names (`plan` carries the

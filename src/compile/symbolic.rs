@@ -13,7 +13,7 @@ use crate::env::{Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions};
 use crate::error::{Diagnostic, names_hint};
 use crate::lang::LangError;
 use crate::lang::effect::{self, Effect};
-use crate::lang::expr::Expr;
+use crate::lang::expr::{CmpOp, Expr, ExprKind, Lit};
 use crate::source::Span;
 use crate::spec::Spanned;
 use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec};
@@ -339,6 +339,9 @@ impl Compiler {
         };
         let mut errs = vec![];
         check_effect(&e, scope, vocab, &mut errs);
+        if errs.is_empty() {
+            check_first_operands(&e, &s.value, &mut vec![], &mut errs);
+        }
         let ok = errs.is_empty();
         diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
         ok.then_some(e)
@@ -391,6 +394,62 @@ fn check_effect(e: &Effect, scope: &Scope, vocab: &Vocab, errs: &mut Vec<LangErr
         other => {
             for x in effect::operands(other) {
                 errs.extend(check_expr(x, scope, Want::Value));
+            }
+        }
+    }
+}
+
+/// An effect needs names: a `first(...)` operand (none for an empty list)
+/// must be guarded by an enclosing `when first(...) != none:` of the same
+/// text, so no effect fails at run time on an empty list. `guards` are the
+/// enclosing `when` conditions' `!= none` operands, as written.
+fn check_first_operands(
+    e: &Effect,
+    src: &str,
+    guards: &mut Vec<String>,
+    errs: &mut Vec<LangError>,
+) {
+    let text = |x: &Expr| -> String {
+        src.get(x.span.0..x.span.1)
+            .unwrap_or("")
+            .split_whitespace()
+            .collect()
+    };
+    match e {
+        Effect::When(c, then) => {
+            let conjuncts: Vec<&Expr> = match &c.kind {
+                ExprKind::And(items) => items.iter().collect(),
+                _ => vec![c],
+            };
+            let n = guards.len();
+            for k in conjuncts {
+                if let ExprKind::Cmp(CmpOp::Ne, a, b) = &k.kind {
+                    match (&a.kind, &b.kind) {
+                        (_, ExprKind::Lit(Lit::None)) => guards.push(text(a)),
+                        (ExprKind::Lit(Lit::None), _) => guards.push(text(b)),
+                        _ => {}
+                    }
+                }
+            }
+            check_first_operands(then, src, guards, errs);
+            guards.truncate(n);
+        }
+        other => {
+            for x in effect::operands(other) {
+                if matches!(&x.kind, ExprKind::Call(f, _) if f == "first")
+                    && !guards.contains(&text(x))
+                {
+                    let written = src.get(x.span.0..x.span.1).unwrap_or("first(...)");
+                    errs.push(
+                        LangError::new(
+                            "an effect needs a name here, and `first` is none when its list is empty",
+                            x.span,
+                        )
+                        .hint(format!(
+                            "guard it: `when {written} != none: ...`, or bind a skill argument with `{written}` in the precondition"
+                        )),
+                    );
+                }
             }
         }
     }

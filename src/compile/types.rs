@@ -265,10 +265,13 @@ impl Scope<'_> {
     ) {
         let t = self.ty(e, locals, errs);
         if !matches!(t, Ty::Bool | Ty::Any) {
-            errs.push(LangError::new(
-                format!("{what} must be true or false, but this is {}", t.describe()),
-                e.span,
-            ));
+            errs.push(
+                LangError::new(
+                    format!("{what} must be true or false, but this is {}", t.describe()),
+                    e.span,
+                )
+                .hint("compare it: `color(b) == 'red'`, `kind(o) != 'bowl'`, `len(xs) > 0`"),
+            );
         }
     }
 

@@ -525,7 +525,10 @@ mod tests {
         );
         assert_eq!(ev("count([b in blocks if not red(b)])"), Value::Int(1));
         assert_eq!(ev("count([b in blocks if red(b)]) < 2"), Value::Bool(true));
-        assert_eq!(ev("first([b in blocks if not red(b)])"), Value::Obj("blue block".into()));
+        assert_eq!(
+            ev("first([b in blocks if not red(b)])"),
+            Value::Obj("blue block".into())
+        );
         assert_eq!(ev("first([b in blocks if false])"), Value::None);
         assert_eq!(ev("first([])"), Value::None);
         // The bound name is the filter's own: outside, `b` is unknown again.

@@ -332,7 +332,9 @@ fn build(p: Pair<Rule>) -> Result<Expr, LangError> {
             })
         }
         Rule::filter => {
-            let mut it = p.into_inner().filter(|q| !matches!(q.as_rule(), Rule::kw_in | Rule::kw_if));
+            let mut it = p
+                .into_inner()
+                .filter(|q| !matches!(q.as_rule(), Rule::kw_in | Rule::kw_if));
             let bad = || LangError::new("malformed filter", s);
             let var = it.next().ok_or_else(bad)?.as_str().to_string();
             let domain = build(it.next().ok_or_else(bad)?)?;
@@ -441,7 +443,9 @@ mod tests {
         assert!(matches!(&e.kind, ExprKind::List(items) if items.len() == 1));
         // A name that starts with `if` is a name.
         let e = parse("[p in pallets if iffy]").unwrap();
-        assert!(matches!(&e.kind, ExprKind::Filter { cond, .. } if matches!(&cond.kind, ExprKind::Var(n) if n == "iffy")));
+        assert!(
+            matches!(&e.kind, ExprKind::Filter { cond, .. } if matches!(&cond.kind, ExprKind::Var(n) if n == "iffy"))
+        );
         assert!(parse("[p in pallets if]").is_err());
     }
 
