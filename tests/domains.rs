@@ -368,3 +368,37 @@ fn a_start_condition_redraws_the_scene_until_it_holds() {
     }
     assert!(redrawn >= 10, "only {redrawn} of 20 scenes needed a redraw");
 }
+
+/// `first` of an empty list is none, and an effect needs a name: `check`
+/// refuses a `first(...)` operand (tests/bad/effect_first_unguarded.yaml)
+/// unless a `when` around the effect says it is not none.
+#[test]
+fn a_first_operand_guarded_by_its_when_checks_clean() {
+    let dir = tmp("first-guarded");
+    let env = std::fs::canonicalize("tests/fixtures/warehouse/warehouse.yaml").unwrap();
+    let write = |name: &str, effect: &str| {
+        let path = dir.join(name);
+        std::fs::write(
+            &path,
+            format!(
+                "kind: env\nextends: {}\nname: guarded\npolicy:\n  disturbances:\n    - after: [drive]\n      rate: 0.1\n      effects: [\"{effect}\"]\n      says: a pallet fell off\n",
+                env.display()
+            ),
+        )
+        .unwrap();
+        monologue::check_paths(&[path]).unwrap()
+    };
+    let first = "first([p in pallets if stored(p, 'shelf a')])";
+    let ok = write(
+        "guarded.yaml",
+        &format!("when robot == 'dock' and {first} != none: put {first} at 'dock'"),
+    );
+    assert!(ok.errors.is_empty(), "{:?}", ok.errors);
+    let bad = write(
+        "other.yaml",
+        &format!(
+            "when first([p in pallets if stored(p, 'shelf b')]) != none: put {first} at 'dock'"
+        ),
+    );
+    assert_eq!(bad.errors.len(), 1, "{:?}", bad.errors);
+}
