@@ -41,6 +41,7 @@ pub use eval::{EvalOptions, MAX_JOBS, Shard, Summary, eval_suite};
 pub use junit::{of_check as junit_of_check, of_run as junit_of_run, of_snap as junit_of_snap};
 pub use output::write_output;
 pub use planner::once::{PlanReport, plan_task};
+pub use planner::pddl::{Pddl, for_task as pddl_for_task, write as write_pddl};
 pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError, PlannerOptions};
 pub use record::{EndReason, Event, Header, Outcome, OutcomeClass, Transcript};
 pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};

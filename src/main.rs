@@ -411,6 +411,19 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Write a declared env and a task's start and goal as PDDL
+    /// (domain.pddl, problem.pddl, and actions.json mapping each PDDL
+    /// action to its skill and arguments) into a directory.
+    Pddl {
+        /// The task file.
+        task: PathBuf,
+        /// Scene seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// The directory to write into (made if missing).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Print a task's compiled episode graph.
     Graph {
         /// The task file.
@@ -798,6 +811,7 @@ fn run(cmd: Command) -> Result<ExitCode> {
             planner,
             json,
         } => plan(&task, seed, planner.as_deref(), json),
+        Command::Pddl { task, seed, out } => pddl(&task, seed, &out),
         Command::Graph { task, format } => graph(&task, format),
         Command::Import {
             format,
@@ -942,6 +956,17 @@ fn plan(task: &Path, seed: u64, planner: Option<&Path>, json: bool) -> Result<Ex
     } else {
         ExitCode::from(1)
     })
+}
+
+fn pddl(task: &Path, seed: u64, out: &Path) -> Result<ExitCode> {
+    let mut c = Compiler::new();
+    let t = c.compile_task(task)?;
+    let p = monologue::pddl_for_task(&t, seed)?;
+    for f in monologue::write_pddl(&p, out)? {
+        outln!("wrote {}", f.display());
+    }
+    outln!("{} PDDL actions", p.actions.len());
+    Ok(ExitCode::SUCCESS)
 }
 
 fn json_text(v: &serde_json::Value) -> String {

@@ -9,6 +9,7 @@ pub mod lines;
 pub mod once;
 pub mod openai;
 pub mod oracle;
+pub mod pddl;
 pub mod scripted;
 pub mod search;
 pub mod text_feedback;

@@ -55,6 +55,16 @@ impl Names {
         self.ids.get(&s.to_ascii_lowercase()).copied()
     }
 
+    /// How many names are interned (ids are `0..len`).
+    pub fn len(&self) -> usize {
+        self.text.len()
+    }
+
+    /// Whether no name is interned.
+    pub fn is_empty(&self) -> bool {
+        self.text.is_empty()
+    }
+
     /// A name's text.
     pub fn text(&self, n: Name) -> &str {
         &self.text[n as usize]
@@ -225,6 +235,11 @@ impl std::hash::Hash for VarKind {
             VarKind::Held | VarKind::Robot => {}
         }
     }
+}
+
+/// The conjunction of conditions, simplified as the compiler does.
+pub fn and_conds(items: Vec<Cond>) -> Cond {
+    compile::and(items)
 }
 
 /// The held-object variable of a task with `n` objects.
@@ -416,6 +431,20 @@ impl Task {
     /// True if the name is a vocabulary location.
     pub fn is_location(&self, n: Name) -> bool {
         self.is_location.get(n as usize).copied().unwrap_or(false)
+    }
+
+    /// Each scene object's name and kind.
+    pub fn world_objects(&self) -> Vec<(Name, Option<String>)> {
+        self.objects
+            .iter()
+            .zip(&self.world.objects)
+            .map(|(&n, o)| (n, o.info.kind.clone()))
+            .collect()
+    }
+
+    /// The location a drawer (a name that is not a scene object) is at.
+    pub fn drawer_location(&self, n: Name) -> Option<Name> {
+        self.drawer_location.get(&n).copied()
     }
 
     /// The scene object a name names.
