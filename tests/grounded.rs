@@ -141,3 +141,237 @@ fn grounded_successors_are_the_envs() {
         }
     }
 }
+
+// ------------------------------------------------------------------ PDDL out
+
+/// The planning venv's python and Fast Downward (`scripts/process-envs.sh`);
+/// missing, the test fails saying how to make them.
+fn planning_tools() -> (PathBuf, PathBuf) {
+    let get = |var: &str| -> PathBuf {
+        let p = std::env::var_os(var).map(PathBuf::from).unwrap_or_else(|| {
+            panic!(
+                "{var} is not set: run scripts/process-envs.sh install, then \
+                 eval \"$(scripts/process-envs.sh env)\" (or scripts/test, which does both)"
+            )
+        });
+        assert!(
+            p.exists(),
+            "{var}={} does not exist: run scripts/process-envs.sh install",
+            p.display()
+        );
+        p
+    };
+    (
+        get("MONOLOGUE_PLANNING_PYTHON"),
+        get("MONOLOGUE_FAST_DOWNWARD"),
+    )
+}
+
+fn monologue_cmd(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_monologue"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// unified-planning's verdict on plans (`scripts/pddl_validate.py`, one
+/// parse): each plan's status (`VALID`, `INVALID`), or the parse error.
+fn validate(python: &Path, dir: &Path, plans: &[&Path]) -> Result<Vec<String>, String> {
+    let out = std::process::Command::new(python)
+        .arg("scripts/pddl_validate.py")
+        .arg(dir.join("domain.pddl"))
+        .arg(dir.join("problem.pddl"))
+        .args(plans)
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout).to_string();
+    if out.status.code() == Some(2) || text.lines().count() != plans.len() {
+        return Err(format!("{text}{}", String::from_utf8_lossy(&out.stderr)));
+    }
+    Ok(text
+        .lines()
+        .map(|l| l.rsplit(": ").next().unwrap_or("").to_string())
+        .collect())
+}
+
+/// For a shipped task of each declared env: `monologue pddl` writes a
+/// domain and problem unified-planning parses; the plan monologue's own
+/// planner finds (`monologue plan`) is valid for it and the same plan less
+/// its last step is not; Fast Downward (lama-first) finds a plan for it
+/// that unified-planning also finds valid.
+#[test]
+fn pddl_out_validates_with_unified_planning_and_fast_downward() {
+    let (python, fd) = planning_tools();
+    let tasks = [
+        "specs/tasks/blocksworld/reverse_tower.yaml",
+        "specs/tasks/household/fetch_the_apple.yaml",
+        "specs/tasks/kitchen/coke_in_top_drawer.yaml",
+        "specs/tasks/sim/stack_blocks.yaml",
+    ];
+    let root = std::env::temp_dir().join(format!("monologue-pddl-{}", std::process::id()));
+    for task in tasks {
+        let name = Path::new(task)
+            .file_stem()
+            .unwrap()
+            .to_string_lossy()
+            .to_string();
+        let dir = root.join(&name);
+        let out = monologue_cmd(&["pddl", task, "--seed", "1", "--out", dir.to_str().unwrap()]);
+        assert!(
+            out.status.success(),
+            "{task}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let domain = std::fs::read_to_string(dir.join("domain.pddl")).unwrap();
+        assert!(domain.contains(":conditional-effects"), "{task}: {domain}");
+        let actions: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("actions.json")).unwrap())
+                .unwrap();
+        let actions = actions.as_array().unwrap();
+        // monologue's own plan, as PDDL action names.
+        let out = monologue_cmd(&["plan", task, "--seed", "1", "--json"]);
+        assert!(
+            out.status.success(),
+            "{task}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let steps = report["plan"].as_array().unwrap();
+        assert!(!steps.is_empty(), "{task}: the goal holds at the start");
+        let names: Vec<String> = steps
+            .iter()
+            .map(|s| {
+                let a = actions
+                    .iter()
+                    .find(|a| a["skill"] == s["skill"] && a["args"] == s["args"])
+                    .unwrap_or_else(|| panic!("{task}: no PDDL action for step {s}"));
+                format!("({})", a["name"].as_str().unwrap())
+            })
+            .collect();
+        let plan = dir.join("monologue.plan");
+        std::fs::write(&plan, names.join("\n")).unwrap();
+        let short = dir.join("short.plan");
+        std::fs::write(&short, names[..names.len() - 1].join("\n")).unwrap();
+        // Fast Downward.
+        let fd_plan = dir.join("fd.plan");
+        let out = std::process::Command::new(&python)
+            .arg(&fd)
+            .arg("--plan-file")
+            .arg(&fd_plan)
+            .args(["--alias", "lama-first"])
+            .arg(dir.join("domain.pddl"))
+            .arg(dir.join("problem.pddl"))
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{task}: Fast Downward: {}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let verdicts = validate(&python, &dir, &[&plan, &short, &fd_plan])
+            .unwrap_or_else(|e| panic!("{task}: unified-planning cannot read the PDDL: {e}"));
+        assert_eq!(
+            verdicts,
+            ["VALID", "INVALID", "VALID"],
+            "{task}: monologue's plan, it less its last step, Fast Downward's plan"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+/// An env without a declared model: a clear error and a non-zero exit,
+/// and nothing written.
+#[test]
+fn pddl_out_refuses_an_env_without_a_model() {
+    let dir = std::env::temp_dir().join(format!("monologue-pddl-none-{}", std::process::id()));
+    let out = monologue_cmd(&[
+        "pddl",
+        "specs/tasks/textworld/twc.yaml",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("error"), "{err}");
+    assert!(!dir.join("domain.pddl").exists());
+}
+
+/// `type: pddl` with the real Fast Downward as the oracle's planner: the
+/// blocksworld, household and kitchen tasks succeed at two seeds each
+/// (the envs' failures and disturbances on: after an unexpected outcome
+/// the planner is called again from the world as it is), and a goal no plan
+/// reaches ends the episode as `planner_gave_up`, saying the external
+/// planner found none.
+#[test]
+fn pddl_planner_runs_fast_downward() {
+    let _ = planning_tools();
+    let tasks = [
+        "specs/tasks/blocksworld/reverse_tower.yaml",
+        "specs/tasks/blocksworld/unstack_all.yaml",
+        "specs/tasks/household/fetch_the_apple.yaml",
+        "specs/tasks/kitchen/coke_in_top_drawer.yaml",
+    ];
+    let root = std::env::temp_dir().join(format!("monologue-pddl-run-{}", std::process::id()));
+    std::fs::create_dir_all(&root).unwrap();
+    let run = |task: &str, seed: &str| {
+        let out_file = root.join(format!("ep-{seed}.jsonl"));
+        let out = monologue_cmd(&[
+            "run",
+            task,
+            "--planner",
+            "specs/planners/fast_downward.yaml",
+            "--seed",
+            seed,
+            "--out",
+            out_file.to_str().unwrap(),
+        ]);
+        let record = std::fs::read_to_string(&out_file).unwrap_or_default();
+        (out, record)
+    };
+    for task in tasks {
+        for seed in ["0", "3"] {
+            let (out, record) = run(task, seed);
+            assert!(
+                out.status.success(),
+                "{task} seed {seed}: {}{}",
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr)
+            );
+            let last = record.lines().last().unwrap_or("");
+            assert!(last.contains("\"success\""), "{task} seed {seed}: {last}");
+        }
+    }
+    // No plan: the cellar is behind a door whose key is not in the scene.
+    let cwd = std::env::current_dir().unwrap();
+    let task = std::fs::read_to_string("specs/tasks/household/fetch_the_apple.yaml")
+        .unwrap()
+        .replace(
+            "env: ../../envs/household.yaml",
+            &format!("env: {}", cwd.join("specs/envs/household.yaml").display()),
+        )
+        .replace(
+            "format: ../../formats/household.yaml",
+            &format!(
+                "format: {}",
+                cwd.join("specs/formats/household.yaml").display()
+            ),
+        )
+        .replace(
+            "goal: \"at('apple', 'kitchen') and held == none\"",
+            "goal: \"at('apple', 'cellar') and held == none\"",
+        );
+    assert!(task.contains("'cellar') and held"), "{task}");
+    let path = root.join("stuck.yaml");
+    std::fs::write(&path, task).unwrap();
+    let (out, record) = run(path.to_str().unwrap(), "0");
+    assert!(!out.status.success());
+    let last = record.lines().last().unwrap_or("");
+    assert!(last.contains("planner_gave_up"), "{last}");
+    assert!(
+        last.contains("the external planner found no plan"),
+        "{last}"
+    );
+    let _ = std::fs::remove_dir_all(&root);
+}

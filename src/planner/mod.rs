@@ -119,6 +119,11 @@ pub enum GiveUpReason {
     Grounding(usize),
     /// A recorded give-up played back: its detail as recorded.
     Recorded(String),
+    /// An external planner (`type: pddl`) ended without a plan: what it said.
+    External(String),
+    /// An external planner failed (crashed, unreadable plan): not a give-up
+    /// but a planner error, with the message.
+    Failed(String),
 }
 
 impl GiveUp {
@@ -144,6 +149,14 @@ impl std::fmt::Display for GiveUp {
             GiveUpReason::Grounding(n) => {
                 format!("grounding the model made more than {n} actions")
             }
+            GiveUpReason::External(why) => {
+                return write!(
+                    f,
+                    "the external planner found no plan: {why} ({:.1} ms)",
+                    self.ms
+                );
+            }
+            GiveUpReason::Failed(why) => return f.write_str(why),
         };
         write!(
             f,
@@ -243,6 +256,7 @@ impl PlannerConfig {
                 score_max_tokens: 0,
                 max_parallel: None,
                 search: Default::default(),
+                command: vec![],
             },
             path: None,
             options: PlannerOptions::default(),
@@ -308,6 +322,21 @@ impl PlannerConfig {
     pub fn open(&self) -> Result<Box<dyn Planner>> {
         Ok(match self.spec.planner {
             PlannerType::Oracle => Box::new(oracle::Oracle::new(&self.spec.search)),
+            PlannerType::Pddl => {
+                if self.spec.command.is_empty() {
+                    return Err(Error::input(format!(
+                        "planner {}: `type: pddl` needs `command:`, the external planner's program and arguments (docs/pddl.md)",
+                        self.spec.name
+                    )));
+                }
+                Box::new(oracle::Oracle::external(
+                    &self.spec.search,
+                    pddl::External {
+                        command: self.spec.command.clone(),
+                        timeout_s: self.spec.timeout_s,
+                    },
+                ))
+            }
             PlannerType::TextFeedback => {
                 Box::new(text_feedback::TextFeedback::new(&self.spec.search))
             }

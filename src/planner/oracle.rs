@@ -16,6 +16,13 @@ pub struct Oracle {
 }
 
 impl Oracle {
+    /// An oracle whose plans come from an external planner (`type: pddl`).
+    pub fn external(search: &SearchSpec, ext: super::pddl::External) -> Oracle {
+        let mut cache = PlanCache::new(search);
+        cache.external = Some(ext);
+        Oracle { cache }
+    }
+
     /// An oracle whose searches follow the planner file's `search:`.
     pub fn new(search: &SearchSpec) -> Oracle {
         Oracle {
@@ -30,7 +37,10 @@ impl Planner for Oracle {
             Some(t) => t,
             None => {
                 let world = req.env.world();
-                next_text(req, world, world, &mut self.cache).map_err(PlannerError::GaveUp)?
+                next_text(req, world, world, &mut self.cache).map_err(|g| match g.why {
+                    super::GiveUpReason::Failed(why) => PlannerError::Server(why),
+                    _ => PlannerError::GaveUp(g),
+                })?
             }
         };
         Ok(Completion {

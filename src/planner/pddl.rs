@@ -1137,6 +1137,24 @@ pub fn from_world(
     from_task(&t, name)
 }
 
+/// Whether grounding shows the goal unreachable (the give-up it makes).
+fn grounding_gives_up(
+    env: &dyn crate::env::Environment,
+    world: &crate::env::world::World,
+    goal: &crate::lang::expr::Expr,
+) -> Option<super::GiveUp> {
+    let d = env.declared()?;
+    let limits = super::grounded::Limits {
+        actions: 1_000_000,
+        deadline: None,
+        started: std::time::Instant::now(),
+    };
+    match super::grounded::build(&d.model, &d.skills, world, goal, limits) {
+        Err(super::grounded::BuildError::GaveUp(g)) => Some(g),
+        _ => None,
+    }
+}
+
 /// The PDDL of a task's start at `seed` and its goal.
 pub fn for_task(task: &crate::compile::CompiledTask, seed: u64) -> crate::error::Result<Pddl> {
     use crate::error::Error;
@@ -1177,4 +1195,254 @@ pub fn write(pddl: &Pddl, out: &std::path::Path) -> crate::error::Result<Vec<std
         written.push(p);
     }
     Ok(written)
+}
+
+/// An external planner (`type: pddl`): the command template and its time limit.
+#[derive(Clone, Debug)]
+pub struct External {
+    pub command: Vec<String>,
+    pub timeout_s: f64,
+}
+
+/// The last 8 KiB of a process's output, for messages.
+fn tail(bytes: &[u8]) -> String {
+    let start = bytes.len().saturating_sub(8 * 1024);
+    String::from_utf8_lossy(&bytes[start..]).trim().to_string()
+}
+
+/// A fresh temporary directory for one planning call.
+fn call_dir() -> std::io::Result<std::path::PathBuf> {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static N: AtomicU64 = AtomicU64::new(0);
+    let base = std::env::temp_dir();
+    loop {
+        let d = base.join(format!(
+            "monologue-pddl-{}-{}",
+            std::process::id(),
+            N.fetch_add(1, Ordering::Relaxed)
+        ));
+        match std::fs::create_dir(&d) {
+            Ok(()) => return Ok(d),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+impl External {
+    /// A plan from the external planner for `goal` from `world`: the PDDL
+    /// written to a temporary directory, the command run there, its plan
+    /// read back as the env's actions. No plan (the planner says there is
+    /// none, or it ran out of time) is a give-up; anything else that goes
+    /// wrong is a `Failed` give-up the oracle reports as a planner error.
+    pub fn plan(
+        &self,
+        env: &dyn crate::env::Environment,
+        world: &crate::env::world::World,
+        goal: &crate::lang::expr::Expr,
+    ) -> Result<Vec<crate::env::Action>, super::GiveUp> {
+        use super::{GiveUp, GiveUpReason};
+        let started = std::time::Instant::now();
+        let ms = |s: std::time::Instant| s.elapsed().as_secs_f64() * 1000.0;
+        let failed = |why: String| GiveUp {
+            why: GiveUpReason::Failed(why),
+            expanded: 0,
+            depth: 0,
+            ms: ms(started),
+        };
+        if super::search::holds(goal, world) {
+            return Ok(vec![]);
+        }
+        let pddl = from_world(env, world, goal, "monologue").map_err(|e| {
+            grounding_gives_up(env, world, goal)
+                .unwrap_or_else(|| failed(format!("cannot write the model as PDDL: {e}")))
+        })?;
+        let dir = call_dir().map_err(|e| failed(format!("temporary directory: {e}")))?;
+        let r = self.run_in(&dir, &pddl, started);
+        let _ = std::fs::remove_dir_all(&dir);
+        r
+    }
+
+    fn run_in(
+        &self,
+        dir: &std::path::Path,
+        pddl: &Pddl,
+        started: std::time::Instant,
+    ) -> Result<Vec<crate::env::Action>, super::GiveUp> {
+        use super::{GiveUp, GiveUpReason};
+        use std::os::unix::process::CommandExt;
+        let ms = || started.elapsed().as_secs_f64() * 1000.0;
+        let give_up = |why: GiveUpReason| GiveUp {
+            why,
+            expanded: 0,
+            depth: 0,
+            ms: ms(),
+        };
+        let failed = |why: String| give_up(GiveUpReason::Failed(why));
+        let (domain, problem, plan) = (
+            dir.join("domain.pddl"),
+            dir.join("problem.pddl"),
+            dir.join("plan"),
+        );
+        for (p, text) in [(&domain, &pddl.domain), (&problem, &pddl.problem)] {
+            crate::output::write_file(p, text.as_bytes())
+                .map_err(|e| failed(format!("writing the PDDL: {e}")))?;
+        }
+        let mut args = vec![];
+        for a in &self.command {
+            args.push(expand(a, &domain, &problem, &plan).map_err(|e| failed(e))?);
+        }
+        let Some((program, rest)) = args.split_first() else {
+            return Err(failed("`command:` is empty".into()));
+        };
+        let out_path = dir.join("stdout");
+        let err_path = dir.join("stderr");
+        let open = |p: &std::path::Path| {
+            std::fs::File::create(p).map_err(|e| failed(format!("{}: {e}", p.display())))
+        };
+        let mut child = std::process::Command::new(program)
+            .args(rest)
+            .current_dir(dir)
+            .stdin(std::process::Stdio::null())
+            .stdout(open(&out_path)?)
+            .stderr(open(&err_path)?)
+            .process_group(0)
+            .spawn()
+            .map_err(|e| failed(format!("cannot start the external planner {program}: {e}")))?;
+        let pid = child.id() as i32;
+        let kill = |child: &mut std::process::Child| {
+            // The whole group: Fast Downward's driver starts the search as a child.
+            // SAFETY: killpg on the group this call started; no memory is touched.
+            unsafe {
+                libc::killpg(pid, libc::SIGKILL);
+            }
+            let _ = child.wait();
+        };
+        let deadline = std::time::Duration::try_from_secs_f64(self.timeout_s.max(0.0))
+            .ok()
+            .and_then(|d| started.checked_add(d));
+        let status = loop {
+            match child.try_wait() {
+                Ok(Some(st)) => break st,
+                Ok(None) => {}
+                Err(e) => {
+                    kill(&mut child);
+                    return Err(failed(format!("waiting for the external planner: {e}")));
+                }
+            }
+            if crate::cancel::interrupted() {
+                kill(&mut child);
+                return Err(failed("interrupted by the user".into()));
+            }
+            if deadline.is_some_and(|d| std::time::Instant::now() > d) {
+                kill(&mut child);
+                return Err(give_up(GiveUpReason::Time(self.timeout_s)));
+            }
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        };
+        // (The group may hold children that outlived the driver.)
+        // SAFETY: as above.
+        unsafe {
+            libc::killpg(pid, libc::SIGKILL);
+        }
+        let stdout = std::fs::read(&out_path).unwrap_or_default();
+        let stderr = std::fs::read(&err_path).unwrap_or_default();
+        let said = || {
+            let e = tail(&stderr);
+            if e.is_empty() { tail(&stdout) } else { e }
+        };
+        let text = match std::fs::read_to_string(&plan) {
+            Ok(t) => t,
+            Err(_) => {
+                // Fast Downward: 10-12 mean no plan exists or none was found.
+                return Err(match status.code() {
+                    Some(0 | 10 | 11 | 12) => give_up(GiveUpReason::External(format!(
+                        "it exited with {status} and wrote no plan{}",
+                        match status.code() {
+                            Some(11) => " (it proved the task unsolvable)",
+                            _ => "",
+                        }
+                    ))),
+                    _ => failed(format!(
+                        "the external planner {program} failed ({status}): {}",
+                        said()
+                    )),
+                });
+            }
+        };
+        if !status.success() {
+            return Err(failed(format!(
+                "the external planner {program} failed ({status}): {}",
+                said()
+            )));
+        }
+        let mut actions = vec![];
+        for line in text.lines() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with(';') {
+                continue;
+            }
+            let name = line
+                .trim_start_matches('(')
+                .trim_end_matches(')')
+                .split_whitespace()
+                .next()
+                .unwrap_or("");
+            let Some(a) = pddl
+                .actions
+                .iter()
+                .find(|a| a.name.eq_ignore_ascii_case(name))
+            else {
+                return Err(failed(format!(
+                    "the external planner's plan names an action the domain does not have: {line}"
+                )));
+            };
+            actions.push(crate::env::Action {
+                skill: a.skill.clone(),
+                args: a.args.clone(),
+            });
+        }
+        Ok(actions)
+    }
+}
+
+/// A command argument with `{domain}`, `{problem}`, `{plan}` and
+/// `{env:NAME}` filled in.
+fn expand(
+    arg: &str,
+    domain: &std::path::Path,
+    problem: &std::path::Path,
+    plan: &std::path::Path,
+) -> Result<String, String> {
+    let mut out = String::new();
+    let mut rest = arg;
+    while let Some(i) = rest.find('{') {
+        out.push_str(&rest[..i]);
+        let Some(j) = rest[i..].find('}') else {
+            return Err(format!("`command:` argument {arg:?}: a `{{` without `}}`"));
+        };
+        let key = &rest[i + 1..i + j];
+        match key {
+            "domain" => out.push_str(&domain.display().to_string()),
+            "problem" => out.push_str(&problem.display().to_string()),
+            "plan" => out.push_str(&plan.display().to_string()),
+            k if k.starts_with("env:") => match std::env::var(&k[4..]) {
+                Ok(v) => out.push_str(&v),
+                Err(_) => {
+                    return Err(format!(
+                        "`command:` argument {arg:?}: the environment variable {} is not set",
+                        &k[4..]
+                    ));
+                }
+            },
+            k => {
+                return Err(format!(
+                    "`command:` argument {arg:?}: unknown placeholder {{{k}}} (known: {{domain}}, {{problem}}, {{plan}}, {{env:NAME}})"
+                ));
+            }
+        }
+        rest = &rest[i + j + 1..];
+    }
+    out.push_str(rest);
+    Ok(out)
 }

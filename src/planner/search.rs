@@ -139,6 +139,8 @@ pub struct PlanCache {
     pub search: SearchSpec,
     /// The grounded task of the last search, for the next.
     pub grounded: Grounded,
+    /// Plans from an external planner instead (`type: pddl`).
+    pub external: Option<super::pddl::External>,
 }
 
 /// A grounded task kept between the searches of an episode: the next
@@ -200,7 +202,28 @@ impl PlanCache {
         }
         self.goal = goal_key;
         self.steps.clear();
-        let (actions, _) = plan_stats(model, world, goal, &self.search, &mut self.grounded).0?;
+        let actions = match &self.external {
+            Some(ext) => {
+                let actions = ext.plan(model, world, goal)?;
+                if replay(model, world, &actions, goal).is_none() {
+                    return Err(GiveUp {
+                        why: GiveUpReason::Failed(
+                            "the external planner's plan does not reach the goal on the env's model"
+                                .into(),
+                        ),
+                        expanded: 0,
+                        depth: actions.len(),
+                        ms: 0.0,
+                    });
+                }
+                actions
+            }
+            None => {
+                plan_stats(model, world, goal, &self.search, &mut self.grounded)
+                    .0?
+                    .0
+            }
+        };
         let mut w = world.clone();
         for a in actions {
             let k = key(&w);

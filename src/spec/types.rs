@@ -993,6 +993,13 @@ pub struct PlannerSpec {
     /// mode and the budget of one search.
     #[serde(default, skip_serializing_if = "SearchSpec::is_default")]
     pub search: SearchSpec,
+    /// `type: pddl`: the external planner's command, program first. In each
+    /// argument `{domain}`, `{problem}` and `{plan}` are the files of this
+    /// planning call and `{env:NAME}` the environment variable NAME; it
+    /// runs in the call's temporary directory for at most `timeout_s`
+    /// seconds and writes its plan to `{plan}` (docs/pddl.md).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub command: Vec<String>,
 }
 
 /// The built-in planners' search on the env's model.
@@ -1085,6 +1092,9 @@ pub enum PlannerType {
     Recorded,
     /// Sees only the prompt text and follows the paper's feedback protocol.
     TextFeedback,
+    /// The oracle with an external classical planner (`command:`) on the
+    /// model written as PDDL.
+    Pddl,
 }
 
 /// What constrains a generated line (see `monologue grammar`).
