@@ -285,6 +285,8 @@ fn pddl_out_validates_with_unified_planning_and_fast_downward() {
 /// and nothing written.
 #[test]
 fn pddl_out_refuses_an_env_without_a_model() {
+    // (The textworld env starts its process from the same venv.)
+    let _ = planning_tools();
     let dir = std::env::temp_dir().join(format!("monologue-pddl-none-{}", std::process::id()));
     let out = monologue_cmd(&[
         "pddl",
@@ -292,9 +294,9 @@ fn pddl_out_refuses_an_env_without_a_model() {
         "--out",
         dir.to_str().unwrap(),
     ]);
-    assert!(!out.status.success());
+    assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("error"), "{err}");
+    assert!(err.contains("the env declares no model"), "{err}");
     assert!(!dir.join("domain.pddl").exists());
 }
 
@@ -303,7 +305,8 @@ fn pddl_out_refuses_an_env_without_a_model() {
 /// (the envs' failures and disturbances on: after an unexpected outcome
 /// the planner is called again from the world as it is), and a goal no plan
 /// reaches ends the episode as `planner_gave_up`, saying the external
-/// planner found none.
+/// planner found none; a command that fails ends it as `planner_error`
+/// with the command's stderr.
 #[test]
 fn pddl_planner_runs_fast_downward() {
     let _ = planning_tools();
@@ -371,6 +374,29 @@ fn pddl_planner_runs_fast_downward() {
     assert!(last.contains("planner_gave_up"), "{last}");
     assert!(
         last.contains("the external planner found no plan"),
+        "{last}"
+    );
+    // A command that fails: planner_error with what it wrote to stderr.
+    let planner = root.join("failing.yaml");
+    std::fs::write(
+        &planner,
+        "kind: planner\nname: failing\ntype: pddl\ncommand: [/bin/sh, -c, 'echo boom >&2; exit 3']\n",
+    )
+    .unwrap();
+    let out_file = root.join("failing.jsonl");
+    let out = monologue_cmd(&[
+        "run",
+        "specs/tasks/blocksworld/stack_three.yaml",
+        "--planner",
+        planner.to_str().unwrap(),
+        "--out",
+        out_file.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    let record = std::fs::read_to_string(&out_file).unwrap();
+    let last = record.lines().last().unwrap_or("");
+    assert!(
+        last.contains("planner_error") && last.contains("exit status: 3): boom"),
         "{last}"
     );
     let _ = std::fs::remove_dir_all(&root);

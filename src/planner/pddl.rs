@@ -1290,7 +1290,7 @@ impl External {
         }
         let mut args = vec![];
         for a in &self.command {
-            args.push(expand(a, &domain, &problem, &plan).map_err(|e| failed(e))?);
+            args.push(expand(a, &domain, &problem, &plan).map_err(&failed)?);
         }
         let Some((program, rest)) = args.split_first() else {
             return Err(failed("`command:` is empty".into()));
