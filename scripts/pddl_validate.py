@@ -1,5 +1,5 @@
 """Parses a PDDL domain and problem with unified-planning and validates a
-plan against them (tests/grounded.rs runs it on what `monologue pddl` writes).
+plan against them (tests/it/grounded.rs runs it on what `monologue pddl` writes).
 
     python pddl_validate.py DOMAIN PROBLEM PLAN...
 
