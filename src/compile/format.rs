@@ -40,6 +40,8 @@ pub struct CompiledFormat {
     sources: Vec<KindSource>,
     /// Per relation: where its predicate is written.
     pub relation_spans: Vec<Span>,
+    /// The few-shot prefix file, if any.
+    pub prefix_file: Option<FileId>,
 }
 
 impl CompiledFormat {
@@ -195,6 +197,7 @@ impl Compiler {
             flow: spec.flow.clone(),
             sources: vec![],
             relation_spans: spec.relations.iter().map(|r| r.predicate.span).collect(),
+            prefix_file,
         };
         for k in kinds {
             compiled.sources.push(k.source);

@@ -444,8 +444,9 @@ impl Compiler {
                 );
                 continue;
             };
-            let given: Vec<(&str, ArgType)> = args.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-            if given != *wants {
+            let given: Vec<(&str, ArgType)> =
+                args.iter().map(|(k, v)| (k.as_str(), v.ty)).collect();
+            if given != *wants || args.values().any(|v| v.kind.is_some()) {
                 let show = |a: &[(&str, ArgType)]| {
                     let parts: Vec<String> = a
                         .iter()

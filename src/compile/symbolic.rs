@@ -16,7 +16,7 @@ use crate::lang::effect::{self, Effect};
 use crate::lang::expr::Expr;
 use crate::source::Span;
 use crate::spec::Spanned;
-use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec};
+use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec, SkillArg};
 use crate::spec::yaml::Node;
 
 impl Compiler {
@@ -96,7 +96,7 @@ impl Compiler {
                         .with_hint(format!("add `actions: {{{skill}: {{pre: \"...\", effects: [\"...\"]}}}}`")),
                 );
             }
-            let _ = args;
+            self.check_arg_kinds(skill, args, node, vocab, diags);
         }
         for (skill, a) in &spec.actions {
             let Some(args) = spec.skills.get(skill) else {
@@ -113,7 +113,7 @@ impl Compiler {
                 continue;
             };
             let params: Vec<(String, ArgType)> =
-                args.iter().map(|(k, t)| (k.clone(), *t)).collect();
+                args.iter().map(|(k, t)| (k.clone(), t.ty)).collect();
             let scope = world_scope(vocab, spec).with_params(&params);
             let pre = a
                 .pre
@@ -127,7 +127,15 @@ impl Compiler {
             let fails = self.fail_cases(skill, a, node, &params, &scope, diags);
             model
                 .actions
-                .insert(skill.clone(), ActionModel::new(params, pre, effects, fails));
+                .insert(
+                    skill.clone(),
+                    ActionModel::new(
+                        args.iter().map(|(k, t)| (k.clone(), t.clone())).collect(),
+                        pre,
+                        effects,
+                        fails,
+                    ),
+                );
         }
         let world = world_scope(vocab, spec);
         model.start = spec
@@ -152,7 +160,7 @@ impl Compiler {
                         .iter()
                         .all(|s| spec.skills.get(*s).is_some_and(|a| a.get(k) == Some(t)))
                     {
-                        common.push((k.clone(), *t));
+                        common.push((k.clone(), t.ty));
                     }
                 }
             }
@@ -243,6 +251,37 @@ impl Compiler {
     }
 
     /// Symbolic sections in an env of another backend.
+    /// Every kind a skill argument is typed by is a kind of the vocabulary.
+    fn check_arg_kinds(
+        &self,
+        skill: &str,
+        args: &indexmap::IndexMap<String, SkillArg>,
+        node: &Node,
+        vocab: &Vocab,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        for (arg, t) in args {
+            let Some(kind) = &t.kind else { continue };
+            if vocab.kinds.contains_key(kind) {
+                continue;
+            }
+            let span = node_at(node, &["skills", skill, arg])
+                .map(|n| n.span)
+                .unwrap_or(node.span);
+            let mut valid: Vec<&str> = SkillArg::TYPES.iter().map(|t| t.name()).collect();
+            valid.extend(vocab.kinds.keys().map(String::as_str));
+            diags.push(
+                self.diag(
+                    span,
+                    format!(
+                        "argument `{arg}` of skill `{skill}` is typed `{kind}`, which is neither an argument type nor a kind of the vocabulary"
+                    ),
+                )
+                .with_hint(names_hint(kind, "types and kinds", &valid)),
+            );
+        }
+    }
+
     fn refuse_symbolic_sections(&self, spec: &EnvSpec, node: &Node, diags: &mut Vec<Diagnostic>) {
         let used = [
             ("facts", !spec.facts.is_empty()),
@@ -261,6 +300,25 @@ impl Compiler {
                         ),
                     )
                     .with_hint("set `backend: symbolic` to declare the env's state and skills"),
+                );
+            }
+        }
+        for (skill, args) in &spec.skills {
+            for (arg, t) in args {
+                let Some(kind) = &t.kind else { continue };
+                let span = node_at(node, &["skills", skill, arg])
+                    .map(|n| n.span)
+                    .unwrap_or(node.span);
+                let valid: Vec<&str> = SkillArg::TYPES.iter().map(|t| t.name()).collect();
+                diags.push(
+                    self.diag(
+                        span,
+                        format!(
+                            "argument `{arg}` of skill `{skill}` is typed `{kind}`: arguments typed by a kind are for symbolic envs; this one's backend is {}",
+                            spec.backend.name()
+                        ),
+                    )
+                    .with_hint(names_hint(kind, "argument types", &valid)),
                 );
             }
         }

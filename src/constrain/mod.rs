@@ -15,7 +15,7 @@ use crate::compile::CompiledTask;
 use crate::env::Environment;
 use crate::lang::pattern::{Part, Pattern, SlotType};
 use crate::prompt::pattern::{Data, render};
-use crate::spec::types::ArgType;
+use crate::spec::types::{ArgType, SkillArg};
 use serde_json::{Value as Json, json};
 
 /// The most lines [`Line::choices`] lists.
@@ -71,8 +71,13 @@ pub struct Line {
     pub vocab: StepNames,
 }
 
-/// The values a slot of a pattern takes now, or `None` for free text.
-fn slot_values(ty: &SlotType, vocab: &StepNames) -> (Lang, Option<Vec<String>>) {
+/// The values a slot of a pattern takes now, or `None` for free text;
+/// `kind`: the kind the skill's argument written there is typed by.
+fn slot_values(
+    ty: &SlotType,
+    kind: Option<&str>,
+    vocab: &StepNames,
+) -> (Lang, Option<Vec<String>>) {
     let alts = |v: &[String]| {
         (
             Lang::Alt(v.iter().cloned().map(Lang::Lit).collect()),
@@ -92,7 +97,10 @@ fn slot_values(ty: &SlotType, vocab: &StepNames) -> (Lang, Option<Vec<String>>) 
             },
             None,
         ),
-        SlotType::Named(a) => match vocab.values(*a) {
+        SlotType::Named(a) => match vocab.values_of(&SkillArg {
+            ty: *a,
+            kind: kind.map(str::to_string),
+        }) {
             Some(v) if !v.is_empty() => alts(&v),
             _ => (Lang::Text { no_space: false }, None),
         },
@@ -103,6 +111,8 @@ fn slot_values(ty: &SlotType, vocab: &StepNames) -> (Lang, Option<Vec<String>>) 
 #[derive(Clone, Debug, Default)]
 pub struct StepNames {
     pub objects: Vec<String>,
+    /// The kind of each object of `objects` that has one.
+    pub kinds: std::collections::HashMap<String, String>,
     pub locations: Vec<String>,
     pub drawers: Vec<String>,
     pub colors: Vec<String>,
@@ -118,6 +128,11 @@ impl StepNames {
         let w = env.world();
         StepNames {
             objects: w.objects.iter().map(|o| o.info.name.clone()).collect(),
+            kinds: w
+                .objects
+                .iter()
+                .filter_map(|o| Some((o.info.name.clone(), o.info.kind.clone()?)))
+                .collect(),
             locations: w.vocab.locations.keys().cloned().collect(),
             drawers: w.vocab.drawers.clone(),
             colors: w.vocab.colors.keys().cloned().collect(),
@@ -144,18 +159,43 @@ impl StepNames {
             ArgType::Str | ArgType::Int => return None,
         })
     }
+
+    /// The values a skill's argument takes now: [`StepNames::values`] of
+    /// its type, only the objects of its kind if it has one.
+    pub fn values_of(&self, arg: &SkillArg) -> Option<Vec<String>> {
+        let all = self.values(arg.ty)?;
+        let Some(kind) = &arg.kind else {
+            return Some(all);
+        };
+        let of_kind = |o: &String| self.kinds.get(o) == Some(kind);
+        Some(
+            all.into_iter()
+                .filter(|v| of_kind(v) || !self.objects.contains(v))
+                .collect(),
+        )
+    }
 }
 
 type Slots = Vec<(String, SlotType, Option<Vec<String>>)>;
 
-fn pattern_lang(p: &Pattern, vocab: &StepNames) -> (Lang, Slots) {
+/// A pattern's language; `args`: the typed arguments of the skill the
+/// form writes (a slot for an argument typed by a kind takes only objects
+/// of that kind).
+fn pattern_lang(
+    p: &Pattern,
+    args: Option<&indexmap::IndexMap<String, SkillArg>>,
+    vocab: &StepNames,
+) -> (Lang, Slots) {
     let mut seq = vec![];
     let mut slots = vec![];
     for part in &p.parts {
         match part {
             Part::Lit(l) => seq.push(Lang::Lit(l.clone())),
             Part::Slot(s) => {
-                let (l, values) = slot_values(&s.ty, vocab);
+                let kind = args
+                    .and_then(|a| a.get(&s.name))
+                    .and_then(|a| a.kind.as_deref());
+                let (l, values) = slot_values(&s.ty, kind, vocab);
                 seq.push(l);
                 slots.push((s.name.clone(), s.ty.clone(), values));
             }
@@ -178,7 +218,8 @@ impl Line {
             .forms
             .iter()
             .map(|f| {
-                let (lang, slots) = pattern_lang(&f.pattern, vocab);
+                let args = task.env.spec.skills.get(&f.skill);
+                let (lang, slots) = pattern_lang(&f.pattern, args, vocab);
                 FormLang {
                     name: f.name.clone(),
                     slots,
@@ -193,7 +234,7 @@ impl Line {
                 let forms: Vec<Lang> = kinds
                     .iter()
                     .flat_map(|&s| fmt.kinds[s].forms.iter())
-                    .map(|f| pattern_lang(&f.pattern, vocab).0)
+                    .map(|f| pattern_lang(&f.pattern, task.env.spec.skills.get(&f.skill), vocab).0)
                     .collect();
                 (forms, *optional)
             })

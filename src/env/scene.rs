@@ -232,12 +232,15 @@ pub fn sample(sampler: &Sampler, vocab: &Arc<Vocab>, seed: u64) -> Result<Scene,
             };
             let list = match &v {
                 Value::List(l) => l.clone(),
-                Value::Obj(_) => vec![v.clone()],
+                Value::Obj(_) | Value::Loc(_) => vec![v.clone()],
                 other => {
                     return Err(SampleError {
                         field: format!("scene.draw.{name}"),
                         error: LangError::new(
-                            format!("a draw gives objects, this gives {}", other.type_name()),
+                            format!(
+                                "a draw gives objects or locations, this gives {}",
+                                other.type_name()
+                            ),
                             expr.span,
                         ),
                     });
@@ -247,19 +250,22 @@ pub fn sample(sampler: &Sampler, vocab: &Arc<Vocab>, seed: u64) -> Result<Scene,
                 .into_iter()
                 .map(|v| match v {
                     Value::Str(s) if vocab.objects.contains_key(&s) => Value::Obj(s),
+                    Value::Str(s) if vocab.locations.contains_key(&s) => Value::Loc(s),
                     other => other,
                 })
                 .collect();
             for item in &list {
                 match item {
                     Value::Obj(o) if !objects.contains(o) => objects.push(o.clone()),
-                    Value::Obj(_) => {}
+                    // Locations are always there: a draw of them names
+                    // places and puts nothing in the scene.
+                    Value::Obj(_) | Value::Loc(_) => {}
                     other => {
                         return Err(SampleError {
                             field: format!("scene.draw.{name}"),
                             error: LangError::new(
                                 format!(
-                                    "a draw gives objects, this list holds {}",
+                                    "a draw gives objects or locations, this list holds {}",
                                     other.type_name()
                                 ),
                                 expr.span,

@@ -15,7 +15,7 @@ use super::{
 use crate::lang::effect::{Effect, Rel};
 use crate::lang::evaluator::{self, Value};
 use crate::lang::expr::{Expr, ExprKind};
-use crate::spec::types::{Affordance, ArgType, EnvSpec};
+use crate::spec::types::{Affordance, ArgType, EnvSpec, SkillArg};
 use indexmap::IndexMap;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -41,8 +41,8 @@ pub struct Model {
 /// One skill of a symbolic env.
 #[derive(Clone, Debug)]
 pub struct ActionModel {
-    /// Typed arguments, in order.
-    pub params: Vec<(String, ArgType)>,
+    /// Typed arguments, in order (an object argument may be of a kind).
+    pub params: Vec<(String, SkillArg)>,
     /// When it can run.
     pub pre: Option<Expr>,
     pub effects: Vec<Effect>,
@@ -57,7 +57,7 @@ pub struct ActionModel {
 impl ActionModel {
     /// A skill's model; its precondition is split for grounding.
     pub fn new(
-        params: Vec<(String, ArgType)>,
+        params: Vec<(String, SkillArg)>,
         pre: Option<Expr>,
         effects: Vec<Effect>,
         fails: Vec<(Option<Expr>, String)>,
@@ -186,7 +186,8 @@ pub fn start_world(vocab: &Arc<Vocab>, scene: &super::scene::Scene) -> (World, O
 /// names and bound by parameter name; or what does not name anything.
 fn bind(w: &World, m: &ActionModel, a: &Action) -> Result<Vec<(String, Value)>, EnvError> {
     let mut out = vec![];
-    for (name, ty) in &m.params {
+    for (name, arg) in &m.params {
+        let ty = &arg.ty;
         let given = a.arg(name);
         let objects = || w.objects.iter().map(|o| o.info.name.as_str());
         let locations = || w.vocab.locations.keys().map(String::as_str);
@@ -212,6 +213,14 @@ fn bind(w: &World, m: &ActionModel, a: &Action) -> Result<Vec<(String, Value)>, 
                 _ => format!("there is no {given} here"),
             }));
         };
+        if let (Some(kind), Value::Obj(o)) = (&arg.kind, &v)
+            && !of_kind(w, o, kind)
+        {
+            return Err(EnvError::Inapplicable(format!(
+                "the {o} is not a {kind}: {} takes a {kind} as its {name}",
+                a.skill
+            )));
+        }
         out.push((name.clone(), v));
     }
     Ok(out)
@@ -391,7 +400,7 @@ fn ground(
         out.push(bound.clone());
         return;
     };
-    for v in SymbolicEnv::values(w, *t) {
+    for v in arg_values(w, t) {
         if out.len() >= MAX_GROUNDINGS {
             return;
         }
@@ -421,29 +430,43 @@ impl SymbolicEnv {
         let locals = bind(w, m, a)?;
         step(w, m, &locals)
     }
+}
 
-    /// Every value an argument of type `t` can take in `w`.
-    fn values(w: &World, t: ArgType) -> Vec<Value> {
-        let objects = || w.objects.iter().map(|o| Value::Obj(o.info.name.clone()));
-        let locations = || w.vocab.locations.keys().map(|l| Value::Loc(l.clone()));
-        match t {
-            ArgType::Object => objects().collect(),
-            ArgType::Location => locations().collect(),
-            ArgType::Place => objects().chain(locations()).collect(),
-            ArgType::Drawer => w
-                .vocab
-                .drawers
-                .iter()
-                .map(|d| Value::Str(d.clone()))
-                .collect(),
-            ArgType::Color => w
-                .vocab
-                .colors
-                .keys()
-                .map(|c| Value::Str(c.clone()))
-                .collect(),
-            ArgType::Str | ArgType::Int | ArgType::Action => vec![],
-        }
+/// Whether the world's object `o` is of `kind`.
+fn of_kind(w: &World, o: &str, kind: &str) -> bool {
+    w.vocab
+        .objects
+        .get(o)
+        .is_some_and(|i| i.kind.as_deref() == Some(kind))
+}
+
+/// Every value an argument can take in `w` (for an argument of a kind,
+/// only the objects of that kind). Planners ground skills over these.
+pub fn arg_values(w: &World, arg: &SkillArg) -> Vec<Value> {
+    let objects = || {
+        w.objects
+            .iter()
+            .filter(|o| arg.kind.is_none() || o.info.kind == arg.kind)
+            .map(|o| Value::Obj(o.info.name.clone()))
+    };
+    let locations = || w.vocab.locations.keys().map(|l| Value::Loc(l.clone()));
+    match arg.ty {
+        ArgType::Object => objects().collect(),
+        ArgType::Location => locations().collect(),
+        ArgType::Place => objects().chain(locations()).collect(),
+        ArgType::Drawer => w
+            .vocab
+            .drawers
+            .iter()
+            .map(|d| Value::Str(d.clone()))
+            .collect(),
+        ArgType::Color => w
+            .vocab
+            .colors
+            .keys()
+            .map(|c| Value::Str(c.clone()))
+            .collect(),
+        ArgType::Str | ArgType::Int | ArgType::Action => vec![],
     }
 }
 
@@ -604,8 +627,12 @@ impl Environment for SymbolicEnv {
             Affordance::Objects => self.model.actions.get(&a.skill).is_some_and(|m| {
                 m.params
                     .iter()
-                    .filter(|(_, t)| *t == ArgType::Object)
-                    .all(|(p, _)| self.world.resolve_object(a.arg(p)).is_some())
+                    .filter(|(_, t)| t.ty == ArgType::Object)
+                    .all(|(p, t)| {
+                        self.world.resolve_object(a.arg(p)).is_some_and(|o| {
+                            t.kind.as_ref().is_none_or(|k| of_kind(&self.world, o, k))
+                        })
+                    })
             }),
         };
         if affordable { 1.0 } else { 0.0 }

@@ -165,7 +165,7 @@ pub fn successors(w: &World) -> Vec<(Action, World)> {
 /// stack on the place; with nothing on the place that is the place itself.)
 pub fn declared_model(vocab: &Vocab) -> Option<super::symbolic::Model> {
     use super::symbolic::{ActionModel, Model};
-    use crate::spec::types::ArgType;
+    use crate::spec::types::{ArgType, SkillArg};
     let kind = |name: &str| {
         vocab
             .objects
@@ -207,8 +207,8 @@ pub fn declared_model(vocab: &Vocab) -> Option<super::symbolic::Model> {
         "pick_place".into(),
         ActionModel::new(
             vec![
-                ("pick".into(), ArgType::Object),
-                ("place".into(), ArgType::Place),
+                ("pick".into(), SkillArg::of(ArgType::Object)),
+                ("place".into(), SkillArg::of(ArgType::Place)),
             ],
             Some(pre),
             effects,

@@ -52,7 +52,7 @@ fn expert_line(req: &PlanRequest) -> Option<String> {
     let (skill, arg) = req.task.env.spec.skills.iter().find_map(|(s, args)| {
         let mut it = args.iter();
         match (it.next(), it.next()) {
-            (Some((a, ArgType::Action)), None) => Some((s.as_str(), a.as_str())),
+            (Some((a, t)), None) if t.ty == ArgType::Action => Some((s.as_str(), a.as_str())),
             _ => None,
         }
     })?;

@@ -14,7 +14,7 @@ use crate::prompt::format::Matcher;
 use crate::prompt::pattern::Data;
 use crate::record::{INVALID, PlanInfo, prompt_hash};
 use crate::run::sink::Sink;
-use crate::spec::types::ArgType;
+use crate::spec::types::SkillArg;
 use serde_json::Value as Json;
 use std::time::Instant;
 
@@ -71,7 +71,7 @@ impl Episode<'_> {
         let task = self.task;
         let fmt = &task.format.format;
         let vocab = StepNames::now(self.env.as_ref());
-        let values = |ty: &ArgType| vocab.values(*ty).unwrap_or_default();
+        let values = |arg: &SkillArg| vocab.values_of(arg).unwrap_or_default();
         let mut out = vec![];
         for (skill, args) in &task.env.spec.skills {
             if !fmt.kinds[kind].forms.iter().any(|f| &f.skill == skill) {

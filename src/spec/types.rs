@@ -79,8 +79,9 @@ pub struct EnvSpec {
     pub vocabulary: VocabularySpec,
     /// The workspace (tabletop).
     pub workspace: Option<Workspace>,
-    /// Skills: name -> typed arguments.
-    pub skills: IndexMap<String, IndexMap<String, ArgType>>,
+    /// Skills: name -> typed arguments (a type, or on a symbolic env a
+    /// kind of the vocabulary: `{pallet: pallet}` takes only pallets).
+    pub skills: IndexMap<String, IndexMap<String, SkillArg>>,
     /// Predicates of this env, usable wherever world functions are (goals,
     /// flow conditions, a symbolic env's preconditions): name -> typed
     /// parameters and a definition over the world.
@@ -395,6 +396,66 @@ impl ArgType {
             ArgType::Int => "int",
             ArgType::Action => "action",
         }
+    }
+}
+
+/// A skill argument's declared type: an [`ArgType`], or the name of a
+/// kind of the vocabulary (an object of that kind; `kind` is then set and
+/// `ty` is `object`). Which kinds exist is checked by the compiler.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SkillArg {
+    /// What the argument names.
+    pub ty: ArgType,
+    /// The kind its object must be of, if declared with one.
+    pub kind: Option<String>,
+}
+
+impl SkillArg {
+    /// An argument of a type, of no particular kind.
+    pub fn of(ty: ArgType) -> SkillArg {
+        SkillArg { ty, kind: None }
+    }
+
+    /// The type as written in files (the kind's name for a kind).
+    pub fn name(&self) -> &str {
+        self.kind.as_deref().unwrap_or(self.ty.name())
+    }
+
+    /// The type names written without a kind.
+    pub const TYPES: [ArgType; 8] = [
+        ArgType::Object,
+        ArgType::Location,
+        ArgType::Place,
+        ArgType::Drawer,
+        ArgType::Color,
+        ArgType::Str,
+        ArgType::Int,
+        ArgType::Action,
+    ];
+}
+
+impl JsonSchema for SkillArg {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "SkillArg".into()
+    }
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "description": "An argument type (object, location, place, drawer, color, str, int, action), or a kind of the vocabulary (an object of that kind).",
+            "type": "string"
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for SkillArg {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        Ok(match SkillArg::TYPES.into_iter().find(|t| t.name() == name) {
+            Some(ty) => SkillArg::of(ty),
+            None => SkillArg {
+                ty: ArgType::Object,
+                kind: Some(name),
+            },
+        })
     }
 }
 

@@ -244,6 +244,86 @@ impl Compiler {
         }
     }
 
+    /// Every action line of the few-shot prefix passes each skill argument
+    /// typed by a kind an object of that kind.
+    pub(super) fn check_prefix_kinds(
+        &self,
+        format: &CompiledFormat,
+        env: &CompiledEnv,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let (Some(id), Some(ai)) = (format.prefix_file, format.format.roles.action) else {
+            return;
+        };
+        let fmt = &format.format;
+        let text = &self.loader.sources.file(id).text;
+        let parsed = crate::prompt::parse::parse_text(fmt, text);
+        let mut from = 0;
+        for ev in parsed.episodes.iter().flat_map(|e| &e.events) {
+            let line = text[from..].find(&ev.text).map(|i| from + i);
+            if let Some(at) = line {
+                from = at + ev.text.len();
+            }
+            if fmt.kind(&ev.kind) != Some(ai) {
+                continue;
+            }
+            let forms = &fmt.kinds[ai].forms;
+            let form = match &ev.form {
+                Some(f) => forms.iter().find(|x| &x.name == f),
+                None => forms.first(),
+            };
+            let Some(args) = form.and_then(|f| env.spec.skills.get(&f.skill)) else {
+                continue;
+            };
+            for (arg, t) in args {
+                let (Some(kind), Some(given)) = (&t.kind, ev.data.get(arg).and_then(|v| v.as_str()))
+                else {
+                    continue;
+                };
+                let objects = env.vocab.objects.values();
+                let named = crate::env::resolve_name(given, objects.map(|o| o.name.as_str()));
+                let is = named.and_then(|n| env.vocab.objects[n].kind.as_deref());
+                if is == Some(kind.as_str()) {
+                    continue;
+                }
+                let skill = form.map_or("", |f| f.skill.as_str());
+                let valid: Vec<&str> = env
+                    .vocab
+                    .objects
+                    .values()
+                    .filter(|o| o.kind.as_deref() == Some(kind.as_str()))
+                    .map(|o| o.name.as_str())
+                    .collect();
+                let what = match (named, is) {
+                    (Some(_), Some(k)) => format!("a {k}"),
+                    (Some(_), None) => "an object of no kind".to_string(),
+                    (None, _) => "no object of this env".to_string(),
+                };
+                let span = match line {
+                    Some(at) => {
+                        let off = ev.text.find(given).unwrap_or(0);
+                        let end = if off == 0 && !ev.text.starts_with(given) {
+                            ev.text.len()
+                        } else {
+                            off + given.len()
+                        };
+                        crate::source::Span::new(id, at + off, at + end)
+                    }
+                    None => crate::source::Span::new(id, 0, 0),
+                };
+                diags.push(
+                    self.diag(
+                        span,
+                        format!(
+                            "this prefix line passes `{given}` as argument `{arg}` of skill `{skill}`, which takes a {kind}; `{given}` is {what}"
+                        ),
+                    )
+                    .with_hint(format!("objects of kind {kind}: {}", valid.join(", "))),
+                );
+            }
+        }
+    }
+
     /// The format's action forms must express the env's skills with their arguments.
     pub(super) fn check_actions(
         &self,
@@ -285,7 +365,7 @@ impl Compiler {
                                 form.name, form.skill
                             ),
                         )
-                        .with_hint(format!("add a slot `{{{arg}:{}}}`", ty.name()));
+                        .with_hint(format!("add a slot `{{{arg}:{}}}`", ty.ty.name()));
                     diags.push(d);
                 }
             }
@@ -304,7 +384,7 @@ impl Compiler {
                         diags.push(self.lang_diag(src.span, &src.text, e));
                     }
                     Some(want) => {
-                        let ok = match (&s.ty, want) {
+                        let ok = match (&s.ty, &want.ty) {
                             (SlotType::Str | SlotType::Word, _) => true,
                             (SlotType::Int, ArgType::Int) => true,
                             (SlotType::Named(t), w) => {
@@ -329,7 +409,7 @@ impl Compiler {
                             .hint(format!(
                                 "write `{{{}:{}}}`",
                                 s.name,
-                                want.name()
+                                want.ty.name()
                             ));
                             diags.push(self.lang_diag(src.span, &src.text, e));
                         }

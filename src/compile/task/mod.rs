@@ -138,6 +138,7 @@ impl Compiler {
         self.check_segment_name(&node, &["name"], "task", &spec.name, &mut diags);
         self.check_ranges(&node, crate::compile::ranges::TASK, &mut diags);
         self.check_actions(&format, &env, &mut diags);
+        self.check_prefix_kinds(&format, &env, &mut diags);
         self.check_names_read_back(&spec, &format, &env, &mut diags);
         self.check_relations(&format, &env, &mut diags);
         let vocab = env.vocab.clone();

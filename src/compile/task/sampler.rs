@@ -50,7 +50,17 @@ impl Compiler {
         let mut scope = Scope::sampler(vocab);
         let mut defined: IndexMap<String, Ty> = IndexMap::new();
         for (name, s) in &spec.scene.draw {
+            // A draw of locations names places; any other draw, objects.
+            let mut ty = Ty::List(Box::new(Ty::Text(Some(Names::Object))));
             if let Some(e) = self.checked_expr(s, &scope, Want::Value, diags) {
+                let loc = Ty::Text(Some(Names::Location));
+                let drawn = match scope.infer(&e, &mut vec![]) {
+                    Ty::List(item) => *item,
+                    one => one,
+                };
+                if drawn == loc {
+                    ty = Ty::List(Box::new(loc));
+                }
                 for err in names::check_drawn_literals(&e, vocab)
                     .into_iter()
                     .chain(names::check_sample_counts(&e))
@@ -59,7 +69,6 @@ impl Compiler {
                 }
                 sampler.draws.push((name.clone(), e));
             }
-            let ty = Ty::List(Box::new(Ty::Text(Some(Names::Object))));
             scope = scope.with(name, ty.clone());
             defined.insert(name.clone(), ty);
         }

@@ -13,7 +13,8 @@ use crate::env::world::World;
 use crate::lang::evaluator::Value;
 use crate::lang::expr::{Expr, ExprKind};
 use crate::planner::{GiveUp, GiveUpReason};
-use crate::spec::types::ArgType;
+use crate::env::symbolic::arg_values;
+use crate::spec::types::SkillArg;
 use std::collections::{HashMap, HashSet};
 use std::time::Instant;
 
@@ -258,35 +259,11 @@ fn reads_any(c: &Cond, written: &HashSet<u32>, n_objects: usize) -> bool {
 /// One skill to ground.
 struct Schema<'m> {
     skill: &'m str,
-    params: Vec<(String, ArgType)>,
+    params: Vec<(String, SkillArg)>,
     values: Vec<Vec<Value>>,
     /// Precondition conjuncts, each with how many arguments it needs bound.
     conj: Vec<(usize, Expr)>,
     effects: &'m [crate::lang::effect::Effect],
-}
-
-/// The values an argument of a type can take (`SymbolicEnv`'s).
-fn values(w: &World, t: ArgType) -> Vec<Value> {
-    let objects = || w.objects.iter().map(|o| Value::Obj(o.info.name.clone()));
-    let locations = || w.vocab.locations.keys().map(|l| Value::Loc(l.clone()));
-    match t {
-        ArgType::Object => objects().collect(),
-        ArgType::Location => locations().collect(),
-        ArgType::Place => objects().chain(locations()).collect(),
-        ArgType::Drawer => w
-            .vocab
-            .drawers
-            .iter()
-            .map(|d| Value::Str(d.clone()))
-            .collect(),
-        ArgType::Color => w
-            .vocab
-            .colors
-            .keys()
-            .map(|c| Value::Str(c.clone()))
-            .collect(),
-        ArgType::Str | ArgType::Int | ArgType::Action => vec![],
-    }
 }
 
 /// A precondition's conjuncts: `and` at the top splits.
@@ -352,7 +329,7 @@ pub fn build(
             Schema {
                 skill,
                 params: m.params.clone(),
-                values: m.params.iter().map(|(_, ty)| values(world, *ty)).collect(),
+                values: m.params.iter().map(|(_, a)| arg_values(world, a)).collect(),
                 conj,
                 effects: &m.effects,
             }
