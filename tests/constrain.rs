@@ -156,8 +156,8 @@ fn action_lines(task: &CompiledTask, line: &Line) -> Vec<String> {
         }
         let mut combos: Vec<Vec<(String, String)>> = vec![vec![]];
         for (arg, ty) in args {
-            let values = line.vocab.values(*ty).unwrap_or_default();
-            if matches!(ty, ArgType::Str | ArgType::Int) {
+            let values = line.vocab.values_of(ty).unwrap_or_default();
+            if matches!(ty.ty, ArgType::Str | ArgType::Int) {
                 combos.clear();
             }
             combos = combos
@@ -221,6 +221,62 @@ fn every_line_the_format_writes_for_a_valid_action_is_accepted() {
         }
     }
     assert!(checked > 500, "only {checked} action lines checked");
+}
+
+/// A skill argument typed by a kind (the warehouse's `lift: {pallet:
+/// pallet}`) takes only objects of that kind in every language of the
+/// line: a crate in the scene is offered to `drive`'s neighbours nowhere,
+/// and every pallet in the scene is offered to `lift`.
+#[test]
+fn an_argument_typed_by_a_kind_offers_only_objects_of_that_kind() {
+    let path = Path::new("tests/fixtures/warehouse/tasks/clear_dock.yaml");
+    let task = Compiler::new().compile_task(path).unwrap();
+    for seed in 0..6 {
+        let scene = task.scene(seed).unwrap();
+        let kind_of = |o: &String| task.env.vocab.objects[o].kind.clone().unwrap();
+        let crates: Vec<&String> = scene
+            .objects
+            .iter()
+            .filter(|o| kind_of(o) == "crate")
+            .collect();
+        let pallets: Vec<&String> = scene
+            .objects
+            .iter()
+            .filter(|o| kind_of(o) == "pallet")
+            .collect();
+        assert!(
+            !crates.is_empty() && !pallets.is_empty(),
+            "seed {seed}: {scene:?}"
+        );
+        let line = first_line(&task, seed).unwrap();
+        let gbnf = line.gbnf();
+        let regex = Regex::new(&line.regex()).unwrap();
+        let grammar = Gbnf::parse(&gbnf);
+        let choices = line.choices().unwrap();
+        for c in &crates {
+            for verb in ["lift", "lower"] {
+                let text = format!(" {verb} the {c}");
+                assert!(!choices.contains(&text), "seed {seed}: {text:?} offered");
+                assert!(
+                    !grammar.accepts(&text),
+                    "seed {seed}: the grammar takes {text:?}"
+                );
+                assert!(
+                    !regex.is_match(&text),
+                    "seed {seed}: the regex takes {text:?}"
+                );
+            }
+            assert!(!gbnf.contains(c.as_str()), "seed {seed}: {c} in\n{gbnf}");
+        }
+        for p in &pallets {
+            let text = format!(" lift the {p}");
+            assert!(choices.contains(&text), "seed {seed}: {text:?} not offered");
+            assert!(
+                grammar.accepts(&text),
+                "seed {seed}: the grammar refuses {text:?}"
+            );
+        }
+    }
 }
 
 #[test]

@@ -30,15 +30,21 @@ fn domain(name: &str) {
     ]
     .into_iter()
     .map(PathBuf::from)
-    .chain(tasks(name))
     .collect();
+    domain_of(name, files, tasks(name));
+}
+
+/// A domain's files check clean; the oracle solves each task at seeds
+/// 0..19, and each episode replays identically, recorded and live.
+fn domain_of(name: &str, files: Vec<PathBuf>, tasks: Vec<PathBuf>) {
+    let files: Vec<PathBuf> = files.into_iter().chain(tasks.iter().cloned()).collect();
     let report = monologue::check_paths(&files).unwrap();
     assert!(report.errors.is_empty(), "{:?}", report.errors);
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);
     let dir = tmp(name);
     let mut c = Compiler::new();
     let cfg = planner(PlannerType::Oracle);
-    for path in tasks(name) {
+    for path in tasks {
         let task = c.compile_task(&path).unwrap();
         for seed in 0..20 {
             let out = dir.join(format!("{}-{seed}.jsonl", task.name));
@@ -68,6 +74,119 @@ fn blocksworld_checks_solves_and_replays() {
 #[test]
 fn household_checks_solves_and_replays() {
     domain("household");
+}
+
+/// The warehouse fixture: skill arguments typed by the kind `pallet`, and
+/// shelves drawn from the locations tagged `shelf`.
+#[test]
+fn warehouse_checks_solves_and_replays() {
+    let root = Path::new("tests/fixtures/warehouse");
+    let files = [
+        "warehouse.yaml",
+        "warehouse_format.yaml",
+        "warehouse_suite.yaml",
+    ]
+    .iter()
+    .map(|f| root.join(f))
+    .collect();
+    let tasks = ["shelve_pallet.yaml", "clear_dock.yaml"]
+        .iter()
+        .map(|f| root.join("tasks").join(f))
+        .collect();
+    domain_of("warehouse", files, tasks);
+}
+
+/// A sampled location is a place, not a scene object: `shelves` draws two
+/// distinct shelves, the pallet starts on the first and the goal names
+/// the second; across seeds every shelf is drawn.
+#[test]
+fn a_draw_of_tagged_locations_names_places() {
+    let task = Compiler::new()
+        .compile_task(Path::new(
+            "tests/fixtures/warehouse/tasks/shelve_pallet.yaml",
+        ))
+        .unwrap();
+    let mut drawn = std::collections::BTreeSet::new();
+    for seed in 0..20 {
+        let scene = task.scene(seed).unwrap();
+        let shelves = scene.names["shelves"].to_json();
+        let shelves: Vec<&str> = shelves
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s.as_str().unwrap())
+            .collect();
+        assert_eq!(shelves.len(), 2, "seed {seed}: {shelves:?}");
+        assert_ne!(shelves[0], shelves[1]);
+        for s in &shelves {
+            assert!(
+                task.env.vocab.locations[*s]
+                    .tags
+                    .contains(&"shelf".to_string())
+            );
+            assert!(
+                !scene.objects.iter().any(|o| o == s),
+                "seed {seed}: {s} became an object"
+            );
+            drawn.insert(s.to_string());
+        }
+        assert_eq!(scene.names["shelf"].to_json(), shelves[1], "seed {seed}");
+    }
+    assert_eq!(drawn.len(), 4, "{drawn:?}");
+}
+
+/// The env refuses an argument of the wrong kind as a failed action (no
+/// panic, the world unchanged), and its successors, which planners
+/// search, never lift a crate.
+#[test]
+fn the_env_refuses_an_argument_of_the_wrong_kind() {
+    use monologue::internals::env::{Action, open};
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/warehouse/tasks/clear_dock.yaml"))
+        .unwrap();
+    for seed in 0..6 {
+        let scene = task.scene(seed).unwrap();
+        let kind_of = |o: &String| task.env.vocab.objects[o].kind.clone().unwrap();
+        let crate_ = scene
+            .objects
+            .iter()
+            .find(|o| kind_of(o) == "crate")
+            .unwrap();
+        let mut env = open(
+            &task.env.spec,
+            task.env.vocab.clone(),
+            &scene,
+            seed,
+            &Default::default(),
+        );
+        let lifts: Vec<String> = env
+            .successors(env.world())
+            .into_iter()
+            .filter(|(a, _)| a.skill == "lift")
+            .map(|(a, _)| a.args["pallet"].clone())
+            .collect();
+        assert!(!lifts.is_empty(), "seed {seed}");
+        assert!(
+            lifts.iter().all(|p| kind_of(p) == "pallet"),
+            "seed {seed}: {lifts:?}"
+        );
+        let before = format!("{:?}", env.world().objects);
+        let a = Action {
+            skill: "lift".into(),
+            args: [("pallet".to_string(), crate_.clone())]
+                .into_iter()
+                .collect(),
+        };
+        let r = env.execute(&a).unwrap();
+        assert!(!r.ok, "seed {seed}: lifting the {crate_} worked");
+        assert_eq!(
+            r.detail.as_deref(),
+            Some(
+                format!("the {crate_} is not a pallet: lift takes a pallet as its pallet").as_str()
+            )
+        );
+        assert_eq!(format!("{:?}", env.world().objects), before);
+    }
 }
 
 /// A ReAct-style format with its own kind names (`plan` carries the

@@ -248,6 +248,51 @@ fn scoring_ranks_candidates_by_logprob_times_affordance() {
     assert_eq!(seen[0].body["max_tokens"], 0);
 }
 
+/// SayCan scores only well-typed candidates: on the warehouse, whose
+/// `lift` and `lower` take a pallet, no candidate names the crate in the
+/// scene, and the best-scored lift of the pallet is chosen.
+#[test]
+fn scoring_offers_only_candidates_of_the_arguments_kinds() {
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/warehouse/tasks/clear_dock.yaml"))
+        .unwrap();
+    let scene = task.scene(0).unwrap();
+    let kind_of = |o: &String| task.env.vocab.objects[o].kind.clone();
+    let crates: Vec<String> = scene
+        .objects
+        .iter()
+        .filter(|o| kind_of(o).as_deref() == Some("crate"))
+        .cloned()
+        .collect();
+    let pallet = scene
+        .objects
+        .iter()
+        .find(|o| kind_of(o).as_deref() == Some("pallet"))
+        .unwrap()
+        .clone();
+    assert!(!crates.is_empty(), "{scene:?}");
+    let table = vec![(format!(" lift the {pallet}"), -0.1)];
+    let server = Server::start(vec![], Some(Reply::Scores(table)));
+    let mut cfg = config(&server.base_url, None);
+    cfg.spec.scoring = true;
+    let (_, m) = run(&task, 0, &cfg);
+    let first = &plans(&m)[0];
+    let scores = first
+        .plan
+        .as_ref()
+        .unwrap()
+        .scores
+        .as_ref()
+        .unwrap()
+        .to_string();
+    assert!(scores.contains(&format!("lift the {pallet}")), "{scores}");
+    assert!(scores.contains("drive to the dock"), "{scores}");
+    for c in &crates {
+        assert!(!scores.contains(c.as_str()), "{c} is a candidate: {scores}");
+    }
+    assert_eq!(first.form.as_deref(), Some("lift"));
+}
+
 #[test]
 fn a_cached_rerun_makes_no_request() {
     let dir = tmp("cache");

@@ -125,17 +125,15 @@ impl Compiler {
                 .filter_map(|e| self.effect(e, &scope, vocab, diags))
                 .collect();
             let fails = self.fail_cases(skill, a, node, &params, &scope, diags);
-            model
-                .actions
-                .insert(
-                    skill.clone(),
-                    ActionModel::new(
-                        args.iter().map(|(k, t)| (k.clone(), t.clone())).collect(),
-                        pre,
-                        effects,
-                        fails,
-                    ),
-                );
+            model.actions.insert(
+                skill.clone(),
+                ActionModel::new(
+                    args.iter().map(|(k, t)| (k.clone(), t.clone())).collect(),
+                    pre,
+                    effects,
+                    fails,
+                ),
+            );
         }
         let world = world_scope(vocab, spec);
         model.start = spec

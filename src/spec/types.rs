@@ -449,13 +449,15 @@ impl JsonSchema for SkillArg {
 impl<'de> Deserialize<'de> for SkillArg {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let name = String::deserialize(d)?;
-        Ok(match SkillArg::TYPES.into_iter().find(|t| t.name() == name) {
-            Some(ty) => SkillArg::of(ty),
-            None => SkillArg {
-                ty: ArgType::Object,
-                kind: Some(name),
+        Ok(
+            match SkillArg::TYPES.into_iter().find(|t| t.name() == name) {
+                Some(ty) => SkillArg::of(ty),
+                None => SkillArg {
+                    ty: ArgType::Object,
+                    kind: Some(name),
+                },
             },
-        })
+        )
     }
 }
 

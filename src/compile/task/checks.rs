@@ -276,7 +276,8 @@ impl Compiler {
                 continue;
             };
             for (arg, t) in args {
-                let (Some(kind), Some(given)) = (&t.kind, ev.data.get(arg).and_then(|v| v.as_str()))
+                let (Some(kind), Some(given)) =
+                    (&t.kind, ev.data.get(arg).and_then(|v| v.as_str()))
                 else {
                     continue;
                 };

@@ -8,12 +8,12 @@
 
 use super::compile::{Compiler, Rigid, Unsup, and};
 use super::{Cond, GroundAction, Name, Obj, Op, Sup, Task, Val, VarKind};
+use crate::env::symbolic::arg_values;
 use crate::env::symbolic::{Model, free_names};
 use crate::env::world::World;
 use crate::lang::evaluator::Value;
 use crate::lang::expr::{Expr, ExprKind};
 use crate::planner::{GiveUp, GiveUpReason};
-use crate::env::symbolic::arg_values;
 use crate::spec::types::SkillArg;
 use std::collections::{HashMap, HashSet};
 use std::time::Instant;
