@@ -446,7 +446,8 @@ impl Compiler {
             };
             let given: Vec<(&str, ArgType)> =
                 args.iter().map(|(k, v)| (k.as_str(), v.ty)).collect();
-            if given != *wants || args.values().any(|v| v.kind.is_some()) {
+            // A kind on another backend is refused once, with the symbolic sections.
+            if given != *wants {
                 let show = |a: &[(&str, ArgType)]| {
                     let parts: Vec<String> = a
                         .iter()
