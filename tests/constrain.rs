@@ -229,7 +229,7 @@ fn every_line_the_format_writes_for_a_valid_action_is_accepted() {
 /// and every pallet in the scene is offered to `lift`.
 #[test]
 fn an_argument_typed_by_a_kind_offers_only_objects_of_that_kind() {
-    let path = Path::new("tests/fixtures/warehouse/tasks/clear_dock.yaml");
+    let path = Path::new("tests/fixtures/forklift/tasks/clear_dock.yaml");
     let task = Compiler::new().compile_task(path).unwrap();
     for seed in 0..6 {
         let scene = task.scene(seed).unwrap();

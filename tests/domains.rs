@@ -80,7 +80,7 @@ fn household_checks_solves_and_replays() {
 /// shelves drawn from the locations tagged `shelf`.
 #[test]
 fn warehouse_checks_solves_and_replays() {
-    let root = Path::new("tests/fixtures/warehouse");
+    let root = Path::new("tests/fixtures/forklift");
     let files = [
         "warehouse.yaml",
         "warehouse_format.yaml",
@@ -103,7 +103,7 @@ fn warehouse_checks_solves_and_replays() {
 fn a_draw_of_tagged_locations_names_places() {
     let task = Compiler::new()
         .compile_task(Path::new(
-            "tests/fixtures/warehouse/tasks/shelve_pallet.yaml",
+            "tests/fixtures/forklift/tasks/shelve_pallet.yaml",
         ))
         .unwrap();
     let mut drawn = std::collections::BTreeSet::new();
@@ -142,7 +142,7 @@ fn a_draw_of_tagged_locations_names_places() {
 fn the_env_refuses_an_argument_of_the_wrong_kind() {
     use monologue::internals::env::{Action, open};
     let task = Compiler::new()
-        .compile_task(Path::new("tests/fixtures/warehouse/tasks/clear_dock.yaml"))
+        .compile_task(Path::new("tests/fixtures/forklift/tasks/clear_dock.yaml"))
         .unwrap();
     for seed in 0..6 {
         let scene = task.scene(seed).unwrap();

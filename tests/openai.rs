@@ -254,7 +254,7 @@ fn scoring_ranks_candidates_by_logprob_times_affordance() {
 #[test]
 fn scoring_offers_only_candidates_of_the_arguments_kinds() {
     let task = Compiler::new()
-        .compile_task(Path::new("tests/fixtures/warehouse/tasks/clear_dock.yaml"))
+        .compile_task(Path::new("tests/fixtures/forklift/tasks/clear_dock.yaml"))
         .unwrap();
     let scene = task.scene(0).unwrap();
     let kind_of = |o: &String| task.env.vocab.objects[o].kind.clone();

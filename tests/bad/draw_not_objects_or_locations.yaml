@@ -1,5 +1,5 @@
 kind: task
-extends: ../fixtures/warehouse/tasks/shelve_pallet.yaml
+extends: ../fixtures/forklift/tasks/shelve_pallet.yaml
 name: bad_color_draw
 scene:
   draw:

@@ -1,5 +1,5 @@
 kind: env
-extends: ../fixtures/warehouse/warehouse.yaml
+extends: ../fixtures/forklift/warehouse.yaml
 name: bad_warehouse
 skills:
   lift: {pallet: palett}

@@ -1,4 +1,4 @@
 kind: task
-extends: ../fixtures/warehouse/tasks/shelve_pallet.yaml
+extends: ../fixtures/forklift/tasks/shelve_pallet.yaml
 name: bad_crate_prefix
 format: ./support/warehouse_crate_format.yaml
