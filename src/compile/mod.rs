@@ -444,7 +444,9 @@ impl Compiler {
                 );
                 continue;
             };
-            let given: Vec<(&str, ArgType)> = args.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+            let given: Vec<(&str, ArgType)> =
+                args.iter().map(|(k, v)| (k.as_str(), v.ty)).collect();
+            // A kind on another backend is refused once, with the symbolic sections.
             if given != *wants {
                 let show = |a: &[(&str, ArgType)]| {
                     let parts: Vec<String> = a
