@@ -36,7 +36,7 @@ pub(super) const PLANNER: &[Range] = &[
     r(&["max_parallel"], 1.0, 1024.0, "episodes at once"),
     r(&["search", "budget_states"], 1.0, 1e9, "states"),
     r(&["search", "budget_s"], 0.001, 86_400.0, "seconds"),
-    r(&["search", "budget_mb"], 1.0, 1_048_576.0, "megabytes"),
+    r(&["search", "budget_mb"], 1.0, 65_536.0, "megabytes"),
 ];
 
 /// Env files (and a task's overrides merged into them).

@@ -65,10 +65,10 @@ pub fn other_text(
                 render(&f.pattern, &data).ok()
             }
             // A constant form (`None.`): when the goal holds.
-            [] if holds(goal, belief) => render(&f.pattern, &Data::new()).ok(),
+            [] if holds(goal, belief)? => render(&f.pattern, &Data::new()).ok(),
             [] => None,
             // Free text: what is still to do.
-            [s] if !holds(goal, belief) => {
+            [s] if !holds(goal, belief)? => {
                 let end = planned.clone().unwrap_or_else(|| belief.clone());
                 let todo = goal_sentences(task, belief, &end, true);
                 let mut data = Data::new();

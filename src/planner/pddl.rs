@@ -1250,7 +1250,7 @@ impl External {
             depth: 0,
             ms: ms(started),
         };
-        if super::search::holds(goal, world) {
+        if super::search::holds(goal, world)? {
             return Ok(vec![]);
         }
         let pddl = from_world(env, world, goal, "monologue").map_err(|e| {

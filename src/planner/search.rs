@@ -19,11 +19,18 @@ use std::collections::{BinaryHeap, HashSet};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-/// Does the goal hold in this world?
-pub fn holds(goal: &Expr, world: &World) -> bool {
+/// Does the goal hold in this world? A goal that cannot be evaluated is
+/// not a give-up but a failure of the planner, with the evaluator's message
+/// (never read as "not yet").
+pub fn holds(goal: &Expr, world: &World) -> Result<bool, GiveUp> {
     evaluator::eval(goal, &mut Reading(world))
         .map(|v| v.truthy())
-        .unwrap_or(false)
+        .map_err(|e| GiveUp {
+            why: GiveUpReason::Failed(format!("the goal cannot be evaluated: {}", e.message)),
+            expanded: 0,
+            depth: 0,
+            ms: 0.0,
+        })
 }
 
 /// A canonical key of a world state: a hash of what rests on what, where
@@ -304,9 +311,13 @@ pub fn plan_stats(
 ) -> (Result<(Vec<Action>, World), GiveUp>, PlanStats) {
     let limits = Limits::new(spec);
     let mut st = PlanStats::default();
-    if holds(goal, start) {
-        st.planner = "none";
-        return (Ok((vec![], start.clone())), st);
+    match holds(goal, start) {
+        Ok(false) => {}
+        Ok(true) => {
+            st.planner = "none";
+            return (Ok((vec![], start.clone())), st);
+        }
+        Err(e) => return (Err(e), st),
     }
     if let Some(d) = model.declared() {
         let ground = grounded::Limits {
@@ -406,7 +417,7 @@ fn replay(model: &dyn Environment, start: &World, plan: &[Action], goal: &Expr) 
     for a in plan {
         w = model.model(&w, a).ok()?;
     }
-    holds(goal, &w).then_some(w)
+    holds(goal, &w).ok()?.then_some(w)
 }
 
 /// Weighted A* on the env's worlds with the goal's [`progress`] as the
@@ -454,7 +465,7 @@ fn search_worlds(
             if !seen.insert(key(&n)) {
                 continue;
             }
-            let done = holds(goal, &n);
+            let done = holds(goal, &n)?;
             let f = (depth + 1) as f64 + 2.0 * h(&n);
             nodes.push((n, Some((idx, a)), depth + 1));
             let child = nodes.len() - 1;

@@ -98,7 +98,12 @@ fn walk(task: &CompiledTask, seed: u64, steps: usize) {
     let (mut s, mut w) = (t.start.clone(), start.clone());
     for step in 0..steps {
         let at = || format!("{} seed {seed} step {step}", task.name);
-        assert_eq!(t.goal_holds(&s), holds(&task.goal, &w), "goal, {}", at());
+        assert_eq!(
+            Ok(t.goal_holds(&s)),
+            holds(&task.goal, &w),
+            "goal, {}",
+            at()
+        );
         let mut mine: Vec<(String, Vec<u32>)> = t
             .actions
             .iter()
@@ -138,6 +143,44 @@ fn grounded_successors_are_the_envs() {
         let task = c.compile_task(&path).unwrap();
         for seed in 0..4 {
             walk(&task, seed, 25);
+        }
+    }
+}
+
+/// A goal the evaluator cannot read is a planner failure with its message,
+/// not a give-up and not "not yet" (a symbolic env and the tabletop).
+#[test]
+fn a_goal_that_cannot_be_evaluated_is_a_failure_not_a_give_up() {
+    use monologue::internals::lang::expr;
+    use monologue::internals::planner::GiveUpReason;
+    use monologue::internals::planner::search::plan;
+    use monologue::internals::spec::types::SearchSpec;
+    let mut c = Compiler::new();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for rel in [
+        "specs/tasks/blocksworld/stack_three.yaml",
+        "specs/tasks/sim/stack_blocks.yaml",
+    ] {
+        let task = c.compile_task(&root.join(rel)).unwrap();
+        let scene = scene::sample(&task.sampler, &task.env.vocab, 0).unwrap();
+        let env = env::open(
+            &task.env.spec,
+            task.env.vocab.clone(),
+            &scene,
+            0,
+            &task.env_params,
+        );
+        // `len` of a number fails whatever the state.
+        let goal = expr::parse("len(3) > 0").unwrap();
+        let err = plan(env.as_ref(), env.world(), &goal, &SearchSpec::default()).unwrap_err();
+        match &err.why {
+            GiveUpReason::Failed(why) => {
+                assert!(
+                    why.starts_with("the goal cannot be evaluated: "),
+                    "{rel}: {why}"
+                )
+            }
+            other => panic!("{rel}: {other:?}"),
         }
     }
 }

@@ -16,6 +16,7 @@ use super::compile::{and, not, or};
 use super::{Cond, List, Name, Obj, Sup, Task};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap};
+use std::sync::Arc;
 
 /// A cost no relaxed plan reaches.
 pub const INF: u32 = u32::MAX;
@@ -312,6 +313,10 @@ impl Builder<'_> {
                 self.node(&f, pos)
             }
             Cond::Not(c) => self.node(c, !pos),
+            Cond::And(items) if pos => {
+                let kids = self.conjuncts(items);
+                self.and(kids)
+            }
             Cond::And(items) | Cond::Or(items) => {
                 let conj = matches!(c, Cond::And(_)) == pos;
                 let kids = items.iter().map(|c| self.node(c, pos)).collect();
@@ -319,6 +324,31 @@ impl Builder<'_> {
             }
             Cond::Opaque(_) => self.yes,
         }
+    }
+
+    /// The nodes of a conjunction's parts; a `stacked(l)` beside a
+    /// `bottom(l) == l[i]` is spelled out with that bottom.
+    fn conjuncts(&mut self, items: &[Cond]) -> Vec<u32> {
+        let t = self.t;
+        items
+            .iter()
+            .map(|c| {
+                let Cond::Stacked(l) = c else {
+                    return self.node(c, true);
+                };
+                let bottom = items.iter().find_map(|d| match d {
+                    Cond::Bottom(m, Some(i)) if Arc::ptr_eq(l, m) || **l == **m => Some(*i),
+                    _ => None,
+                });
+                match bottom {
+                    Some(i) => {
+                        let f = stacked_on(t, l, Some(i));
+                        self.node(&f, true)
+                    }
+                    None => self.node(c, true),
+                }
+            })
+            .collect()
     }
 
     /// Fills in the derived relations' definitions.
@@ -406,6 +436,15 @@ fn is_bottom(t: &Task, l: &List, i: usize) -> Cond {
 /// `stacked(list)` spelled out on the supports: exactly one bottom, and
 /// nothing of the list carries two of it.
 fn stacked(t: &Task, l: &List) -> Cond {
+    stacked_on(t, l, None)
+}
+
+/// `stacked(list)`, with `Some(i)`: where item `i` is the bottom (what
+/// `stacked(l) and bottom(l) == l[i]` says). Exactly one bottom is then
+/// that one, rather than a choice the relaxation could take the cheapest
+/// way: for `[x, y]` with `y` at the bottom, "y on x" would otherwise
+/// satisfy the stack and "x on y" the bottom, both in one relaxed plan.
+fn stacked_on(t: &Task, l: &List, bottom: Option<usize>) -> Cond {
     let n = l.items.len();
     if n < 2 {
         return if n == 1 { Cond::True } else { Cond::False };
@@ -418,6 +457,7 @@ fn stacked(t: &Task, l: &List) -> Cond {
     }
     let bots: Vec<Cond> = (0..n).map(|i| is_bottom(t, l, i)).collect();
     let one = or((0..n)
+        .filter(|i| bottom.is_none_or(|b| b == *i))
         .map(|i| {
             let mut parts = vec![bots[i].clone()];
             parts.extend((0..n).filter(|j| *j != i).map(|j| not(bots[j].clone())));
@@ -478,7 +518,7 @@ impl Graph {
         let mut pre = vec![];
         let mut effects: Vec<(u32, Vec<(u32, u32)>)> = vec![];
         for (i, a) in t.actions.iter().enumerate() {
-            let kids = a.pre.iter().map(|c| b.node(c, true)).collect();
+            let kids = b.conjuncts(&a.pre);
             let p = b.and(kids);
             pre.push(p);
             for (g, atoms) in &a.adds {
@@ -487,7 +527,7 @@ impl Graph {
                 effects.push((e, atoms.clone()));
             }
         }
-        let kids = t.goal.iter().map(|c| b.node(c, true)).collect();
+        let kids = b.conjuncts(&t.goal);
         let goal = b.and(kids);
         b.drain();
         for (e, atoms) in effects {
