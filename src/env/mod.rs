@@ -715,6 +715,15 @@ pub struct SubGoal {
     pub b: String,
 }
 
+/// One way an action could come out: the world it leaves, how likely that
+/// is under the env's policy, and whether the act reports success.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    pub world: world::World,
+    pub p: f64,
+    pub ok: bool,
+}
+
 /// An environment backend running one episode.
 pub trait Environment: Send {
     /// The world state.
@@ -739,6 +748,25 @@ pub trait Environment: Send {
     /// symbolic env's `actions:`, the tabletop's pick-and-place), when the
     /// env has one; it must agree with [`Environment::model`].
     fn declared(&self) -> Option<Declared> {
+        None
+    }
+    /// Every way executing `action` on `world` could come out under the
+    /// env's policy (its failure rate, then each disturbance that may
+    /// follow, in the order `execute` draws them), each with its
+    /// probability; `None` when the env cannot enumerate them. A planner
+    /// that keeps a belief over worlds advances it with these.
+    fn outcomes(&self, _world: &world::World, _action: &Action) -> Option<Vec<Outcome>> {
+        None
+    }
+    /// The fields `observe(channel)` would report if the world were
+    /// `world`, for the channels that are a function of the state (a
+    /// symbolic env's declared channels, its exact object detector); `None`
+    /// for the others (success, a noisy detector, an external program's).
+    fn reading(
+        &self,
+        _world: &world::World,
+        _channel: &str,
+    ) -> Option<Result<serde_json::Map<String, serde_json::Value>, EnvError>> {
         None
     }
     /// The actions possible now, when the env lists them (a process env's

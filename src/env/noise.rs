@@ -13,39 +13,62 @@ use rand_chacha::ChaCha8Rng;
 use serde_json::{Map, Value as Json};
 
 /// A built-in disturbance after `a`: the held object knocked out of the
-/// gripper, or the action's object moved to another surface. What
-/// happened, if anything did.
+/// gripper, or the action's object moved to another surface (one of
+/// [`disturb_options`], drawn uniformly). What happened, if anything did.
 pub(super) fn disturb(
     world: &mut World,
     kind: DisturbanceKind,
     a: &Action,
     rng: &mut ChaCha8Rng,
 ) -> Option<String> {
+    let mut options = disturb_options(world, kind, a);
+    let (next, says) = match kind {
+        DisturbanceKind::DropHeld => options.pop()?,
+        DisturbanceKind::MoveObject | DisturbanceKind::KnockObject => options.choose(rng)?.clone(),
+    };
+    *world = next;
+    Some(says)
+}
+
+/// Every world a built-in disturbance after `a` can leave, each as likely
+/// as the others, with what happened; none when it cannot strike (nothing
+/// held, no object to move, nowhere to move it).
+pub(super) fn disturb_options(
+    world: &World,
+    kind: DisturbanceKind,
+    a: &Action,
+) -> Vec<(World, String)> {
     match kind {
         DisturbanceKind::DropHeld => {
-            let h = world.held.take()?;
-            let here = world.robot.clone().unwrap_or_default();
-            if let Some(x) = world.object_mut(&h) {
+            let mut w = world.clone();
+            let Some(h) = w.held.take() else {
+                return vec![];
+            };
+            let here = w.robot.clone().unwrap_or_default();
+            if let Some(x) = w.object_mut(&h) {
                 x.support = Support::Location(here);
             }
-            Some(format!("the {h} was knocked out of the gripper"))
+            vec![(w, format!("the {h} was knocked out of the gripper"))]
         }
         DisturbanceKind::MoveObject | DisturbanceKind::KnockObject => {
             let target = world.resolve_object(a.arg("object")).map(str::to_string);
-            let o = target.filter(|o| world.held.as_deref() != Some(o.as_str()))?;
+            let Some(o) = target.filter(|o| world.held.as_deref() != Some(o.as_str())) else {
+                return vec![];
+            };
             let here = world.base_location(&o);
-            let elsewhere: Vec<String> = world
+            world
                 .vocab
                 .locations
                 .iter()
                 .filter(|(n, l)| Some(*n) != here.as_ref() && l.tags.iter().any(|t| t == "surface"))
-                .map(|(n, _)| n.clone())
-                .collect();
-            let to = elsewhere.choose(rng).cloned()?;
-            if let Some(x) = world.object_mut(&o) {
-                x.support = Support::Location(to.clone());
-            }
-            Some(format!("the {o} was moved to the {to}"))
+                .map(|(to, _)| {
+                    let mut w = world.clone();
+                    if let Some(x) = w.object_mut(&o) {
+                        x.support = Support::Location(to.clone());
+                    }
+                    (w, format!("the {o} was moved to the {to}"))
+                })
+                .collect()
         }
     }
 }
@@ -111,4 +134,16 @@ pub(super) fn scene_feedback(
     let mut data = Map::new();
     data.insert("seen".into(), seen.into());
     data
+}
+
+/// What the object detector reports on `world` when it is exact (no
+/// `objects:` detector, or one in `exact` mode): the same as
+/// [`scene_feedback`], without drawing; `None` for a noisy one.
+pub(super) fn exact_scene(spec: &EnvSpec, world: &World) -> Option<Map<String, Json>> {
+    if matches!(&spec.perception.objects, Some(d) if d.mode == DetectorMode::Noisy) {
+        return None;
+    }
+    let mut data = Map::new();
+    data.insert("seen".into(), world.at_robot().into());
+    Some(data)
 }

@@ -7,10 +7,11 @@
 //! success detector, the objects where the robot is, and the env's own
 //! channels, each field an expression over the world.
 
-use super::noise::{disturb, scene_feedback, success_feedback};
+use super::noise::{disturb, disturb_options, exact_scene, scene_feedback, success_feedback};
 use super::world::{Reading, Support, World};
 use super::{
-    ActResult, Action, EnvError, Environment, ObserveContext, Vocab, resolve_name, stream_rng,
+    ActResult, Action, EnvError, Environment, ObserveContext, Outcome, Vocab, resolve_name,
+    stream_rng,
 };
 use crate::lang::effect::{Effect, Rel};
 use crate::lang::evaluator::{self, Value};
@@ -437,6 +438,32 @@ impl SymbolicEnv {
     }
 }
 
+impl SymbolicEnv {
+    /// A declared channel's fields on `w` (`None`: no such channel).
+    fn declared_reading(
+        &self,
+        w: &World,
+        channel: &str,
+    ) -> Option<Result<Map<String, Json>, EnvError>> {
+        let fields = self.model.channels.get(channel)?;
+        let mut data = Map::new();
+        for (field, e) in fields {
+            match evaluator::eval(e, &mut Reading(w)) {
+                Ok(v) => {
+                    data.insert(field.clone(), v.to_json());
+                }
+                Err(e) => {
+                    return Some(Err(EnvError::Backend(format!(
+                        "channel `{channel}`, field `{field}`: {}",
+                        e.message
+                    ))));
+                }
+            }
+        }
+        Some(Ok(data))
+    }
+}
+
 /// Whether the world's object `o` is of `kind`.
 fn of_kind(w: &World, o: &str, kind: &str) -> bool {
     w.vocab
@@ -563,25 +590,106 @@ impl Environment for SymbolicEnv {
                 &self.world,
                 &mut self.perception_rng,
             )),
-            other => {
-                let fields = self
-                    .model
-                    .channels
-                    .get(other)
-                    .ok_or_else(|| EnvError::UnknownChannel(other.to_string()))?;
-                let mut data = Map::new();
-                for (field, e) in fields {
-                    let v = evaluator::eval(e, &mut Reading(&self.world)).map_err(|e| {
-                        EnvError::Backend(format!(
-                            "channel `{other}`, field `{field}`: {}",
-                            e.message
-                        ))
-                    })?;
-                    data.insert(field.clone(), v.to_json());
-                }
-                Ok(data)
-            }
+            other => self
+                .declared_reading(&self.world, other)
+                .unwrap_or_else(|| Err(EnvError::UnknownChannel(other.to_string()))),
         }
+    }
+
+    fn reading(&self, w: &World, channel: &str) -> Option<Result<Map<String, Json>, EnvError>> {
+        match channel {
+            "success" => None,
+            "scene" => exact_scene(&self.spec, w).map(Ok),
+            other => self.declared_reading(w, other),
+        }
+    }
+
+    fn outcomes(&self, w: &World, a: &Action) -> Option<Vec<Outcome>> {
+        let next = match self.model_step(w, a) {
+            Ok(n) => n,
+            Err(EnvError::UnknownSkill(_)) => return None,
+            Err(_) => {
+                return Some(vec![Outcome {
+                    world: w.clone(),
+                    p: 1.0,
+                    ok: false,
+                }]);
+            }
+        };
+        let fail = self.failure_rate(&a.skill).clamp(0.0, 1.0);
+        let locals = self
+            .model
+            .actions
+            .get(&a.skill)
+            .and_then(|m| bind(&next, m, a).ok())
+            .unwrap_or_default();
+        let mut branches = vec![Outcome {
+            world: next,
+            p: 1.0 - fail,
+            ok: true,
+        }];
+        // Each disturbance, in `execute`'s order, on each branch so far.
+        for (i, d) in self.spec.policy.disturbances.iter().enumerate() {
+            let rate = d.rate.clamp(0.0, 1.0);
+            if !(d.after.is_empty() || d.after.contains(&a.skill)) || rate == 0.0 {
+                continue;
+            }
+            let mut split = vec![];
+            for b in branches {
+                let strikes: Vec<(World, bool)> = match d.event {
+                    Some(kind) => disturb_options(&b.world, kind, a)
+                        .into_iter()
+                        .map(|(w, _)| (w, true))
+                        .collect(),
+                    None => self
+                        .model
+                        .rules
+                        .iter()
+                        .find(|(j, _, _)| *j == i)
+                        .filter(|(_, when, _)| {
+                            when.as_ref()
+                                .is_none_or(|c| truthy(c, &b.world, &locals).unwrap_or(false))
+                        })
+                        .and_then(|(_, _, effects)| {
+                            let mut n = b.world.clone();
+                            effects
+                                .iter()
+                                .all(|e| apply(&mut n, e, &locals).is_ok())
+                                .then_some((n, d.fails))
+                        })
+                        .into_iter()
+                        .collect(),
+                };
+                if strikes.is_empty() {
+                    split.push(b);
+                    continue;
+                }
+                let each = b.p * rate / strikes.len() as f64;
+                if rate < 1.0 {
+                    split.push(Outcome {
+                        p: b.p * (1.0 - rate),
+                        ..b.clone()
+                    });
+                }
+                for (world, fails) in strikes {
+                    split.push(Outcome {
+                        world,
+                        p: each,
+                        ok: b.ok && !fails,
+                    });
+                }
+            }
+            branches = split;
+        }
+        if fail > 0.0 {
+            branches.push(Outcome {
+                world: w.clone(),
+                p: fail,
+                ok: false,
+            });
+        }
+        branches.retain(|o| o.p > 0.0);
+        Some(branches)
     }
 
     fn successors(&self, w: &World) -> Vec<(Action, World)> {

@@ -19,11 +19,16 @@ use super::search::PlanCache;
 use super::{Completion, PlanRequest, Planner, PlannerError};
 use crate::env::world::{Placed, Support, World};
 use crate::env::{Action, SubGoal};
+use crate::graph::Op;
 use crate::lang::evaluator::Value;
+use crate::prompt::pattern::{Data, render};
 use crate::record::ACT;
 use crate::record::Event;
 use crate::spec::types::SearchSpec;
 use indexmap::IndexMap;
+
+/// Most worlds the belief keeps (the likeliest, when more are consistent).
+pub const MAX_WORLDS: usize = 64;
 
 /// The text-feedback planner.
 #[derive(Default)]
@@ -32,6 +37,10 @@ pub struct TextFeedback {
     belief: Option<World>,
     start: Option<World>,
     seen: usize,
+    /// With a declared channel in the prompt: every world the lines read so
+    /// far are consistent with, and how likely it is, likeliest first (the
+    /// belief is the first).
+    worlds: Option<Vec<(World, f64)>>,
     /// Objects of the scene the prompt has not shown yet (hidden under
     /// others when it opened), with the task's names as the goal meant them.
     unseen: Vec<Placed>,
@@ -330,8 +339,17 @@ impl Planner for TextFeedback {
                 forget(&mut belief, &self.unseen);
             }
             self.start = Some(belief.clone());
-            self.belief = Some(belief);
-            self.seen = req.events.len();
+            if tracks(req) {
+                // Lines before the first action filter the start too.
+                self.worlds = Some(vec![(belief.clone(), 1.0)]);
+                self.belief = Some(belief);
+                self.track(req);
+            } else {
+                self.belief = Some(belief);
+                self.seen = req.events.len();
+            }
+        } else if self.worlds.is_some() {
+            self.track(req);
         } else {
             self.update(req);
         }
@@ -351,4 +369,187 @@ impl Planner for TextFeedback {
     fn reset(&mut self) {
         *self = TextFeedback::new(&self.cache.search);
     }
+}
+
+/// Whether the planner keeps a set of worlds: the prompt shows a channel the
+/// env declares as an expression over the state.
+fn tracks(req: &PlanRequest) -> bool {
+    let Some(d) = req.env.declared() else {
+        return false;
+    };
+    req.task
+        .feedback
+        .iter()
+        .any(|c| d.model.channels.contains_key(c))
+}
+
+/// The channel whose `feedback` node wrote an event.
+fn channel_of<'a>(req: &'a PlanRequest, e: &Event) -> Option<&'a str> {
+    let id = e.node.as_deref()?;
+    req.task
+        .graph
+        .nodes
+        .iter()
+        .find(|n| n.id == id)
+        .and_then(|n| match &n.op {
+            Op::Feedback { channel, .. } => Some(channel.as_str()),
+            _ => None,
+        })
+}
+
+/// Whether some form of the event's kind renders `data` as the line the
+/// event shows (the event's own form rendering its own data).
+fn shows(req: &PlanRequest, e: &Event, data: &Data) -> bool {
+    let fmt = &req.task.format.format;
+    let Some(kind) = fmt.kind(&e.kind).map(|k| &fmt.kinds[k]) else {
+        return true;
+    };
+    let own = kind
+        .forms
+        .iter()
+        .find(|f| e.form.as_deref().is_none_or(|n| n == f.name))
+        .and_then(|f| render(&f.pattern, &e.data).ok());
+    let Some(line) = own else {
+        return true;
+    };
+    kind.forms
+        .iter()
+        .any(|f| render(&f.pattern, data).ok().as_deref() == Some(line.as_str()))
+}
+
+/// A key of a world's state (what rests where, the robot, the hand, what is
+/// open, the declared facts), to merge candidates that are one world.
+fn world_key(w: &World) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut parts: Vec<(&str, &Support)> = w
+        .objects
+        .iter()
+        .map(|o| (o.info.name.as_str(), &o.support))
+        .collect();
+    parts.sort();
+    let mut open: Vec<&String> = w.open.iter().collect();
+    open.sort();
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    (&w.robot, &w.held, parts, open, &w.facts).hash(&mut h);
+    h.finish()
+}
+
+impl TextFeedback {
+    /// Advances the set of worlds over the events not seen yet: each action
+    /// the planner wrote takes every world to each outcome the env's policy
+    /// could give it (it worked, it failed, a disturbance followed), and
+    /// each feedback line keeps only the outcomes it is consistent with: a
+    /// success line weighs them by the detector's error rates, a line of a
+    /// channel that is a function of the state (`Environment::reading`, the
+    /// env's own evaluation of it) drops every world whose reading the
+    /// format renders differently.
+    fn track(&mut self, req: &PlanRequest) {
+        let Some(mut worlds) = self.worlds.take() else {
+            return;
+        };
+        let new: Vec<&Event> = req.events[self.seen.min(req.events.len())..]
+            .iter()
+            .filter(|e| is_visible(e))
+            .collect();
+        self.seen = req.events.len();
+        let fmt = &req.task.format.format;
+        let (fp, fneg) = req
+            .task
+            .env
+            .spec
+            .perception
+            .success
+            .as_ref()
+            .map_or((0.0, 0.0), |s| (s.false_positive, s.false_negative));
+        // Each candidate: its world, its weight, whether its act reported
+        // success (none before the first action).
+        let mut cands: Vec<(World, f64, Option<bool>)> =
+            worlds.drain(..).map(|(w, p)| (w, p, None)).collect();
+        for ev in new {
+            if fmt.is(fmt.roles.action, &ev.kind) {
+                let Some(action) = req.task.action_of(ev) else {
+                    continue;
+                };
+                let mut next = vec![];
+                for (w, p, _) in cands {
+                    match req.env.outcomes(&w, &action) {
+                        Some(outcomes) => next
+                            .extend(outcomes.into_iter().map(|o| (o.world, p * o.p, Some(o.ok)))),
+                        None => match req.env.model(&w, &action) {
+                            Ok(n) => next.push((n, p, Some(true))),
+                            Err(_) => next.push((w, p, Some(false))),
+                        },
+                    }
+                }
+                cands = merge(next);
+                continue;
+            }
+            let Some(channel) = channel_of(req, ev) else {
+                continue;
+            };
+            let before = cands.clone();
+            if channel == "success" {
+                let said = ev.data.get("ok").and_then(|v| v.as_bool());
+                for (_, p, ok) in &mut cands {
+                    if let (Some(said), Some(ok)) = (said, *ok) {
+                        *p *= match (ok, said) {
+                            (true, true) => 1.0 - fneg,
+                            (true, false) => fneg,
+                            (false, true) => fp,
+                            (false, false) => 1.0 - fp,
+                        };
+                    }
+                }
+            } else {
+                for (w, p, _) in &mut cands {
+                    if let Some(Ok(data)) = req.env.reading(w, channel)
+                        && !shows(req, ev, &data)
+                    {
+                        *p = 0.0;
+                    }
+                }
+            }
+            cands.retain(|(_, p, _)| *p > 0.0);
+            // A line no world explains (the model is not the env's): the
+            // belief stays as it was before the line.
+            if cands.is_empty() {
+                cands = before;
+            }
+        }
+        let mut worlds: Vec<(World, f64)> =
+            merge(cands.into_iter().map(|(w, p, _)| (w, p, None)).collect())
+                .into_iter()
+                .map(|(w, p, _)| (w, p))
+                .collect();
+        worlds.sort_by(|a, b| b.1.total_cmp(&a.1));
+        worlds.truncate(MAX_WORLDS);
+        let total: f64 = worlds.iter().map(|(_, p)| p).sum();
+        if total > 0.0 {
+            for (_, p) in &mut worlds {
+                *p /= total;
+            }
+        }
+        if let Some((w, _)) = worlds.first() {
+            self.belief = Some(w.clone());
+        }
+        self.worlds = Some(worlds);
+    }
+}
+
+/// Candidates that are one world merged (weights added; the first one's
+/// report of success kept), in the order they first came.
+fn merge(cands: Vec<(World, f64, Option<bool>)>) -> Vec<(World, f64, Option<bool>)> {
+    let mut out: Vec<(World, f64, Option<bool>)> = vec![];
+    let mut keys: Vec<(u64, Option<bool>)> = vec![];
+    for (w, p, ok) in cands {
+        let k = (world_key(&w), ok);
+        match keys.iter().position(|x| *x == k) {
+            Some(i) => out[i].1 += p,
+            None => {
+                keys.push(k);
+                out.push((w, p, ok));
+            }
+        }
+    }
+    out
 }
