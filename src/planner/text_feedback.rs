@@ -15,7 +15,7 @@
 //! shown.
 
 use super::lines::next_text;
-use super::search::PlanCache;
+use super::search::{PlanCache, holds};
 use super::{Completion, PlanRequest, Planner, PlannerError};
 use crate::env::world::{Placed, Support, World};
 use crate::env::{Action, SubGoal};
@@ -29,6 +29,9 @@ use indexmap::IndexMap;
 
 /// Most worlds the belief keeps (the likeliest, when more are consistent).
 pub const MAX_WORLDS: usize = 64;
+
+/// The least probability a world of the belief keeps (of all it keeps).
+pub const MIN_WEIGHT: f64 = 1e-4;
 
 /// The text-feedback planner.
 #[derive(Default)]
@@ -529,7 +532,16 @@ impl TextFeedback {
                 *p /= total;
             }
         }
-        if let Some((w, _)) = worlds.first() {
+        // Worlds far less likely than the rest are let go.
+        worlds.retain(|(_, p)| *p >= MIN_WEIGHT);
+        // The belief: the likeliest world where the goal does not hold yet,
+        // if any (so the done form comes only when the goal holds in every
+        // world the lines allow), else the likeliest.
+        if let Some((w, _)) = worlds
+            .iter()
+            .find(|(w, _)| !holds(req.goal, w))
+            .or(worlds.first())
+        {
             self.belief = Some(w.clone());
         }
         self.worlds = Some(worlds);
