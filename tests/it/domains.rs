@@ -514,3 +514,74 @@ fn a_first_operand_guarded_by_its_when_checks_clean() {
     );
     assert_eq!(bad.errors.len(), 1, "{:?}", bad.errors);
 }
+
+/// `text_feedback` believes what every line it has read allows: on the
+/// warehouse with only the `shelves` line after each step (no success
+/// line), a pallet that slid off a shelf just filled shows only in that
+/// line's lists. With the channel on, the planner drops the worlds where
+/// the pallet stayed, fetches it from the dock again and every episode
+/// succeeds; with the channel off, the same seeds play the same steps up
+/// to the slide, and the planner, believing the pallet on the shelf,
+/// finishes with the goal undone.
+#[test]
+fn text_feedback_recovers_from_a_slide_only_a_declared_channel_shows() {
+    use monologue::internals::source::{FileId, Span};
+    use monologue::internals::spec::de::Spanned;
+    use monologue::internals::spec::types::VariantSpec;
+    let path = Path::new("tests/fixtures/warehouse/fill_the_shelves.yaml");
+    let compile = |feedback: &[&str]| {
+        let variant = VariantSpec {
+            feedback: Some(
+                feedback
+                    .iter()
+                    .map(|c| Spanned::new(Span::new(FileId(0), 0, 0), c.to_string()))
+                    .collect(),
+            ),
+            disturbances: None,
+        };
+        Compiler::new()
+            .compile_task_with(path, None, &variant)
+            .unwrap()
+    };
+    let (with, without) = (compile(&["shelves"]), compile(&[]));
+    let cfg = planner(PlannerType::TextFeedback);
+    let dir = tmp("belief-slide");
+    // The acts up to and including the first that did not go as planned.
+    let first_surprise = |t: &monologue::internals::record::Transcript| -> Vec<String> {
+        let mut acts = vec![];
+        for e in t.events.iter().filter(|e| e.kind == "act") {
+            acts.push(format!("{:?}", e.data));
+            if e.data["ok"] == false {
+                break;
+            }
+        }
+        acts
+    };
+    let mut recovered = 0;
+    for seed in 0..20 {
+        let on = record(&with, seed, &cfg, &dir.join(format!("on-{seed}.jsonl")));
+        let o = on.outcome.as_ref().unwrap();
+        assert!(o.success, "seed {seed}, with the channel: {o:?}");
+        assert!(on.events.iter().all(|e| e.kind != "success"));
+        let acts = first_surprise(&on);
+        let slid = acts
+            .last()
+            .is_some_and(|a| a.contains("slid off the shelf"));
+        if !slid {
+            continue;
+        }
+        let off = record(&without, seed, &cfg, &dir.join(format!("off-{seed}.jsonl")));
+        assert_eq!(
+            first_surprise(&off),
+            acts,
+            "seed {seed}: the same steps up to the slide"
+        );
+        let o = off.outcome.as_ref().unwrap();
+        assert!(!o.success, "seed {seed}, without the channel: {o:?}");
+        recovered += 1;
+    }
+    assert!(
+        recovered >= 3,
+        "only {recovered} seeds of 0..20 had a slide as the first surprise"
+    );
+}
