@@ -3,14 +3,13 @@
 //! what is still to do, each rendered in the task's format.
 
 use super::GiveUp;
-use super::search::{PlanCache, holds, plan};
+use super::search::{PlanCache, holds};
 use crate::compile::CompiledTask;
 use crate::env::world::{Support, World};
 use crate::env::{Action, Environment};
 use crate::lang::expr::Expr;
 use crate::lang::pattern::SlotType;
 use crate::prompt::pattern::{Data, render};
-use crate::spec::types::SearchSpec;
 
 /// Sub-goal sentences for the supports that changed between two worlds
 /// (with `negated`, each saying it does not hold yet).
@@ -36,21 +35,43 @@ pub fn goal_sentences(
         .collect()
 }
 
-/// Text for a non-action planned kind (a goal list or a thought), given the
-/// world the planner believes in, the goal and the planned end state (a
-/// give-up when no plan reaches the goal).
-pub fn other_text(
-    task: &CompiledTask,
-    kind: usize,
+/// The plan the cache follows from `belief` (searched for only when the
+/// cache has none from there) and the world it ends in.
+fn planned(
+    model: &dyn Environment,
     belief: &World,
     goal: &Expr,
+    cache: &mut PlanCache,
+) -> Result<(Vec<Action>, World), GiveUp> {
+    cache.next(model, belief, goal)?;
+    let actions = cache.rest();
+    let mut end = belief.clone();
+    for a in &actions {
+        match model.model(&end, a) {
+            Ok(next) => end = next,
+            Err(_) => break,
+        }
+    }
+    Ok((actions, end))
+}
+
+/// Text for a non-action planned kind (a goal list or a thought), given the
+/// world the planner believes in, the goal and the plan the cache follows
+/// (the one the next action line will come from; a give-up when no plan
+/// reaches the goal). A thought names the sub-goals the plan still has to
+/// make true; when the format has no sentence for them (a location without
+/// a relation pattern, a declared fact), it names the plan's next actions.
+pub fn other_text(
+    req: &super::PlanRequest,
+    belief: &World,
     start: &World,
-    model: &dyn Environment,
-    search: &SearchSpec,
+    cache: &mut PlanCache,
 ) -> Result<String, GiveUp> {
+    let (task, kind, model, goal) = (req.task, req.kind, req.env, req.goal);
     let fmt = &task.format.format;
     let k = &fmt.kinds[kind];
-    let planned = Some(plan(model, belief, goal, search)?.1);
+    let (actions, end) = planned(model, belief, goal, cache)?;
+    let planned = Some(end);
     for f in &k.forms {
         let slots: Vec<_> = f.pattern.slots().collect();
         let text = match slots.as_slice() {
@@ -70,7 +91,17 @@ pub fn other_text(
             // Free text: what is still to do.
             [s] if !holds(goal, belief) => {
                 let end = planned.clone().unwrap_or_else(|| belief.clone());
-                let todo = goal_sentences(task, belief, &end, true);
+                let mut todo = goal_sentences(task, belief, &end, true);
+                if todo.is_empty()
+                    && let Some(act) = fmt.roles.action
+                {
+                    todo = actions
+                        .iter()
+                        .filter_map(|a| task.action_text(act, &[], a))
+                        .map(|t| t.trim().to_string())
+                        .filter(|t| !t.is_empty())
+                        .collect();
+                }
                 let mut data = Data::new();
                 data.insert(
                     s.name.clone(),
@@ -104,7 +135,7 @@ pub fn next_text(
 ) -> Result<String, GiveUp> {
     let (task, kind, model, goal) = (req.task, req.kind, req.env, req.goal);
     if task.format.format.roles.action != Some(kind) {
-        return other_text(task, kind, belief, goal, start, model, &cache.search);
+        return other_text(req, belief, start, cache);
     }
     let action = match cache.next(model, belief, goal)? {
         Some(a) => a,

@@ -235,6 +235,14 @@ impl PlanCache {
     }
 }
 
+impl PlanCache {
+    /// The actions of the plan still to do from the world of the last
+    /// [`PlanCache::next`] (none when the goal held there).
+    pub fn rest(&self) -> Vec<Action> {
+        self.steps.iter().map(|(_, a)| a.clone()).collect()
+    }
+}
+
 /// What a search may spend, from the planner file's numbers.
 struct Limits {
     started: Instant,

@@ -585,3 +585,38 @@ fn text_feedback_recovers_from_a_slide_only_a_declared_channel_shows() {
         "only {recovered} seeds of 0..20 had a slide as the first surprise"
     );
 }
+
+/// A thought comes from the plan the next action line follows, not from a
+/// search of its own: on the warehouse (no relation sentences for the
+/// shelves) each thought lists the plan's actions, the first of them the
+/// action line written next, and the last thought says nothing is left.
+#[test]
+fn text_feedback_thinks_the_plan_it_follows() {
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/warehouse/think_the_shelves.yaml"))
+        .unwrap();
+    let cfg = planner(PlannerType::TextFeedback);
+    let dir = tmp("belief-think");
+    for seed in 0..5 {
+        let t = record(&task, seed, &cfg, &dir.join(format!("{seed}.jsonl")));
+        assert!(t.outcome.as_ref().unwrap().success, "seed {seed}");
+        let planned: Vec<&monologue::Event> = t
+            .events
+            .iter()
+            .filter(|e| e.kind == "thought" || e.kind == "action")
+            .collect();
+        for w in planned.windows(2) {
+            if w[0].kind != "thought" || w[1].form.as_deref() == Some("finish") {
+                continue;
+            }
+            let thought = w[0].data["thought"].as_str().unwrap();
+            let next = w[1].text.split_once(". ").unwrap().1.trim();
+            assert!(
+                thought.starts_with(next),
+                "seed {seed}: {thought:?} then {next:?}"
+            );
+        }
+        let last = planned.iter().rev().find(|e| e.kind == "thought").unwrap();
+        assert_eq!(last.form.as_deref(), Some("none"), "seed {seed}");
+    }
+}
