@@ -24,8 +24,14 @@ use crate::lang::evaluator::Value;
 use crate::prompt::pattern::{Data, render};
 use crate::record::ACT;
 use crate::record::Event;
-use crate::spec::types::SearchSpec;
+use crate::spec::types::{Backend, SearchSpec};
 use indexmap::IndexMap;
+
+/// Why `text_feedback` does not play a process env.
+pub const NO_MODEL: &str = "text_feedback plans on the env's model, and a process env has none \
+(its state is the program's, and its valid actions do not say what they do), so there is no \
+prompt-only baseline for it: use the env's expert (`--planner specs/planners/oracle.yaml`) or \
+an LLM planner";
 
 /// Most worlds the belief keeps (the likeliest, when more are consistent).
 pub const MAX_WORLDS: usize = 64;
@@ -329,6 +335,9 @@ fn relocate(belief: &mut World, seen: &[String]) {
 
 impl Planner for TextFeedback {
     fn complete(&mut self, req: &PlanRequest) -> Result<Completion, PlannerError> {
+        if req.task.env.spec.backend == Backend::Process {
+            return Err(PlannerError::Unsupported(NO_MODEL.into()));
+        }
         if self.belief.is_none() {
             let mut belief = req.env.world().clone();
             if let Some(seen) = opening_objects(req.events) {

@@ -51,6 +51,29 @@ fn the_oracle_plays_the_experts_line_and_replays() {
     monologue::close_processes();
 }
 
+/// `text_feedback` plans on an env's model, and a process env has none: it
+/// says so and the episode ends as a planner error, never with a `done`
+/// line written at once.
+#[test]
+fn text_feedback_refuses_a_process_env_with_a_reason() {
+    let dir = tmp("process-text-feedback");
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/process/guess.yaml"))
+        .unwrap();
+    let cfg = common::planner(monologue::internals::spec::types::PlannerType::TextFeedback);
+    let t = common::record(&task, 0, &cfg, &dir.join("g0.jsonl"));
+    let o = t.outcome.as_ref().unwrap();
+    assert_eq!(o.reason, EndReason::PlannerError, "{o:?}");
+    assert!(
+        o.detail
+            .as_deref()
+            .is_some_and(|d| d.contains("process env has none") && d.contains("oracle")),
+        "{o:?}"
+    );
+    assert!(t.events.iter().all(|e| e.kind != "act"), "{:?}", t.events);
+    monologue::close_processes();
+}
+
 #[test]
 fn a_recorded_replay_needs_no_program() {
     let dir = tmp("process-norun");
