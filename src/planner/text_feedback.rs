@@ -13,6 +13,14 @@
 //! thought to rest). After the first call it never reads the true world: the
 //! belief changes only through the actions it chose and the feedback it was
 //! shown.
+//!
+//! When the prompt shows a channel the env declares (an expression over the
+//! state), the belief is a weighted set of worlds ([`TextFeedback::track`]):
+//! each action takes every world to the outcomes the env enumerates for it
+//! (`Environment::outcomes`), and each line drops the worlds whose reading of
+//! its channel (`Environment::reading`) the format renders differently. It
+//! plans on the likeliest world where the goal does not hold yet. Process
+//! envs have no model to plan on: it refuses them with [`NO_MODEL`].
 
 use super::lines::next_text;
 use super::search::{PlanCache, holds};
