@@ -15,7 +15,7 @@
 //! shown.
 //!
 //! When the prompt shows a channel the env declares (an expression over the
-//! state), the belief is a weighted set of worlds ([`TextFeedback::track`]):
+//! state), the belief is a weighted set of worlds (`TextFeedback::track`):
 //! each action takes every world to the outcomes the env enumerates for it
 //! (`Environment::outcomes`), and each line drops the worlds whose reading of
 //! its channel (`Environment::reading`) the format renders differently. It
