@@ -138,6 +138,17 @@ impl GiveUp {
     }
 }
 
+impl From<GiveUp> for PlannerError {
+    /// A search that ended without a plan: a give-up, except when the
+    /// planner itself failed ([`GiveUpReason::Failed`]), which is an error.
+    fn from(g: GiveUp) -> PlannerError {
+        match g.why {
+            GiveUpReason::Failed(why) => PlannerError::Server(why),
+            _ => PlannerError::GaveUp(g),
+        }
+    }
+}
+
 impl std::fmt::Display for GiveUp {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let why = match &self.why {

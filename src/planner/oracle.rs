@@ -37,10 +37,7 @@ impl Planner for Oracle {
             Some(t) => t,
             None => {
                 let world = req.env.world();
-                next_text(req, world, world, &mut self.cache).map_err(|g| match g.why {
-                    super::GiveUpReason::Failed(why) => PlannerError::Server(why),
-                    _ => PlannerError::GaveUp(g),
-                })?
+                next_text(req, world, world, &mut self.cache).map_err(PlannerError::from)?
             }
         };
         Ok(Completion {

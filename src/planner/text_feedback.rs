@@ -377,7 +377,7 @@ impl Planner for TextFeedback {
             return Err(PlannerError::Unsupported("no belief".into()));
         };
         // Its plan holds while what it believes comes out as planned.
-        let text = next_text(req, belief, start, &mut self.cache).map_err(PlannerError::GaveUp)?;
+        let text = next_text(req, belief, start, &mut self.cache).map_err(PlannerError::from)?;
         Ok(Completion {
             text,
             attempts: 1,
@@ -556,7 +556,7 @@ impl TextFeedback {
         // world the lines allow), else the likeliest.
         if let Some((w, _)) = worlds
             .iter()
-            .find(|(w, _)| !holds(req.goal, w))
+            .find(|(w, _)| !matches!(holds(req.goal, w), Ok(true)))
             .or(worlds.first())
         {
             self.belief = Some(w.clone());
