@@ -29,6 +29,8 @@ use std::collections::HashMap;
 pub struct PredicateSig {
     pub name: String,
     pub params: Vec<Param>,
+    /// A declared number (an integer), not a condition.
+    pub int: bool,
 }
 
 impl PredicateSig {
@@ -37,6 +39,7 @@ impl PredicateSig {
         PredicateSig {
             name: p.name.clone(),
             params: p.param_kinds(),
+            int: false,
         }
     }
 
@@ -45,6 +48,7 @@ impl PredicateSig {
         PredicateSig {
             name: name.to_string(),
             params: params.into_iter().map(Param::of).collect(),
+            int: false,
         }
     }
 }
@@ -149,6 +153,14 @@ impl<'a> Scope<'a> {
         s.skills = skills;
         s.predicates = vocab.predicates.iter().map(PredicateSig::of).collect();
         s.predicates.extend(fact_sigs(vocab));
+        for (name, d) in &vocab.numbers {
+            let mut sig = PredicateSig::typed(name, d.params.iter().map(|(_, t)| *t));
+            sig.int = true;
+            s.predicates.push(sig);
+            if d.params.is_empty() {
+                s.vars.insert(name.clone(), Ty::Int);
+            }
+        }
         s
     }
 
@@ -257,8 +269,8 @@ impl<'a> Scope<'a> {
 
     /// The type of a call of `name` with arguments of these types.
     pub(super) fn call_ty(&self, name: &str, args: &[Ty]) -> Ty {
-        if self.predicates.iter().any(|p| p.name == name) {
-            return Ty::Bool;
+        if let Some(p) = self.predicates.iter().find(|p| p.name == name) {
+            return if p.int { Ty::Int } else { Ty::Bool };
         }
         if let Some(f) = self.funcs.iter().find(|f| f.name == name) {
             return kind_ty(f.returns, args);

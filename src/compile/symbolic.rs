@@ -18,6 +18,11 @@ use crate::source::Span;
 use crate::spec::Spanned;
 use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec, SkillArg};
 use crate::spec::yaml::Node;
+use super::types::Ty;
+
+/// Most values one number's range may have (the grounded planner gives
+/// each number one variable with one value per integer of its range).
+pub const MAX_NUMBER_RANGE: i64 = 1000;
 
 impl Compiler {
     /// A skill's `fails` reasons: conditions checked as preconditions are,
@@ -119,11 +124,7 @@ impl Compiler {
                 .pre
                 .as_ref()
                 .and_then(|p| self.condition(p, &scope, "a precondition", diags));
-            let effects = a
-                .effects
-                .iter()
-                .filter_map(|e| self.effect(e, &scope, vocab, diags))
-                .collect();
+            let effects = self.effects(&a.effects, &scope, vocab, pre.as_ref(), diags);
             let fails = self.fail_cases(skill, a, node, &params, &scope, diags);
             model.actions.insert(
                 skill.clone(),
@@ -136,11 +137,7 @@ impl Compiler {
             );
         }
         let world = world_scope(vocab, spec);
-        model.start = spec
-            .start
-            .iter()
-            .filter_map(|e| self.effect(e, &world, vocab, diags))
-            .collect();
+        model.start = self.effects(&spec.start, &world, vocab, None, diags);
         for (i, d) in spec.policy.disturbances.iter().enumerate() {
             if d.event.is_some() {
                 continue;
@@ -173,11 +170,7 @@ impl Compiler {
                 .when
                 .as_ref()
                 .and_then(|w| self.condition(w, &scope, "a rule's `when`", diags));
-            let effects: Vec<Effect> = d
-                .effects
-                .iter()
-                .filter_map(|e| self.effect(e, &scope, vocab, diags))
-                .collect();
+            let effects = self.effects(&d.effects, &scope, vocab, when.as_ref(), diags);
             if d.effects.is_empty() {
                 let span = node_at(node, &["policy", "disturbances"])
                     .map(|n| n.span)
@@ -211,7 +204,9 @@ impl Compiler {
         Some(model)
     }
 
-    /// Facts have new names and parameters of known types.
+    /// Facts and numbers have new names and parameters that name things
+    /// (a fact is true or false of names; an integer is a number's value,
+    /// not a fact's argument); a number's range is a range.
     fn check_fact_names(
         &self,
         spec: &EnvSpec,
@@ -219,30 +214,89 @@ impl Compiler {
         vocab: &Vocab,
         diags: &mut Vec<Diagnostic>,
     ) {
-        for name in spec.facts.keys() {
+        let naming = [
+            ArgType::Object,
+            ArgType::Location,
+            ArgType::Place,
+            ArgType::Drawer,
+            ArgType::Color,
+        ];
+        let params = spec
+            .facts
+            .iter()
+            .map(|(n, p)| ("facts", n, p))
+            .chain(spec.numbers.iter().map(|(n, d)| ("numbers", n, &d.params)));
+        for (section, name, ps) in params {
+            for (param, t) in ps {
+                if naming.contains(t) {
+                    continue;
+                }
+                let span = node_at(node, &[section, name, param])
+                    .or_else(|| node_at(node, &[section, name, "params", param]))
+                    .map(|n| n.span)
+                    .unwrap_or(node.span);
+                let what = if section == "facts" { "fact" } else { "number" };
+                diags.push(
+                    self.diag(
+                        span,
+                        format!(
+                            "parameter `{param}` of {what} `{name}` is typed `{}`: {what} parameters name things (object, location, place, drawer, color)",
+                            t.name()
+                        ),
+                    )
+                    .with_hint(if t == &ArgType::Int {
+                        format!("an integer that changes is a number: `numbers: {{{name}: {{range: [0, 10]}}}}`, read as `{name}`, changed by `set {name} to {name} + 1`")
+                    } else {
+                        "type it object, location, place, drawer or color".to_string()
+                    }),
+                );
+            }
+        }
+        for (name, d) in &spec.numbers {
+            let [lo, hi] = d.range.value;
+            if lo > hi || hi - lo > MAX_NUMBER_RANGE {
+                diags.push(
+                    self.diag(
+                        d.range.span,
+                        format!(
+                            "number `{name}` has the range {lo}..{hi}: it needs a low end at most its high end, and at most {} values",
+                            MAX_NUMBER_RANGE + 1
+                        ),
+                    )
+                    .with_hint("write `range: [LOW, HIGH]`, e.g. `range: [0, 10]`"),
+                );
+            }
+        }
+        let names = spec
+            .facts
+            .keys()
+            .map(|n| ("fact", "facts", n))
+            .chain(spec.numbers.keys().map(|n| ("number", "numbers", n)));
+        for (what, section, name) in names {
             let clash = WORLD_FUNCTIONS.iter().any(|f| f.name == name)
                 || vocab.predicates.iter().any(|p| &p.name == name)
                 || kind_functions(vocab).contains(name)
-                || is_world_var(vocab, name);
+                || is_world_var(vocab, name)
+                || (what == "number" && vocab.facts.contains_key(name));
             let ident = name
                 .chars()
                 .next()
                 .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
                 && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
             if clash || !ident {
-                let span = key_at(node, &["facts", name])
+                let span = key_at(node, &[section, name])
                     .map(|n| n.span)
                     .unwrap_or(node.span);
                 diags.push(
                     self.diag(
                         span,
                         if clash {
-                            format!("fact `{name}` has the name of a built-in function, a predicate or a world name")
+                            format!("{what} `{name}` has the name of a built-in function, a predicate, a fact or a world name")
                         } else {
-                            format!("fact `{name}` is not a name the expression language can call")
+                            format!("{what} `{name}` is not a name the expression language can call")
                         },
                     )
-                    .with_hint("name facts with letters, digits and `_`, unlike anything built in"),
+                    .with_hint(format!("name {section} with letters, digits and `_`, unlike anything built in")),
                 );
             }
         }
@@ -283,6 +337,7 @@ impl Compiler {
     fn refuse_symbolic_sections(&self, spec: &EnvSpec, node: &Node, diags: &mut Vec<Diagnostic>) {
         let used = [
             ("facts", !spec.facts.is_empty()),
+            ("numbers", !spec.numbers.is_empty()),
             ("actions", !spec.actions.is_empty()),
             ("start", !spec.start.is_empty()),
         ];
@@ -378,6 +433,38 @@ impl Compiler {
         self.checked(s, scope, Want::Value, diags)
     }
 
+    /// A list of effects, parsed and checked; `guard` is the condition
+    /// that holds when they start (a precondition, a rule's `when`), which
+    /// may bound what a `set` writes.
+    fn effects(
+        &self,
+        list: &[Spanned<String>],
+        scope: &Scope,
+        vocab: &Vocab,
+        guard: Option<&Expr>,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Vec<Effect> {
+        let mut bounds = Bounds::default();
+        if let Some(g) = guard {
+            bounds.add(g);
+        }
+        let mut out = vec![];
+        for s in list {
+            let before = diags.len();
+            let Some(e) = self.effect(s, scope, vocab, diags) else {
+                bounds.changed(None);
+                continue;
+            };
+            if diags.len() == before {
+                let mut errs = vec![];
+                check_set_bounds(&e, &s.value, vocab, &mut bounds, &mut errs);
+                diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
+            }
+            out.push(e);
+        }
+        out
+    }
+
     /// An effect, parsed and checked.
     fn effect(
         &self,
@@ -389,7 +476,7 @@ impl Compiler {
         let e = match effect::parse(&s.value) {
             Ok(e) => e,
             Err(e) => {
-                diags.push(self.lang_diag_s(s, e.hint("an effect is `hold X`, `put X on|in|at P`, `robot at L`, `add fact(...)`, `del fact(...)` or `when COND: EFFECT`")));
+                diags.push(self.lang_diag_s(s, e.hint("an effect is `hold X`, `put X on|in|at P`, `robot at L`, `add fact(...)`, `del fact(...)`, `set number to VALUE` or `when COND: EFFECT`")));
                 return None;
             }
         };
@@ -408,6 +495,26 @@ fn check_effect(e: &Effect, scope: &Scope, vocab: &Vocab, errs: &mut Vec<LangErr
     match e {
         Effect::Add(f) | Effect::Del(f) => {
             match vocab.facts.get(&f.name) {
+                None if vocab.numbers.contains_key(&f.name) => {
+                    let what = if matches!(e, Effect::Add(_)) {
+                        "add"
+                    } else {
+                        "del"
+                    };
+                    errs.push(
+                        LangError::new(
+                            format!(
+                                "`{what}` names `{}`, which is a number, not a fact",
+                                f.name
+                            ),
+                            f.span,
+                        )
+                        .hint(format!(
+                            "give it a value: `set {} to ...`",
+                            f.name
+                        )),
+                    );
+                }
                 None => {
                     let valid: Vec<&str> = vocab.facts.keys().map(String::as_str).collect();
                     let what = if matches!(e, Effect::Add(_)) {
@@ -442,6 +549,59 @@ fn check_effect(e: &Effect, scope: &Scope, vocab: &Vocab, errs: &mut Vec<LangErr
             for a in &f.args {
                 errs.extend(check_expr(a, scope, Want::Value));
             }
+        }
+        Effect::Set(f, value) => {
+            match vocab.numbers.get(&f.name) {
+                None => {
+                    let valid: Vec<&str> = vocab.numbers.keys().map(String::as_str).collect();
+                    errs.push(
+                        LangError::new(
+                            format!("`set` names `{}`, which is not a declared number", f.name),
+                            f.span,
+                        )
+                        .hint(if vocab.facts.contains_key(&f.name) {
+                            format!("`{}` is a fact (true or false): `add` or `del` it", f.name)
+                        } else if valid.is_empty() {
+                            "declare it under `numbers:` (name -> `{range: [LOW, HIGH]}`)"
+                                .to_string()
+                        } else {
+                            names_hint(&f.name, "numbers", &valid)
+                        }),
+                    );
+                }
+                Some(d) if d.params.len() != f.args.len() => errs.push(LangError::new(
+                    format!(
+                        "number `{}` takes {} argument{}, found {}",
+                        f.name,
+                        d.params.len(),
+                        if d.params.len() == 1 { "" } else { "s" },
+                        f.args.len()
+                    ),
+                    f.span,
+                )),
+                Some(_) => {}
+            }
+            for a in &f.args {
+                errs.extend(check_expr(a, scope, Want::Value));
+            }
+            let found = check_expr(value, scope, Want::Value);
+            if found.is_empty() {
+                let t = scope.infer(value, &mut vec![]);
+                if t != Ty::Int {
+                    errs.push(
+                        LangError::new(
+                            format!(
+                                "`set {}` needs an integer, but this is {}",
+                                f.name,
+                                ty_words(&t)
+                            ),
+                            value.span,
+                        )
+                        .hint("a number's value is built from integers, numbers, `count(...)` and `+` / `-`"),
+                    );
+                }
+            }
+            errs.extend(found);
         }
         Effect::When(c, then) => {
             errs.extend(check_expr(c, scope, Want::Condition("an effect's `when`")));
@@ -515,4 +675,235 @@ fn check_first_operands(
 /// facts (arguments are added per skill or rule).
 fn world_scope<'v>(vocab: &'v Vocab, spec: &EnvSpec) -> Scope<'v> {
     Scope::world(vocab, spec.skills.keys().cloned().collect())
+}
+
+/// An integer's type in words, for messages.
+fn ty_words(t: &Ty) -> &'static str {
+    match t {
+        Ty::Bool => "a condition",
+        Ty::Int => "an integer",
+        Ty::Num => "a number that need not be whole",
+        Ty::Text(_) => "a name or text",
+        Ty::List(_) => "a list",
+        Ty::Record(_) => "a record",
+        Ty::None => "none",
+        Ty::Any => "a value whose type check cannot know",
+    }
+}
+
+/// What the conditions that hold before an effect say about integer
+/// expressions: the expression's canonical text -> the lowest and highest
+/// value it can have (`None`: unbounded that way).
+#[derive(Default)]
+struct Bounds {
+    known: Vec<(String, Option<i64>, Option<i64>)>,
+}
+
+impl Bounds {
+    /// Adds what a condition's conjuncts `X < k`, `X <= k`, `X > k`,
+    /// `X >= k`, `X == k` (or `k < X`, ...) say about `X`.
+    fn add(&mut self, c: &Expr) {
+        match &c.kind {
+            ExprKind::And(items) => items.iter().for_each(|i| self.add(i)),
+            ExprKind::Cmp(op, a, b) => {
+                let (x, k, op) = match (&a.kind, &b.kind) {
+                    (_, ExprKind::Lit(Lit::Int(k))) => (a, *k, *op),
+                    (ExprKind::Lit(Lit::Int(k)), _) => (
+                        b,
+                        *k,
+                        match op {
+                            CmpOp::Lt => CmpOp::Gt,
+                            CmpOp::Le => CmpOp::Ge,
+                            CmpOp::Gt => CmpOp::Lt,
+                            CmpOp::Ge => CmpOp::Le,
+                            o => *o,
+                        },
+                    ),
+                    _ => return,
+                };
+                let (lo, hi) = match op {
+                    CmpOp::Lt => (None, k.checked_sub(1)),
+                    CmpOp::Le => (None, Some(k)),
+                    CmpOp::Gt => (k.checked_add(1), None),
+                    CmpOp::Ge => (Some(k), None),
+                    CmpOp::Eq => (Some(k), Some(k)),
+                    _ => return,
+                };
+                if let Some(text) = canon(x) {
+                    self.known.push((text, lo, hi));
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// An effect changed the state: what it may have changed is no longer
+    /// bounded (`Some(n)`: only the number `n` changed; `None`: anything).
+    fn changed(&mut self, number: Option<&str>) {
+        match number {
+            None => self.known.clear(),
+            Some(n) => self.known.retain(|(t, _, _)| !mentions(t, n)),
+        }
+    }
+
+    /// The bounds of an expression's canonical text.
+    fn of(&self, text: &str) -> (Option<i64>, Option<i64>) {
+        let mut out: (Option<i64>, Option<i64>) = (None, None);
+        for (t, lo, hi) in &self.known {
+            if t == text {
+                out.0 = out.0.max(*lo);
+                out.1 = match (out.1, hi) {
+                    (Some(a), Some(b)) => Some(a.min(*b)),
+                    (a, b) => a.or(*b),
+                };
+            }
+        }
+        out
+    }
+}
+
+/// Whether a canonical text names `n` (as a whole identifier).
+fn mentions(text: &str, n: &str) -> bool {
+    text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .any(|w| w == n)
+}
+
+/// An integer expression's canonical text (names, calls, fields and
+/// literals; `None` for anything else), so a guard and an effect written
+/// differently (spaces, quotes) still match.
+fn canon(e: &Expr) -> Option<String> {
+    Some(match &e.kind {
+        ExprKind::Var(n) => n.clone(),
+        ExprKind::Lit(Lit::Int(i)) => i.to_string(),
+        ExprKind::Lit(Lit::Str(s)) => format!("'{}'", s.to_ascii_lowercase()),
+        ExprKind::Lit(Lit::None) => "none".into(),
+        ExprKind::Field(b, f) => format!("{}.{f}", canon(b)?),
+        ExprKind::Call(n, args) => format!(
+            "{n}({})",
+            args.iter().map(canon).collect::<Option<Vec<_>>>()?.join(",")
+        ),
+        _ => return None,
+    })
+}
+
+/// The lowest and highest value an integer expression can have, given
+/// what `bounds` knows and the declared numbers' ranges.
+fn interval(e: &Expr, vocab: &Vocab, bounds: &Bounds) -> (Option<i64>, Option<i64>) {
+    use crate::lang::expr::ArithOp;
+    match &e.kind {
+        ExprKind::Lit(Lit::Int(k)) => (Some(*k), Some(*k)),
+        ExprKind::Arith(op, a, b) => {
+            let (x, y) = (interval(a, vocab, bounds), interval(b, vocab, bounds));
+            let f = |p: Option<i64>, q: Option<i64>, add: bool| match (p, q) {
+                (Some(p), Some(q)) => {
+                    if add {
+                        p.checked_add(q)
+                    } else {
+                        p.checked_sub(q)
+                    }
+                }
+                _ => None,
+            };
+            match op {
+                ArithOp::Add => (f(x.0, y.0, true), f(x.1, y.1, true)),
+                ArithOp::Sub => (f(x.0, y.1, false), f(x.1, y.0, false)),
+            }
+        }
+        _ => {
+            let declared = match &e.kind {
+                ExprKind::Var(n) => vocab
+                    .numbers
+                    .get(n)
+                    .filter(|d| d.params.is_empty())
+                    .map(|d| (Some(d.lo), Some(d.hi))),
+                ExprKind::Call(n, args) if matches!(n.as_str(), "count" | "len") && args.len() == 1 => {
+                    Some((Some(0), None))
+                }
+                ExprKind::Call(n, args) => vocab
+                    .numbers
+                    .get(n)
+                    .filter(|d| d.params.len() == args.len())
+                    .map(|d| (Some(d.lo), Some(d.hi))),
+                _ => None,
+            }
+            .unwrap_or((None, None));
+            let guarded = canon(e).map_or((None, None), |t| bounds.of(&t));
+            (
+                declared.0.max(guarded.0),
+                match (declared.1, guarded.1) {
+                    (Some(a), Some(b)) => Some(a.min(b)),
+                    (a, b) => a.or(b),
+                },
+            )
+        }
+    }
+}
+
+/// The one number an effect changes (`None`: it may change anything).
+fn changed_number(e: &Effect) -> Option<&str> {
+    match e {
+        Effect::Set(f, _) => Some(&f.name),
+        Effect::When(_, then) => changed_number(then),
+        _ => None,
+    }
+}
+
+/// Every `set` keeps its number within its range in every state the
+/// effect can run in: the value's bounds (literals, numbers' ranges, and
+/// what the precondition or an enclosing `when` says) lie in the range.
+/// `bounds` is what holds before the effect; the effect updates it.
+fn check_set_bounds(
+    e: &Effect,
+    src: &str,
+    vocab: &Vocab,
+    bounds: &mut Bounds,
+    errs: &mut Vec<LangError>,
+) {
+    match e {
+        Effect::When(c, then) => {
+            let outer = bounds.known.clone();
+            bounds.add(c);
+            check_set_bounds(then, src, vocab, bounds, errs);
+            // The `when`'s own bounds end with it; what the inner effect
+            // changed is no longer bounded.
+            bounds.known = outer;
+            bounds.changed(changed_number(then));
+        }
+        Effect::Set(f, value) => {
+            if let Some(d) = vocab.numbers.get(&f.name) {
+                let (lo, hi) = interval(value, vocab, bounds);
+                let written = src.get(value.span.0..value.span.1).unwrap_or("the value");
+                let target = src
+                    .get(f.span.0..value.span.0)
+                    .map(|t| t.trim_end().trim_end_matches("to").trim_end())
+                    .filter(|t| !t.is_empty())
+                    .unwrap_or(f.name.as_str());
+                let below = lo.is_none_or(|x| x < d.lo);
+                let above = hi.is_none_or(|x| x > d.hi);
+                if below || above {
+                    let reach = match (below, above, lo, hi) {
+                        (true, _, Some(x), _) => format!("can be {x}"),
+                        (false, true, _, Some(x)) => format!("can be {x}"),
+                        (true, _, None, _) => "has no lowest value check can see".to_string(),
+                        _ => "has no highest value check can see".to_string(),
+                    };
+                    errs.push(
+                        LangError::new(
+                            format!(
+                                "`set {target}` may leave its range {}..{}: `{written}` {reach} here",
+                                d.lo, d.hi
+                            ),
+                            value.span,
+                        )
+                        .hint(format!(
+                            "bound it where the effect runs: in the precondition (or the rule's `when`, or `when COND:` around the effect) say what keeps `{written}` within {}..{}, e.g. `{target} < {}` before `{target} + 1`; a precondition bounds only effects before any other change",
+                            d.lo, d.hi, d.hi
+                        )),
+                    );
+                }
+            }
+            bounds.changed(Some(&f.name));
+        }
+        _ => bounds.changed(None),
+    }
 }

@@ -49,9 +49,22 @@ pub struct Vocab {
     pub predicates: Vec<Predicate>,
     /// A symbolic env's declared facts: name -> typed parameters.
     pub facts: IndexMap<String, Vec<(String, crate::spec::types::ArgType)>>,
+    /// A symbolic env's bounded integers: name -> typed parameters and range.
+    pub numbers: IndexMap<String, NumberDecl>,
     /// A symbolic env's compiled skills, start, rules and channels (the
     /// compiler fills this in).
     pub symbolic: Option<std::sync::Arc<symbolic::Model>>,
+}
+
+/// A bounded integer an env file declares.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NumberDecl {
+    /// Parameters, in call order.
+    pub params: Vec<(String, crate::spec::types::ArgType)>,
+    /// Lowest value (where every value starts).
+    pub lo: i64,
+    /// Highest value.
+    pub hi: i64,
 }
 
 /// A predicate an env file defines: a named condition with parameters.
@@ -140,6 +153,20 @@ impl Vocab {
                 .facts
                 .iter()
                 .map(|(n, p)| (n.clone(), p.iter().map(|(k, t)| (k.clone(), *t)).collect()))
+                .collect(),
+            numbers: env
+                .numbers
+                .iter()
+                .map(|(n, d)| {
+                    (
+                        n.clone(),
+                        NumberDecl {
+                            params: d.params.iter().map(|(k, t)| (k.clone(), *t)).collect(),
+                            lo: d.range.value[0],
+                            hi: d.range.value[1],
+                        },
+                    )
+                })
                 .collect(),
             symbolic: None,
             backend: env.backend,
@@ -838,6 +865,7 @@ pub(crate) mod tests {
             channels: IndexMap::new(),
             predicates: vec![],
             facts: IndexMap::new(),
+            numbers: IndexMap::new(),
             symbolic: None,
         }
     }

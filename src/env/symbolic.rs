@@ -311,6 +311,25 @@ fn apply(w: &mut World, e: &Effect, locals: &[(String, Value)]) -> Result<(), En
                 .collect::<Result<Vec<_>, _>>()?;
             w.set_fact(&f.name, args, matches!(e, Effect::Add(_)));
         }
+        Effect::Set(f, value) => {
+            let args = f
+                .args
+                .iter()
+                .map(|a| name_of(a, w, locals))
+                .collect::<Result<Vec<_>, _>>()?;
+            let v = evaluator::eval_with(value, &mut Reading(w), locals).map_err(|e| {
+                EnvError::Inapplicable(format!("evaluating an effect: {}", e.message))
+            })?;
+            let Value::Int(v) = v else {
+                return Err(EnvError::Inapplicable(format!(
+                    "`set {}` needs an integer, found {}",
+                    f.name,
+                    v.type_name()
+                )));
+            };
+            w.set_number(&f.name, args, v)
+                .map_err(EnvError::Inapplicable)?;
+        }
         Effect::When(c, then) => {
             if truthy(c, w, locals)? {
                 apply(w, then, locals)?;

@@ -50,6 +50,9 @@ pub struct World {
     pub names: IndexMap<String, Value>,
     /// A symbolic env's declared facts that hold, sorted: (name, arguments).
     pub facts: Vec<(String, Vec<String>)>,
+    /// A symbolic env's declared numbers that are not at the low end of
+    /// their range, sorted: (name, arguments, value).
+    pub numbers: Vec<(String, Vec<String>, i64)>,
 }
 
 impl World {
@@ -71,6 +74,7 @@ impl World {
             open: vec![],
             names: IndexMap::new(),
             facts: vec![],
+            numbers: vec![],
         }
     }
 
@@ -95,6 +99,57 @@ impl World {
             self.facts.push((name.to_string(), args));
             self.facts.sort();
         }
+    }
+
+    /// A declared number's value (the low end of its range unless set;
+    /// `None`: no number of that name and arity).
+    pub fn number(&self, name: &str, args: &[&str]) -> Option<i64> {
+        let decl = self.vocab.numbers.get(name)?;
+        if decl.params.len() != args.len() {
+            return None;
+        }
+        Some(
+            self.numbers
+                .iter()
+                .find(|(n, a, _)| {
+                    n == name && a.iter().zip(args).all(|(x, y)| x.eq_ignore_ascii_case(y))
+                })
+                .map_or(decl.lo, |(_, _, v)| *v),
+        )
+    }
+
+    /// Sets a declared number; a value outside its range is refused with
+    /// the reason (the world is then unchanged).
+    pub fn set_number(&mut self, name: &str, args: Vec<String>, value: i64) -> Result<(), String> {
+        let Some(decl) = self.vocab.numbers.get(name) else {
+            return Err(format!("there is no number `{name}`"));
+        };
+        let shown = || {
+            if args.is_empty() {
+                name.to_string()
+            } else {
+                format!("{name}({})", args.join(", "))
+            }
+        };
+        if value < decl.lo || value > decl.hi {
+            return Err(format!(
+                "{} cannot be {value}: its range is {}..{}",
+                shown(),
+                decl.lo,
+                decl.hi
+            ));
+        }
+        let lo = decl.lo;
+        self.numbers.retain(|(n, a, _)| {
+            !(n == name
+                && a.len() == args.len()
+                && a.iter().zip(&args).all(|(x, y)| x.eq_ignore_ascii_case(y)))
+        });
+        if value != lo {
+            self.numbers.push((name.to_string(), args, value));
+            self.numbers.sort();
+        }
+        Ok(())
     }
 
     /// A scene object by name (case-insensitive).
@@ -421,6 +476,10 @@ impl World {
                 } else {
                     Value::None
                 }
+            }
+            (f, n) if self.vocab.numbers.get(f).is_some_and(|d| d.params.len() == n) => {
+                let names: Vec<&str> = args.iter().map(|a| a.as_name().unwrap_or("")).collect();
+                self.number(f, &names).map_or(Value::None, Value::Int)
             }
             (f, n) if self.vocab.facts.get(f).is_some_and(|p| p.len() == n) => {
                 let names: Vec<&str> = args.iter().map(|a| a.as_name().unwrap_or("")).collect();

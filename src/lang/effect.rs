@@ -40,6 +40,9 @@ pub enum Effect {
     Add(Fact),
     /// `del f(args)`: ... false.
     Del(Fact),
+    /// `set n(args) to VALUE`: a declared number takes the value (an
+    /// integer within its range).
+    Set(Fact, Expr),
     /// `when COND: EFFECT`.
     When(Expr, Box<Effect>),
 }
@@ -54,7 +57,7 @@ pub struct Fact {
 
 /// The effect forms, for messages and docs.
 pub const EFFECT_WORDS: &[&str] = &[
-    "hold", "put", "robot", "open", "close", "add", "del", "when",
+    "hold", "put", "robot", "open", "close", "add", "del", "set", "when",
 ];
 
 /// Parses one effect.
@@ -100,6 +103,8 @@ fn effect(p: Pair<Rule>) -> Result<Effect, LangError> {
                     | Rule::kw_close
                     | Rule::kw_add
                     | Rule::kw_del
+                    | Rule::kw_set
+                    | Rule::kw_to
                     | Rule::kw_at_e
             )
         })
@@ -121,6 +126,7 @@ fn effect(p: Pair<Rule>) -> Result<Effect, LangError> {
         (Rule::close_eff, [x]) => Effect::Open(operand(x.clone())?, false),
         (Rule::add_eff, [c]) => Effect::Add(fact(c.clone())?),
         (Rule::del_eff, [c]) => Effect::Del(fact(c.clone())?),
+        (Rule::set_eff, [t, v]) => Effect::Set(target(t.clone())?, operand(v.clone())?),
         (Rule::when_eff, [c, e]) => Effect::When(operand(c.clone())?, Box::new(effect(e.clone())?)),
         _ => return Err(bad()),
     })
@@ -142,12 +148,35 @@ fn fact(p: Pair<Rule>) -> Result<Fact, LangError> {
     }
 }
 
+/// The number a `set` names: `name` or `name(arguments)`.
+fn target(p: Pair<Rule>) -> Result<Fact, LangError> {
+    let s = span(&p);
+    let e = operand(p)?;
+    match e.kind {
+        ExprKind::Call(name, args) => Ok(Fact {
+            span: (s.0, s.0 + name.len()),
+            name,
+            args,
+        }),
+        ExprKind::Var(name) => Ok(Fact {
+            span: (s.0, s.0 + name.len()),
+            name,
+            args: vec![],
+        }),
+        _ => Err(LangError::new(
+            "`set` takes a number: name or name(arguments), then `to` and its value",
+            s,
+        )),
+    }
+}
+
 /// Every expression an effect evaluates, for name and type checks.
 pub fn operands(e: &Effect) -> Vec<&Expr> {
     match e {
         Effect::Hold(x) | Effect::RobotAt(x) | Effect::Open(x, _) => vec![x],
         Effect::Put { what, place, .. } => vec![what, place],
         Effect::Add(f) | Effect::Del(f) => f.args.iter().collect(),
+        Effect::Set(f, v) => f.args.iter().chain(std::iter::once(v)).collect(),
         Effect::When(c, e) => {
             let mut v = vec![c];
             v.extend(operands(e));
@@ -195,6 +224,23 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
+        match parse("set load(robot) to load(robot) + 1").unwrap() {
+            Effect::Set(f, v) => {
+                assert_eq!(f.name, "load");
+                assert_eq!(f.span, (4, 8));
+                assert_eq!(f.args.len(), 1);
+                assert!(matches!(v.kind, ExprKind::Arith(..)));
+            }
+            other => panic!("{other:?}"),
+        }
+        match parse("when lifts < 3: set lifts to lifts + 1").unwrap() {
+            Effect::When(_, e) => match *e {
+                Effect::Set(f, _) => assert!(f.args.is_empty() && f.name == "lifts"),
+                other => panic!("{other:?}"),
+            },
+            other => panic!("{other:?}"),
+        }
+        assert!(parse("set 3 to 4").is_err());
         let e = parse("put held sideways robot").unwrap_err();
         assert!(e.message.contains("expected"), "{e:?}");
         assert!(parse("add 3").is_err());

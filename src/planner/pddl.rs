@@ -356,6 +356,8 @@ impl<'a> Writer<'a> {
                 let a = F::Atom(a);
                 if x == 0 { not(a) } else { a }
             }
+            // `from_task` refuses tasks with numbers before writing anything.
+            VarKind::Num(..) => F::False,
         }
     }
 
@@ -535,6 +537,11 @@ impl<'a> Writer<'a> {
                 return self.effect(then, guard, e);
             }
             Op::Fail => e.fails.push(g),
+            Op::Num(f, _, _) => {
+                return Err(Unexpressible(format!(
+                    "`set {f}`: numbers have no PDDL here"
+                )));
+            }
             Op::Hold(x) => {
                 for (n, c) in self.cases(x) {
                     self.reads(&c, &mut e.reads);
@@ -932,6 +939,25 @@ fn exclusive(a: &Cond, b: &Cond) -> bool {
 
 /// The PDDL of a grounded task: domain `name`, problem `name-problem`.
 pub fn from_task(t: &Task, name: &str) -> Result<Pddl, Unexpressible> {
+    let mut numbers: Vec<&str> = t
+        .vars
+        .iter()
+        .filter_map(|v| match v {
+            VarKind::Num(f, _) => Some(f.as_str()),
+            _ => None,
+        })
+        .collect();
+    numbers.dedup();
+    if !numbers.is_empty() {
+        return Err(Unexpressible(format!(
+            "the env's numbers that effects `set` ({}) have no PDDL here: this writer emits no numeric fluents (`:numeric-fluents`); plan with the built-in planner (`monologue plan`, the oracle) instead",
+            numbers
+                .iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
     let mut w = Writer::new(t);
     let dname = ident(name);
     // Actions.

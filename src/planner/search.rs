@@ -28,7 +28,7 @@ pub fn holds(goal: &Expr, world: &World) -> bool {
 
 /// A canonical key of a world state: a hash of what rests on what, where
 /// the robot is, what it holds, which drawers are open and which declared
-/// facts hold (64 bits: among a million states, a collision is about 1 in
+/// facts hold and the declared numbers' values (64 bits: among a million states, a collision is about 1 in
 /// 4 x 10^7).
 fn key(w: &World) -> u64 {
     use std::hash::{Hash, Hasher};
@@ -42,6 +42,9 @@ fn key(w: &World) -> u64 {
     open.sort();
     let mut h = std::collections::hash_map::DefaultHasher::new();
     (&w.robot, &w.held, parts, open, &w.facts).hash(&mut h);
+    if !w.numbers.is_empty() {
+        w.numbers.hash(&mut h);
+    }
     h.finish()
 }
 

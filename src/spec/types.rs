@@ -92,6 +92,13 @@ pub struct EnvSpec {
     /// for each combination of arguments; readable as functions.
     #[serde(default)]
     pub facts: IndexMap<String, IndexMap<String, ArgType>>,
+    /// A symbolic env's bounded integers: name -> typed parameters and a
+    /// range (`lifts_done: {range: [0, 3]}`, `load: {params: {s: location},
+    /// range: [0, 2]}`). One integer per combination of arguments, read as
+    /// a function (`load(s)`), changed by `set load(s) to load(s) + 1`;
+    /// each starts at the low end of its range.
+    #[serde(default)]
+    pub numbers: IndexMap<String, NumberSpec>,
     /// A symbolic env's start of every episode, as effects (`robot at hall`,
     /// `add locked(front door)`), before the task's start facts.
     #[serde(default)]
@@ -190,6 +197,20 @@ impl<'de> Deserialize<'de> for Fails {
         }
         d.deserialize_any(V)
     }
+}
+
+/// A bounded integer of a symbolic env (one per combination of arguments).
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct NumberSpec {
+    /// Parameters, in call order: name -> type (objects, locations, ...).
+    #[serde(default)]
+    pub params: IndexMap<String, ArgType>,
+    /// The lowest and highest value, both included; every value starts at
+    /// the lowest.
+    pub range: Spanned<[i64; 2]>,
+    /// What it counts, for docs.
+    pub doc: Option<String>,
 }
 
 /// A predicate defined in an env file.

@@ -40,6 +40,8 @@ pub struct Rigid {
     pub open: bool,
     /// Declared facts some effect adds or deletes.
     pub fluent_facts: HashSet<String>,
+    /// Declared numbers some effect sets.
+    pub fluent_numbers: HashSet<String>,
 }
 
 impl Rigid {
@@ -51,6 +53,7 @@ impl Rigid {
             robot: true,
             open: true,
             fluent_facts: HashSet::new(),
+            fluent_numbers: HashSet::new(),
         };
         fn walk(e: &Effect, r: &mut Rigid) {
             match e {
@@ -62,6 +65,9 @@ impl Rigid {
                 Effect::Open(..) => r.open = false,
                 Effect::Add(f) | Effect::Del(f) => {
                     r.fluent_facts.insert(f.name.clone());
+                }
+                Effect::Set(f, _) => {
+                    r.fluent_numbers.insert(f.name.clone());
                 }
                 Effect::When(_, then) => walk(then, r),
             }
@@ -229,6 +235,14 @@ impl<'a> Compiler<'a> {
                     .map(|a| operand(self, a))
                     .collect::<Result<_, _>>()?,
                 matches!(e, Effect::Add(_)),
+            ),
+            Effect::Set(f, value) => Op::Num(
+                f.name.clone(),
+                f.args
+                    .iter()
+                    .map(|a| operand(self, a))
+                    .collect::<Result<_, _>>()?,
+                operand(self, value)?,
             ),
             Effect::When(c, then) => match self.when(c, statics) {
                 None => Op::Fail,
@@ -797,7 +811,34 @@ impl<'a> Compiler<'a> {
         let state_free = |c: &Self| c.rigid.supports && c.rigid.robot;
         let on_like = matches!(name, "on" | "in") && args.len() == 2;
         let fact = vocab.facts.get(name).is_some_and(|p| p.len() == args.len());
+        let number = vocab
+            .numbers
+            .get(name)
+            .filter(|d| d.params.len() == args.len());
         match (name, args.len()) {
+            _ if number.is_some() => {
+                let fluent = self.rigid.fluent_numbers.contains(name);
+                let (lo, hi) = number.map_or((0, 0), |d| (d.lo, d.hi));
+                self.map(args, |c, v| {
+                    if !fluent {
+                        return Ok(Val::Static(match w.call_pure(name, v) {
+                            Some(Ok(r)) => r,
+                            _ => return Ok(Val::Error),
+                        }));
+                    }
+                    let ids = v
+                        .iter()
+                        .map(|a| c.t.intern(a.as_name().unwrap_or("")))
+                        .collect();
+                    let var = c.t.var(VarKind::Num(name.to_string(), ids));
+                    Ok(Val::Cases(
+                        (lo..=hi)
+                            .zip(0u32..)
+                            .map(|(x, i)| (Value::Int(x), Cond::Is(var, i)))
+                            .collect(),
+                    ))
+                })
+            }
             _ if on_like => self.map(args, |c, v| {
                 let (a, b) = (v[0].as_name().unwrap_or(""), v[1].as_name().unwrap_or(""));
                 if state_free(c) {

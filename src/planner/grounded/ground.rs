@@ -231,6 +231,41 @@ pub(super) fn adds(
                 out.push((g, vec![(v, u32::from(*add))]));
             }
         }
+        Op::Num(f, args, value) => {
+            let mut combos: Vec<(Vec<Name>, Cond)> = vec![(vec![], guard)];
+            for a in args {
+                let cases = names(c, a);
+                let mut next = vec![];
+                for (ids, g) in &combos {
+                    for (n, cond) in &cases {
+                        let mut ids = ids.clone();
+                        ids.push(*n);
+                        next.push((ids, and(vec![g.clone(), cond.clone()])));
+                    }
+                }
+                if next.len() > 100_000 {
+                    return Err(Unsup);
+                }
+                combos = next;
+            }
+            let values: Vec<(u32, Cond)> = c
+                .cases(value)
+                .into_iter()
+                .filter_map(|(x, cond)| match x {
+                    Value::Int(x) => c.t.number_index(f, x).map(|i| (i, cond)),
+                    _ => None,
+                })
+                .collect();
+            if combos.len().saturating_mul(values.len()) > 100_000 {
+                return Err(Unsup);
+            }
+            for (ids, g) in combos {
+                let v = c.t.var(VarKind::Num(f.clone(), ids));
+                for (i, cond) in &values {
+                    out.push((and(vec![g.clone(), cond.clone()]), vec![(v, *i)]));
+                }
+            }
+        }
         Op::When(cond, then) => adds(c, then, and(vec![guard, cond.clone()]), out)?,
         Op::Fail => {}
     }

@@ -94,6 +94,9 @@ pub enum VarKind {
     Open(Name),
     /// Whether a declared fact holds (0 or 1): name and arguments.
     Fact(String, Vec<Name>),
+    /// A declared number's value less the low end of its range: name and
+    /// arguments.
+    Num(String, Vec<Name>),
 }
 
 /// A condition that cannot be evaluated on a state (an opaque expression
@@ -169,6 +172,8 @@ pub enum Op {
     RobotAt(Val),
     Open(Val, bool),
     Fact(String, Vec<Val>, bool),
+    /// `set n(args) to value`.
+    Num(String, Vec<Val>, Val),
     When(Cond, Box<Op>),
     /// An effect that fails in every state (its condition cannot be evaluated).
     Fail,
@@ -231,7 +236,7 @@ impl std::hash::Hash for VarKind {
         match self {
             VarKind::Sup(o) => o.hash(h),
             VarKind::Open(n) => n.hash(h),
-            VarKind::Fact(f, a) => (f, a).hash(h),
+            VarKind::Fact(f, a) | VarKind::Num(f, a) => (f, a).hash(h),
             VarKind::Held | VarKind::Robot => {}
         }
     }
@@ -521,7 +526,32 @@ impl Task {
             }
             s[v] = 1;
         }
+        for (f, args, x) in w.numbers.clone() {
+            let Some(lo) = self.world.vocab.numbers.get(&f).map(|d| d.lo) else {
+                continue;
+            };
+            let args = args.iter().map(|a| self.intern(a)).collect();
+            let v = self.var(VarKind::Num(f, args)) as usize;
+            if v >= s.len() {
+                s.resize(v + 1, 0);
+            }
+            s[v] = u32::try_from(x - lo).unwrap_or(0);
+        }
         s
+    }
+
+    /// The low end of a declared number's range.
+    pub fn number_lo(&self, name: &str) -> Option<i64> {
+        self.world.vocab.numbers.get(name).map(|d| d.lo)
+    }
+
+    /// A declared number's value as a state value (`None`: outside its range).
+    pub fn number_index(&self, name: &str, x: i64) -> Option<u32> {
+        let d = self.world.vocab.numbers.get(name)?;
+        (d.lo..=d.hi)
+            .contains(&x)
+            .then(|| u32::try_from(x - d.lo).ok())
+            .flatten()
     }
 
     fn support(&mut self, s: &Support) -> Sup {
@@ -553,7 +583,21 @@ impl Task {
         w.robot = name(s[self.robot() as usize]);
         w.open.clear();
         w.facts.clear();
+        w.numbers.clear();
         for (v, kind) in self.vars.iter().enumerate() {
+            if let VarKind::Num(f, args) = kind {
+                let x = s.get(v).copied().unwrap_or(0);
+                if x != 0
+                    && let Some(lo) = self.number_lo(f)
+                {
+                    w.numbers.push((
+                        f.clone(),
+                        args.iter().map(|a| text(*a)).collect(),
+                        lo + i64::from(x),
+                    ));
+                }
+                continue;
+            }
             if s.get(v) != Some(&1) {
                 continue;
             }
@@ -567,6 +611,7 @@ impl Task {
         }
         w.open.sort();
         w.facts.sort();
+        w.numbers.sort();
         w
     }
 
@@ -779,6 +824,18 @@ impl Task {
                 let v = self.var_of(&VarKind::Fact(f.clone(), args)).ok_or(Fails)?;
                 s[v as usize] = u32::from(*add);
             }
+            Op::Num(f, args, value) => {
+                let args = args
+                    .iter()
+                    .map(|a| self.name(a, s))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let Value::Int(x) = self.value(value, s)? else {
+                    return Err(Fails);
+                };
+                let x = self.number_index(f, x).ok_or(Fails)?;
+                let v = self.var_of(&VarKind::Num(f.clone(), args)).ok_or(Fails)?;
+                s[v as usize] = x;
+            }
             Op::When(c, then) => {
                 if self.holds(c, s)? {
                     self.apply(then, s)?;
@@ -836,7 +893,15 @@ impl Task {
                 .cloned()
                 .collect()
         };
+        let rigid_numbers = |x: &World| -> Vec<(String, Vec<String>, i64)> {
+            x.numbers
+                .iter()
+                .filter(|(f, _, _)| !r.fluent_numbers.contains(f))
+                .cloned()
+                .collect()
+        };
         if !same_supports
+            || rigid_numbers(w) != rigid_numbers(start)
             || (r.held && w.held != start.held)
             || (r.robot && w.robot != start.robot)
             || (r.open && w.open != start.open)
@@ -875,6 +940,13 @@ impl Task {
             }
             let args = args.iter().map(|a| name(a)).collect::<Option<Vec<_>>>()?;
             s[self.var_of(&VarKind::Fact(f.clone(), args))? as usize] = 1;
+        }
+        for (f, args, x) in &w.numbers {
+            if !r.fluent_numbers.contains(f) {
+                continue;
+            }
+            let args = args.iter().map(|a| name(a)).collect::<Option<Vec<_>>>()?;
+            s[self.var_of(&VarKind::Num(f.clone(), args))? as usize] = self.number_index(f, *x)?;
         }
         s.iter()
             .zip(&self.domains)
