@@ -18,7 +18,7 @@ use crate::source::Span;
 use crate::spec::Spanned;
 use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec, SkillArg};
 use crate::spec::yaml::Node;
-use super::types::Ty;
+use super::types::{Names, Ty};
 
 /// Most values one number's range may have (the grounded planner gives
 /// each number one variable with one value per integer of its range).
@@ -683,6 +683,8 @@ fn ty_words(t: &Ty) -> &'static str {
         Ty::Bool => "a condition",
         Ty::Int => "an integer",
         Ty::Num => "a number that need not be whole",
+        Ty::Text(Some(Names::Object)) => "an object",
+        Ty::Text(Some(Names::Location)) => "a location",
         Ty::Text(_) => "a name or text",
         Ty::List(_) => "a list",
         Ty::Record(_) => "a record",
@@ -839,6 +841,27 @@ fn interval(e: &Expr, vocab: &Vocab, bounds: &Bounds) -> (Option<i64>, Option<i6
     }
 }
 
+/// The guard that keeps `X + k` (`X - k`) within `lo..hi`, for a hint.
+fn guard_for(value: &Expr, src: &str, lo: i64, hi: i64, below: bool) -> Option<String> {
+    use crate::lang::expr::ArithOp;
+    let ExprKind::Arith(op, a, b) = &value.kind else {
+        return None;
+    };
+    let ExprKind::Lit(Lit::Int(k)) = b.kind else {
+        return None;
+    };
+    let x = src.get(a.span.0..a.span.1)?;
+    let up = (*op == ArithOp::Add) == (k >= 0);
+    let k = k.checked_abs()?;
+    Some(match (up, below) {
+        (true, false) if k == 1 => format!("{x} < {hi}"),
+        (true, false) => format!("{x} <= {}", hi.checked_sub(k)?),
+        (false, true) if k == 1 => format!("{x} > {lo}"),
+        (false, true) => format!("{x} >= {}", lo.checked_add(k)?),
+        _ => return None,
+    })
+}
+
 /// The one number an effect changes (`None`: it may change anything).
 fn changed_number(e: &Effect) -> Option<&str> {
     match e {
@@ -870,7 +893,7 @@ fn check_set_bounds(
             bounds.changed(changed_number(then));
         }
         Effect::Set(f, value) => {
-            if let Some(d) = vocab.numbers.get(&f.name) {
+            if let Some(d) = vocab.numbers.get(&f.name).filter(|d| d.lo <= d.hi) {
                 let (lo, hi) = interval(value, vocab, bounds);
                 let written = src.get(value.span.0..value.span.1).unwrap_or("the value");
                 let target = src
@@ -896,8 +919,11 @@ fn check_set_bounds(
                             value.span,
                         )
                         .hint(format!(
-                            "bound it where the effect runs: in the precondition (or the rule's `when`, or `when COND:` around the effect) say what keeps `{written}` within {}..{}, e.g. `{target} < {}` before `{target} + 1`; a precondition bounds only effects before any other change",
-                            d.lo, d.hi, d.hi
+                            "bound it where the effect runs: {} in the precondition (or the rule's `when`, or a `when ...:` around the effect) keeps `{written}` within {}..{}; a precondition bounds only the effects before any other change",
+                            guard_for(value, src, d.lo, d.hi, below)
+                                .map_or_else(|| "a comparison with an integer".to_string(), |g| format!("`{g}`")),
+                            d.lo,
+                            d.hi
                         )),
                     );
                 }

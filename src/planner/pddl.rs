@@ -947,6 +947,7 @@ pub fn from_task(t: &Task, name: &str) -> Result<Pddl, Unexpressible> {
             _ => None,
         })
         .collect();
+    numbers.sort_unstable();
     numbers.dedup();
     if !numbers.is_empty() {
         return Err(Unexpressible(format!(

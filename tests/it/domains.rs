@@ -1,5 +1,5 @@
 //! The example domains declared on the symbolic backend (blocksworld,
-//! household): their specs check clean, the oracle solves every task at
+//! household; the fixtures' warehouse, forklift and counter depot): their specs check clean, the oracle solves every task at
 //! seeds 0..19, and every episode replays identically against its
 //! recorded feedback and against the env run again.
 
@@ -184,6 +184,132 @@ fn a_forklift_with_typed_arguments_checks_solves_and_replays() {
     .chain(tasks.iter().cloned())
     .collect();
     checks_solves_and_replays("forklift", &files, &tasks);
+}
+
+/// The depot of `tests/fixtures/counter/`, declared with bounded numbers:
+/// a battery each drive spends and `recharge` fills, a load per shelf (a
+/// capacity as a counter), a count of pallets shelved in the goal, and a
+/// channel of numbers.
+#[test]
+fn a_depot_with_bounded_numbers_checks_solves_and_replays() {
+    let root = Path::new("tests/fixtures/counter");
+    let tasks = [root.join("shelve_three.yaml")];
+    let mut files = vec![root.join("depot.yaml"), root.join("depot_format.yaml")];
+    files.extend(tasks.iter().cloned());
+    checks_solves_and_replays("counter", &files, &tasks);
+}
+
+/// The depot's `battery` channel shows the numbers as the world has them:
+/// the charge never leaves 0..3, each drive that worked spends one and a
+/// recharge fills it, `moved` counts the lowers that worked, and the free
+/// places go down with it; every episode ends with three shelved.
+#[test]
+fn the_depot_battery_line_follows_its_numbers() {
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/counter/shelve_three.yaml"))
+        .unwrap();
+    let dir = tmp("counter-battery");
+    let cfg = planner(PlannerType::Oracle);
+    let mut recharges = 0;
+    for seed in 0..20 {
+        let t = record(&task, seed, &cfg, &dir.join(format!("{seed}.jsonl")));
+        assert!(t.outcome.as_ref().unwrap().success, "seed {seed}");
+        let (mut charge, mut moved, mut skill, mut ok) = (3, 0, String::new(), false);
+        for e in &t.events {
+            let d = &e.data;
+            if e.kind == "act" {
+                skill = d["skill"].as_str().unwrap_or("").to_string();
+                ok = d["ok"] == true;
+            }
+            if e.kind != "battery" {
+                continue;
+            }
+            let (c, m, room) = (
+                d["charge"].as_i64().unwrap(),
+                d["moved"].as_i64().unwrap(),
+                d["room"].as_i64().unwrap(),
+            );
+            assert!((0..=3).contains(&c), "seed {seed}: {d:?}");
+            let want = match (skill.as_str(), ok) {
+                ("drive", true) => charge - 1,
+                ("recharge", true) => 3,
+                _ => charge,
+            };
+            recharges += usize::from(skill == "recharge");
+            assert_eq!(c, want, "seed {seed} after {skill}: {d:?}");
+            assert_eq!(m, moved + i64::from(skill == "lower" && ok), "seed {seed}: {d:?}");
+            assert_eq!(room, 4 - m, "seed {seed}: {d:?}");
+            (charge, moved) = (c, m);
+        }
+        assert_eq!(moved, 3, "seed {seed}");
+    }
+    assert!(recharges >= 20, "only {recharges} recharges in 20 episodes");
+}
+
+/// A `set` is checked to keep its number in range where it runs: a
+/// disturbance rule that drains the battery checks clean when its `when`
+/// (or a `when ...:` around the effect) keeps the charge above 0, and is
+/// refused without one; a number set out of its range at run time is
+/// refused with the reason, the world unchanged.
+#[test]
+fn a_set_checks_clean_only_when_its_guard_bounds_it() {
+    let dir = tmp("number-guards");
+    let env = std::fs::canonicalize("tests/fixtures/counter/depot.yaml").unwrap();
+    let write = |name: &str, rule: &str| {
+        let path = dir.join(name);
+        std::fs::write(
+            &path,
+            format!(
+                "kind: env\nextends: {}\nname: guarded\npolicy:\n  disturbances:\n    - after: [lift]\n      rate: 0.1\n{rule}      says: the battery ran down\n",
+                env.display()
+            ),
+        )
+        .unwrap();
+        monologue::check_paths(&[path]).unwrap()
+    };
+    let drain = "[\"set charge to charge - 1\"]";
+    let ok = write(
+        "when.yaml",
+        &format!("      when: \"charge >= 1\"\n      effects: {drain}\n"),
+    );
+    assert!(ok.errors.is_empty(), "{:?}", ok.errors);
+    let ok = write(
+        "inner.yaml",
+        "      effects: [\"when 0 < charge: set charge to charge - 1\"]\n",
+    );
+    assert!(ok.errors.is_empty(), "{:?}", ok.errors);
+    let bad = write("bare.yaml", &format!("      effects: {drain}\n"));
+    assert_eq!(bad.errors.len(), 1, "{:?}", bad.errors);
+    assert!(
+        bad.errors[0].to_string().contains("`charge - 1` can be -1 here"),
+        "{}",
+        bad.errors[0]
+    );
+    // A guard on another number bounds nothing here.
+    let bad = write(
+        "other.yaml",
+        &format!("      when: \"moved > 0\"\n      effects: {drain}\n"),
+    );
+    assert_eq!(bad.errors.len(), 1, "{:?}", bad.errors);
+
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/counter/shelve_three.yaml"))
+        .unwrap();
+    let scene = task.scene(0).unwrap();
+    let (mut world, broken) =
+        monologue::internals::env::symbolic::start_world(&task.env.vocab, &scene);
+    assert!(broken.is_none());
+    assert_eq!(world.number("charge", &[]), Some(3));
+    let why = world.set_number("charge", vec![], 4).unwrap_err();
+    assert_eq!(why, "charge cannot be 4: its range is 0..3");
+    let why = world
+        .set_number("load", vec!["shelf a".into()], -1)
+        .unwrap_err();
+    assert_eq!(why, "load(shelf a) cannot be -1: its range is 0..2");
+    assert_eq!(world.number("charge", &[]), Some(3));
+    assert_eq!(world.number("load", &["shelf a"]), Some(0));
+    world.set_number("load", vec!["shelf a".into()], 2).unwrap();
+    assert_eq!(world.number("load", &["SHELF A"]), Some(2));
 }
 
 /// A sampled location is a place, not a scene object: `shelves` draws two

@@ -28,7 +28,7 @@ fn shipped_tasks() -> Vec<PathBuf> {
     out
 }
 
-/// What a world says, names folded: supports, gripper, robot, open things, facts.
+/// What a world says, names folded: supports, gripper, robot, open things, facts, numbers.
 fn digest(w: &World) -> String {
     let sup = |s: &Support| match s {
         Support::Table => "table".to_string(),
@@ -60,6 +60,15 @@ fn digest(w: &World) -> String {
         .collect();
     facts.sort();
     parts.push(format!("facts {facts:?}"));
+    if !w.numbers.is_empty() {
+        let mut numbers: Vec<String> = w
+            .numbers
+            .iter()
+            .map(|(f, a, x)| format!("{f}({}) = {x}", a.join(", ").to_lowercase()))
+            .collect();
+        numbers.sort();
+        parts.push(format!("numbers {numbers:?}"));
+    }
     parts.join("; ")
 }
 
@@ -140,6 +149,35 @@ fn grounded_successors_are_the_envs() {
             walk(&task, seed, 25);
         }
     }
+}
+
+/// The depot of `tests/fixtures/counter/` (bounded numbers: a battery, a
+/// load per shelf, a count of pallets shelved): the grounded task's
+/// successors are the env's, numbers included, along random walks long
+/// enough to drain the battery and fill the shelves; its start state is
+/// the start world (`charge` set to 3 by the env's start).
+#[test]
+fn grounded_successors_are_the_envs_with_numbers() {
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/counter/shelve_three.yaml"))
+        .unwrap();
+    for seed in 0..8 {
+        walk(&task, seed, 40);
+    }
+    let scene = scene::sample(&task.sampler, &task.env.vocab, 0).unwrap();
+    let env = env::open(
+        &task.env.spec,
+        task.env.vocab.clone(),
+        &scene,
+        0,
+        &task.env_params,
+    );
+    let d = env.declared().unwrap();
+    let t = grounded::build(&d.model, &d.skills, env.world(), &task.goal, limits()).unwrap();
+    assert_eq!(
+        t.world(&t.start).numbers,
+        vec![("charge".to_string(), vec![], 3)]
+    );
 }
 
 // ------------------------------------------------------------------ PDDL out
@@ -297,6 +335,26 @@ fn pddl_out_refuses_an_env_without_a_model() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("the env declares no model"), "{err}");
+    assert!(!dir.join("domain.pddl").exists());
+}
+
+/// Numbers that effects `set` have no PDDL here: `monologue pddl` exits
+/// 2 naming them, and writes nothing (no wrong PDDL without the numbers).
+#[test]
+fn pddl_out_refuses_numbers_it_cannot_express() {
+    let dir = std::env::temp_dir().join(format!("monologue-pddl-numbers-{}", std::process::id()));
+    let out = monologue_cmd(&[
+        "pddl",
+        "tests/fixtures/counter/shelve_three.yaml",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("numbers that effects `set` (`charge`, `load`, `moved`) have no PDDL"),
+        "{err}"
+    );
     assert!(!dir.join("domain.pddl").exists());
 }
 
