@@ -7,6 +7,7 @@
 //! backends may not use these sections.
 
 use super::scope::{Scope, Want, check_expr};
+use super::types::{Names, Ty};
 use super::{Compiler, key_at, node_at};
 use crate::env::symbolic::{ActionModel, Model, holes};
 use crate::env::{Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions};
@@ -18,7 +19,6 @@ use crate::source::Span;
 use crate::spec::Spanned;
 use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec, SkillArg};
 use crate::spec::yaml::Node;
-use super::types::{Names, Ty};
 
 /// Most values one number's range may have (the grounded planner gives
 /// each number one variable with one value per integer of its range).
@@ -503,16 +503,10 @@ fn check_effect(e: &Effect, scope: &Scope, vocab: &Vocab, errs: &mut Vec<LangErr
                     };
                     errs.push(
                         LangError::new(
-                            format!(
-                                "`{what}` names `{}`, which is a number, not a fact",
-                                f.name
-                            ),
+                            format!("`{what}` names `{}`, which is a number, not a fact", f.name),
                             f.span,
                         )
-                        .hint(format!(
-                            "give it a value: `set {} to ...`",
-                            f.name
-                        )),
+                        .hint(format!("give it a value: `set {} to ...`", f.name)),
                     );
                 }
                 None => {
@@ -782,7 +776,10 @@ fn canon(e: &Expr) -> Option<String> {
         ExprKind::Field(b, f) => format!("{}.{f}", canon(b)?),
         ExprKind::Call(n, args) => format!(
             "{n}({})",
-            args.iter().map(canon).collect::<Option<Vec<_>>>()?.join(",")
+            args.iter()
+                .map(canon)
+                .collect::<Option<Vec<_>>>()?
+                .join(",")
         ),
         _ => return None,
     })
@@ -818,7 +815,9 @@ fn interval(e: &Expr, vocab: &Vocab, bounds: &Bounds) -> (Option<i64>, Option<i6
                     .get(n)
                     .filter(|d| d.params.is_empty())
                     .map(|d| (Some(d.lo), Some(d.hi))),
-                ExprKind::Call(n, args) if matches!(n.as_str(), "count" | "len") && args.len() == 1 => {
+                ExprKind::Call(n, args)
+                    if matches!(n.as_str(), "count" | "len") && args.len() == 1 =>
+                {
                     Some((Some(0), None))
                 }
                 ExprKind::Call(n, args) => vocab

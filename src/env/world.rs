@@ -477,7 +477,13 @@ impl World {
                     Value::None
                 }
             }
-            (f, n) if self.vocab.numbers.get(f).is_some_and(|d| d.params.len() == n) => {
+            (f, n)
+                if self
+                    .vocab
+                    .numbers
+                    .get(f)
+                    .is_some_and(|d| d.params.len() == n) =>
+            {
                 let names: Vec<&str> = args.iter().map(|a| a.as_name().unwrap_or("")).collect();
                 self.number(f, &names).map_or(Value::None, Value::Int)
             }

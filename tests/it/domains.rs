@@ -237,7 +237,11 @@ fn the_depot_battery_line_follows_its_numbers() {
             };
             recharges += usize::from(skill == "recharge");
             assert_eq!(c, want, "seed {seed} after {skill}: {d:?}");
-            assert_eq!(m, moved + i64::from(skill == "lower" && ok), "seed {seed}: {d:?}");
+            assert_eq!(
+                m,
+                moved + i64::from(skill == "lower" && ok),
+                "seed {seed}: {d:?}"
+            );
             assert_eq!(room, 4 - m, "seed {seed}: {d:?}");
             (charge, moved) = (c, m);
         }
@@ -281,7 +285,9 @@ fn a_set_checks_clean_only_when_its_guard_bounds_it() {
     let bad = write("bare.yaml", &format!("      effects: {drain}\n"));
     assert_eq!(bad.errors.len(), 1, "{:?}", bad.errors);
     assert!(
-        bad.errors[0].to_string().contains("`charge - 1` can be -1 here"),
+        bad.errors[0]
+            .to_string()
+            .contains("`charge - 1` can be -1 here"),
         "{}",
         bad.errors[0]
     );
