@@ -188,6 +188,9 @@ fn bad_name(name: &str, vocab: &Vocab) -> Option<String> {
     if vocab.numbers.contains_key(name) {
         return Some(format!("has the name of the declared number `{name}`"));
     }
+    if vocab.attributes.iter().any(|a| a == name) {
+        return Some(format!("has the name of the objects' attribute `{name}`"));
+    }
     if kind_functions(vocab).iter().any(|k| k == name) || is_world_var(vocab, name) {
         return Some(format!("would hide the world's `{name}`"));
     }

@@ -153,6 +153,11 @@ impl<'a> Scope<'a> {
         s.skills = skills;
         s.predicates = vocab.predicates.iter().map(PredicateSig::of).collect();
         s.predicates.extend(fact_sigs(vocab));
+        for name in &vocab.attributes {
+            let mut sig = PredicateSig::typed(name, [ArgType::Object]);
+            sig.int = true;
+            s.predicates.push(sig);
+        }
         for (name, d) in &vocab.numbers {
             let mut sig = PredicateSig::typed(name, d.params.iter().map(|(_, t)| *t));
             sig.int = true;

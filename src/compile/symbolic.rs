@@ -271,22 +271,32 @@ impl Compiler {
             .facts
             .keys()
             .map(|n| ("fact", "facts", n))
-            .chain(spec.numbers.keys().map(|n| ("number", "numbers", n)));
+            .chain(spec.numbers.keys().map(|n| ("number", "numbers", n)))
+            .chain(
+                vocab
+                    .attributes
+                    .iter()
+                    .map(|n| ("attribute", "attributes", n)),
+            );
         for (what, section, name) in names {
             let clash = WORLD_FUNCTIONS.iter().any(|f| f.name == name)
                 || vocab.predicates.iter().any(|p| &p.name == name)
                 || kind_functions(vocab).contains(name)
                 || is_world_var(vocab, name)
-                || (what == "number" && vocab.facts.contains_key(name));
+                || (what != "fact" && vocab.facts.contains_key(name))
+                || (what == "attribute" && vocab.numbers.contains_key(name));
             let ident = name
                 .chars()
                 .next()
                 .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
                 && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
             if clash || !ident {
-                let span = key_at(node, &[section, name])
-                    .map(|n| n.span)
-                    .unwrap_or(node.span);
+                let span = if what == "attribute" {
+                    attribute_at(spec, node, name)
+                } else {
+                    key_at(node, &[section, name]).map(|n| n.span)
+                }
+                .unwrap_or(node.span);
                 diags.push(
                     self.diag(
                         span,
@@ -355,6 +365,25 @@ impl Compiler {
                     .with_hint("set `backend: symbolic` to declare the env's state and skills"),
                 );
             }
+        }
+        let v = &spec.vocabulary;
+        if let Some(a) = v
+            .kinds
+            .values()
+            .flat_map(|k| k.attributes.keys())
+            .chain(v.objects.values().flat_map(|o| o.attributes.keys()))
+            .next()
+        {
+            diags.push(
+                self.diag(
+                    attribute_at(spec, node, a).unwrap_or(node.span),
+                    format!(
+                        "attributes (`{a}`) are for symbolic envs; this one's backend is {}",
+                        spec.backend.name()
+                    ),
+                )
+                .with_hint("set `backend: symbolic` to declare the env's state and skills"),
+            );
         }
         for (skill, args) in &spec.skills {
             for (arg, t) in args {
@@ -669,6 +698,22 @@ fn check_first_operands(
 /// facts (arguments are added per skill or rule).
 fn world_scope<'v>(vocab: &'v Vocab, spec: &EnvSpec) -> Scope<'v> {
     Scope::world(vocab, spec.skills.keys().cloned().collect())
+}
+
+/// Where an attribute is first written (a kind's, else an object's).
+fn attribute_at(spec: &EnvSpec, node: &Node, name: &str) -> Option<Span> {
+    let v = &spec.vocabulary;
+    v.kinds
+        .iter()
+        .find(|(_, k)| k.attributes.contains_key(name))
+        .and_then(|(k, _)| key_at(node, &["vocabulary", "kinds", k, "attributes", name]))
+        .or_else(|| {
+            v.objects
+                .iter()
+                .find(|(_, o)| o.attributes.contains_key(name))
+                .and_then(|(o, _)| key_at(node, &["vocabulary", "objects", o, "attributes", name]))
+        })
+        .map(|n| n.span)
 }
 
 /// An integer's type in words, for messages.

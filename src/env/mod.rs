@@ -25,6 +25,8 @@ pub struct ObjInfo {
     pub color: Option<String>,
     /// Its categories (from the object and its kind).
     pub categories: Vec<String>,
+    /// Its integer attributes (its kind's, then its own over them).
+    pub attributes: Vec<(String, i64)>,
 }
 
 /// Everything an env file lets specs name.
@@ -51,6 +53,8 @@ pub struct Vocab {
     pub facts: IndexMap<String, Vec<(String, crate::spec::types::ArgType)>>,
     /// A symbolic env's bounded integers: name -> typed parameters and range.
     pub numbers: IndexMap<String, NumberDecl>,
+    /// The names of the objects' integer attributes (kinds' and objects'), sorted.
+    pub attributes: Vec<String>,
     /// A symbolic env's compiled skills, start, rules and channels (the
     /// compiler fills this in).
     pub symbolic: Option<std::sync::Arc<symbolic::Model>>,
@@ -100,6 +104,11 @@ impl Vocab {
                             kind: Some(kname.clone()),
                             color: Some(color.clone()),
                             categories: kind.categories.clone(),
+                            attributes: kind
+                                .attributes
+                                .iter()
+                                .map(|(k, x)| (k.clone(), *x))
+                                .collect(),
                         }),
                     );
                 }
@@ -114,6 +123,18 @@ impl Vocab {
                     }
                 }
             }
+            let mut attributes: Vec<(String, i64)> = o
+                .kind
+                .as_ref()
+                .and_then(|k| v.kinds.get(k))
+                .map(|k| k.attributes.iter().map(|(a, x)| (a.clone(), *x)).collect())
+                .unwrap_or_default();
+            for (a, x) in &o.attributes {
+                match attributes.iter_mut().find(|(b, _)| b == a) {
+                    Some(slot) => slot.1 = *x,
+                    None => attributes.push((a.clone(), *x)),
+                }
+            }
             objects.insert(
                 name.clone(),
                 std::sync::Arc::new(ObjInfo {
@@ -121,6 +142,7 @@ impl Vocab {
                     kind: o.kind.clone(),
                     color: o.color.clone(),
                     categories,
+                    attributes,
                 }),
             );
         }
@@ -154,6 +176,18 @@ impl Vocab {
                 .iter()
                 .map(|(n, p)| (n.clone(), p.iter().map(|(k, t)| (k.clone(), *t)).collect()))
                 .collect(),
+            attributes: {
+                let mut a: Vec<String> = v
+                    .kinds
+                    .values()
+                    .flat_map(|k| k.attributes.keys())
+                    .chain(v.objects.values().flat_map(|o| o.attributes.keys()))
+                    .cloned()
+                    .collect();
+                a.sort();
+                a.dedup();
+                a
+            },
             numbers: env
                 .numbers
                 .iter()
@@ -866,6 +900,7 @@ pub(crate) mod tests {
             predicates: vec![],
             facts: IndexMap::new(),
             numbers: IndexMap::new(),
+            attributes: vec![],
             symbolic: None,
         }
     }

@@ -335,6 +335,7 @@ mod tests {
             mass: Some(0.01),
             fixed,
             categories: vec![],
+            attributes: Default::default(),
         }
     }
 

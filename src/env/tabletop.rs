@@ -352,6 +352,7 @@ impl PhysicsTabletop {
                     mass: Some(0.05),
                     fixed: false,
                     categories: vec![],
+                    attributes: Default::default(),
                 })
         };
         // Free objects first (supports of start facts are free), fixed ones on the table.

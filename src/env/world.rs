@@ -477,6 +477,12 @@ impl World {
                     Value::None
                 }
             }
+            (a, 1) if self.vocab.attributes.iter().any(|x| x == a) => self
+                .vocab
+                .objects
+                .get(n(0))
+                .and_then(|o| o.attributes.iter().find(|(b, _)| b == a))
+                .map_or(Value::None, |(_, x)| Value::Int(*x)),
             (f, n)
                 if self
                     .vocab

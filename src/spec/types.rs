@@ -319,6 +319,11 @@ pub struct ObjectKind {
     /// Categories every object of this kind belongs to.
     #[serde(default)]
     pub categories: Vec<String>,
+    /// Integer attributes every object of this kind has (an object's own
+    /// `attributes` override them): name -> value, read as `name(o)` or
+    /// `o.name`.
+    #[serde(default)]
+    pub attributes: IndexMap<String, i64>,
 }
 
 /// Collision shapes of tabletop objects.
@@ -347,6 +352,10 @@ pub struct NamedObject {
     /// Categories ("soda", "snack", "caffeinated", ...).
     #[serde(default)]
     pub categories: Vec<String>,
+    /// Integer attributes (`size: 3`), over its kind's: name -> value,
+    /// read as `size(o)` or `o.size`.
+    #[serde(default)]
+    pub attributes: IndexMap<String, i64>,
 }
 
 /// A named location.

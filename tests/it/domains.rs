@@ -318,6 +318,77 @@ fn a_set_checks_clean_only_when_its_guard_bounds_it() {
     assert_eq!(world.number("load", &["SHELF A"]), Some(2));
 }
 
+/// The Tower of Hanoi of `tests/fixtures/counter/`: the size order is an
+/// integer attribute (a kind's default, each object's own over it) that a
+/// precondition compares (`size(disc) < size(onto)`); the oracle moves the
+/// four-disc tower (15 moves when no move fails).
+#[test]
+fn a_hanoi_with_numeric_attributes_checks_solves_and_replays() {
+    let root = Path::new("tests/fixtures/counter");
+    let tasks = [root.join("move_tower.yaml")];
+    let mut files = vec![root.join("hanoi.yaml"), root.join("hanoi_format.yaml")];
+    files.extend(tasks.iter().cloned());
+    checks_solves_and_replays("hanoi", &files, &tasks);
+}
+
+/// An attribute reads as `size(d)` and as `d.size`: an object's own value
+/// over its kind's, `none` for what has none (a peg), comparable as
+/// integers; a move onto a smaller disc fails with the skill's reason.
+#[test]
+fn attributes_read_as_functions_and_fields() {
+    use monologue::internals::env::world::Reading;
+    use monologue::internals::env::{Action, open};
+    use monologue::internals::lang::evaluator::{Value, eval};
+    use monologue::internals::lang::expr::parse;
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/counter/move_tower.yaml"))
+        .unwrap();
+    let scene = task.scene(0).unwrap();
+    let env = open(
+        &task.env.spec,
+        task.env.vocab.clone(),
+        &scene,
+        0,
+        &Default::default(),
+    );
+    let ev = |w: &monologue::internals::env::world::World, src: &str| {
+        eval(&parse(src).unwrap(), &mut Reading(w)).unwrap()
+    };
+    let w = env.world().clone();
+    assert_eq!(ev(&w, "size('tiny disc')"), Value::Int(1));
+    assert_eq!(ev(&w, "size('huge disc')"), Value::Int(4));
+    assert_eq!(ev(&w, "count([d in discs if d.size > 2])"), Value::Int(2));
+    assert_eq!(
+        ev(&w, "first(discs).size == size(first(discs))"),
+        Value::Bool(true)
+    );
+    assert_eq!(ev(&w, "size('left peg')"), Value::None);
+    assert_eq!(
+        ev(&w, "size('small disc') < size('large disc')"),
+        Value::Bool(true)
+    );
+    let action = |disc: &str, onto: &str| Action {
+        skill: "move".into(),
+        args: [("disc", disc), ("onto", onto)]
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect(),
+    };
+    let moved = env.model(&w, &action("tiny disc", "middle peg")).unwrap();
+    let why = env
+        .model(&moved, &action("small disc", "tiny disc"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        why.contains("the small disc cannot go onto the tiny disc"),
+        "{why}"
+    );
+    assert!(
+        env.model(&moved, &action("small disc", "right peg"))
+            .is_ok()
+    );
+}
+
 /// A sampled location is a place, not a scene object: `shelves` draws two
 /// distinct shelves, the pallet starts on the first and the goal names
 /// the second; across seeds every shelf is drawn.

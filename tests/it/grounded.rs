@@ -155,7 +155,8 @@ fn grounded_successors_are_the_envs() {
 /// load per shelf, a count of pallets shelved): the grounded task's
 /// successors are the env's, numbers included, along random walks long
 /// enough to drain the battery and fill the shelves; its start state is
-/// the start world (`charge` set to 3 by the env's start).
+/// the start world (`charge` set to 3 by the env's start). The same for
+/// the Tower of Hanoi beside it, whose size order is an attribute.
 #[test]
 fn grounded_successors_are_the_envs_with_numbers() {
     let task = Compiler::new()
@@ -178,6 +179,14 @@ fn grounded_successors_are_the_envs_with_numbers() {
         t.world(&t.start).numbers,
         vec![("charge".to_string(), vec![], 3)]
     );
+    // The Tower of Hanoi's `size(disc) < size(onto)`: an attribute, a
+    // constant the grounding compiles away.
+    let hanoi = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/counter/move_tower.yaml"))
+        .unwrap();
+    for seed in 0..4 {
+        walk(&hanoi, seed, 40);
+    }
 }
 
 // ------------------------------------------------------------------ PDDL out

@@ -923,6 +923,12 @@ impl<'a> Compiler<'a> {
                 let var = c.t.var(VarKind::Open(x));
                 Ok(bool_val(Cond::Is(var, 1)))
             }),
+            (a, 1) if vocab.attributes.iter().any(|x| x == a) => self.map(args, |_, v| {
+                Ok(match w.call_pure(name, v) {
+                    Some(Ok(r)) => Val::Static(r),
+                    _ => Val::Error,
+                })
+            }),
             ("is", 2) | ("color", 1) | ("kind", 1) | ("tagged", 1) => self.map(args, |_, v| {
                 Ok(match w.call_pure(name, v) {
                     Some(Ok(r)) => Val::Static(r),
