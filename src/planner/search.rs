@@ -34,10 +34,10 @@ pub fn holds(goal: &Expr, world: &World) -> Result<bool, GiveUp> {
 }
 
 /// A canonical key of a world state: a hash of what rests on what, where
-/// the robot is, what it holds, which drawers are open and which declared
-/// facts hold and the declared numbers' values (64 bits: among a million states, a collision is about 1 in
-/// 4 x 10^7).
-fn key(w: &World) -> u64 {
+/// the robot is, what it holds, which drawers are open, which declared
+/// facts hold and the declared numbers' values (64 bits: among a million
+/// states, a collision is about 1 in 4 x 10^7).
+pub(super) fn key(w: &World) -> u64 {
     use std::hash::{Hash, Hasher};
     let mut parts: Vec<(&str, &Support)> = w
         .objects

@@ -437,23 +437,6 @@ fn shows(req: &PlanRequest, e: &Event, data: &Data) -> bool {
         .any(|f| render(&f.pattern, data).ok().as_deref() == Some(line.as_str()))
 }
 
-/// A key of a world's state (what rests where, the robot, the hand, what is
-/// open, the declared facts), to merge candidates that are one world.
-fn world_key(w: &World) -> u64 {
-    use std::hash::{Hash, Hasher};
-    let mut parts: Vec<(&str, &Support)> = w
-        .objects
-        .iter()
-        .map(|o| (o.info.name.as_str(), &o.support))
-        .collect();
-    parts.sort();
-    let mut open: Vec<&String> = w.open.iter().collect();
-    open.sort();
-    let mut h = std::collections::hash_map::DefaultHasher::new();
-    (&w.robot, &w.held, parts, open, &w.facts).hash(&mut h);
-    h.finish()
-}
-
 impl TextFeedback {
     /// Advances the set of worlds over the events not seen yet: each action
     /// the planner wrote takes every world to each outcome the env's policy
@@ -571,7 +554,7 @@ fn merge(cands: Vec<(World, f64, Option<bool>)>) -> Vec<(World, f64, Option<bool
     let mut out: Vec<(World, f64, Option<bool>)> = vec![];
     let mut keys: Vec<(u64, Option<bool>)> = vec![];
     for (w, p, ok) in cands {
-        let k = (world_key(&w), ok);
+        let k = (super::search::key(&w), ok);
         match keys.iter().position(|x| *x == k) {
             Some(i) => out[i].1 += p,
             None => {
