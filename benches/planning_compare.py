@@ -419,14 +419,44 @@ def solve_all(py, fd, d, to_pddl, start):
     return res
 
 
+def write_only(out, args):
+    """The same problems as a run with these arguments, written to `out`:
+    `blocksworld-N-I/` and `gripper-N/`, each with domain.pddl, problem.pddl,
+    env.yaml and task.yaml (and format.yaml for gripper)."""
+    rng = random.Random(args.seed)
+    bw_sizes = [4, 8, 12, 16, 20, 25, 30] if not args.quick else [4, 8]
+    gr_sizes = [4, 8, 12, 20, 30, 40] if not args.quick else [4, 8]
+    instances = 1 if args.quick else 5
+    for n in bw_sizes:
+        for i in range(instances):
+            start, goal = blocksworld(n, rng)
+            write_case(out / f"blocksworld-{n}-{i}", bw_files(n, start, goal), False)
+    for n in gr_sizes:
+        write_case(out / f"gripper-{n}", gr_files(n), True)
+
+
+def write_case(d, files, own_format):
+    d.mkdir(parents=True, exist_ok=True)
+    domain, problem, env, task = files
+    (d / "domain.pddl").write_text(domain)
+    (d / "problem.pddl").write_text(problem)
+    (d / "env.yaml").write_text(env)
+    (d / "task.yaml").write_text(task)
+    if own_format:
+        (d / "format.yaml").write_text(GR_FORMAT)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="fewer sizes, one instance each")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--timeout", type=float, default=60.0, help="seconds per planner run (default 60)")
+    ap.add_argument("--write", metavar="DIR", help="only write the generated problems to DIR (one directory each) and stop")
     args = ap.parse_args()
     global TIMEOUT_S
     TIMEOUT_S = args.timeout
+    if args.write:
+        return write_only(Path(args.write), args)
     py = os.environ.get("MONOLOGUE_PLANNING_PYTHON")
     if not py:
         sys.exit('error: MONOLOGUE_PLANNING_PYTHON is not set; run: eval "$(scripts/process-envs.sh env)"')
@@ -451,14 +481,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="planning_compare.") as tmp:
         for k, (name, files, to_pddl, start, own_format) in enumerate(cases):
             d = Path(tmp) / f"p{k:03d}"
-            d.mkdir()
-            domain, problem, env, task = files
-            (d / "domain.pddl").write_text(domain)
-            (d / "problem.pddl").write_text(problem)
-            (d / "env.yaml").write_text(env)
-            (d / "task.yaml").write_text(task)
-            if own_format:
-                (d / "format.yaml").write_text(GR_FORMAT)
+            write_case(d, files, own_format)
             res = solve_all(py, fd, d, to_pddl, start)
             print(f"{name}: " + ", ".join(
                 f"{p} {'%.2fs %s' % (r['cpu'], r['length']) if r['solved'] else 'unsolved'}"

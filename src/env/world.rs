@@ -96,8 +96,11 @@ impl World {
         };
         self.facts.retain(|f| !same(f));
         if holds {
-            self.facts.push((name.to_string(), args));
-            self.facts.sort();
+            // Kept sorted by inserting in place (a push and a sort per fact
+            // made an env's 5,000 start facts take a second).
+            let fact = (name.to_string(), args);
+            let at = self.facts.binary_search(&fact).unwrap_or_else(|i| i);
+            self.facts.insert(at, fact);
         }
     }
 
