@@ -176,16 +176,22 @@ impl TextFeedback {
         }
     }
 
+    /// The visible events since the last call (the planner has now seen them).
+    fn unseen<'r>(&mut self, req: &PlanRequest<'r>) -> Vec<&'r Event> {
+        let new = req.events[self.seen.min(req.events.len())..]
+            .iter()
+            .filter(|e| is_visible(e))
+            .collect();
+        self.seen = req.events.len();
+        new
+    }
+
     /// Updates the belief with the events the planner has not seen yet.
     fn update(&mut self, req: &PlanRequest) {
         let Some(mut belief) = self.belief.take() else {
             return;
         };
-        let new: Vec<&Event> = req.events[self.seen.min(req.events.len())..]
-            .iter()
-            .filter(|e| is_visible(e))
-            .collect();
-        self.seen = req.events.len();
+        let new = self.unseen(req);
         let fmt = &req.task.format.format;
         // The planner's own sub-goal list, if it wrote one.
         let goals: Vec<SubGoal> = fmt
@@ -450,11 +456,7 @@ impl TextFeedback {
         let Some(mut worlds) = self.worlds.take() else {
             return;
         };
-        let new: Vec<&Event> = req.events[self.seen.min(req.events.len())..]
-            .iter()
-            .filter(|e| is_visible(e))
-            .collect();
-        self.seen = req.events.len();
+        let new = self.unseen(req);
         let fmt = &req.task.format.format;
         let (fp, fneg) = req
             .task

@@ -167,6 +167,28 @@ pub(super) fn adds(
             .map(|(n, cond)| (c.t.intern(&n), cond))
             .collect()
     };
+    // Every combination of the arguments' names, each under the guard and
+    // the conditions that give those names (at most 100,000).
+    let arg_combos =
+        |c: &mut Compiler, args: &[Val], guard: Cond| -> Result<Vec<(Vec<Name>, Cond)>, Unsup> {
+            let mut combos: Vec<(Vec<Name>, Cond)> = vec![(vec![], guard)];
+            for a in args {
+                let cases = names(c, a);
+                let mut next = vec![];
+                for (ids, g) in &combos {
+                    for (n, cond) in &cases {
+                        let mut ids = ids.clone();
+                        ids.push(*n);
+                        next.push((ids, and(vec![g.clone(), cond.clone()])));
+                    }
+                }
+                if next.len() > 100_000 {
+                    return Err(Unsup);
+                }
+                combos = next;
+            }
+            Ok(combos)
+        };
     match op {
         Op::Hold(x) => {
             for (n, cond) in names(c, x) {
@@ -210,44 +232,14 @@ pub(super) fn adds(
             }
         }
         Op::Fact(f, args, add) => {
-            let mut combos: Vec<(Vec<Name>, Cond)> = vec![(vec![], guard)];
-            for a in args {
-                let cases = names(c, a);
-                let mut next = vec![];
-                for (ids, g) in &combos {
-                    for (n, cond) in &cases {
-                        let mut ids = ids.clone();
-                        ids.push(*n);
-                        next.push((ids, and(vec![g.clone(), cond.clone()])));
-                    }
-                }
-                if next.len() > 100_000 {
-                    return Err(Unsup);
-                }
-                combos = next;
-            }
+            let combos = arg_combos(c, args, guard)?;
             for (ids, g) in combos {
                 let v = c.t.var(VarKind::Fact(f.clone(), ids));
                 out.push((g, vec![(v, u32::from(*add))]));
             }
         }
         Op::Num(f, args, value) => {
-            let mut combos: Vec<(Vec<Name>, Cond)> = vec![(vec![], guard)];
-            for a in args {
-                let cases = names(c, a);
-                let mut next = vec![];
-                for (ids, g) in &combos {
-                    for (n, cond) in &cases {
-                        let mut ids = ids.clone();
-                        ids.push(*n);
-                        next.push((ids, and(vec![g.clone(), cond.clone()])));
-                    }
-                }
-                if next.len() > 100_000 {
-                    return Err(Unsup);
-                }
-                combos = next;
-            }
+            let combos = arg_combos(c, args, guard)?;
             let values: Vec<(u32, Cond)> = c
                 .cases(value)
                 .into_iter()
