@@ -218,6 +218,9 @@ pub fn sample(sampler: &Sampler, vocab: &Arc<Vocab>, seed: u64) -> Result<Scene,
     for attempt in 1..=MAX_ATTEMPTS {
         let mut names: IndexMap<String, Value> = IndexMap::new();
         let mut objects: Vec<String> = vec![];
+        // The objects drawn so far, for `objects` without a scan per item
+        // (a draw of 6,000 made that quadratic).
+        let mut drawn: std::collections::HashSet<String> = std::collections::HashSet::new();
         for (name, expr) in &sampler.draws {
             let v = {
                 let mut scope = SamplerScope {
@@ -256,7 +259,10 @@ pub fn sample(sampler: &Sampler, vocab: &Arc<Vocab>, seed: u64) -> Result<Scene,
                 .collect();
             for item in &list {
                 match item {
-                    Value::Obj(o) if !objects.contains(o) => objects.push(o.clone()),
+                    Value::Obj(o) if !drawn.contains(o) => {
+                        drawn.insert(o.clone());
+                        objects.push(o.clone());
+                    }
                     // Locations are always there: a draw of them names
                     // places and puts nothing in the scene.
                     Value::Obj(_) | Value::Loc(_) => {}
@@ -511,7 +517,8 @@ fn apply_fact(
 /// An object a start fact places (or rests something on) that the draws
 /// did not put in the scene.
 fn undrawn(vocab: &Vocab, objects: &[String], facts: &[Fact]) -> Option<String> {
-    let missing = |n: &String| vocab.objects.contains_key(n) && !objects.contains(n);
+    let drawn: std::collections::HashSet<&str> = objects.iter().map(String::as_str).collect();
+    let missing = |n: &String| vocab.objects.contains_key(n) && !drawn.contains(n.as_str());
     facts.iter().find_map(|f| match f {
         Fact::On(a, b) | Fact::In(a, b) | Fact::At(a, b) => {
             [a, b].into_iter().find(|n| missing(n)).cloned()

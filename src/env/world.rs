@@ -6,6 +6,7 @@ use super::{ObjInfo, Vocab};
 use crate::lang::evaluator::{Scope, Value};
 use indexmap::IndexMap;
 use serde::Serialize;
+use std::collections::HashMap;
 use std::sync::Arc;
 
 /// What an object rests on.
@@ -53,6 +54,10 @@ pub struct World {
     /// A symbolic env's declared numbers that are not at the low end of
     /// their range, sorted: (name, arguments, value).
     pub numbers: Vec<(String, Vec<String>, i64)>,
+    /// Where each object was in `objects` when the world was made (names
+    /// lowercased): a hint `object` checks before it trusts it, so a world
+    /// whose objects were since removed or added stays correct.
+    at: Arc<HashMap<String, usize>>,
 }
 
 impl World {
@@ -65,10 +70,16 @@ impl World {
                 info: info.clone(),
                 support: Support::Table,
             })
-            .collect();
+            .collect::<Vec<Placed>>();
+        let mut at = HashMap::with_capacity(objects.len());
+        for (i, o) in objects.iter().enumerate() {
+            // The first of names equal but for case, as a scan finds.
+            at.entry(o.info.name.to_ascii_lowercase()).or_insert(i);
+        }
         World {
             vocab,
             objects,
+            at: Arc::new(at),
             held: None,
             robot: None,
             open: vec![],
@@ -157,16 +168,36 @@ impl World {
 
     /// A scene object by name (case-insensitive).
     pub fn object(&self, name: &str) -> Option<&Placed> {
-        self.objects
-            .iter()
-            .find(|o| o.info.name.eq_ignore_ascii_case(name))
+        let i = self.position(name)?;
+        self.objects.get(i)
     }
 
     /// A scene object by name, mutably.
     pub fn object_mut(&mut self, name: &str) -> Option<&mut Placed> {
+        let i = self.position(name)?;
+        self.objects.get_mut(i)
+    }
+
+    /// Where the object is in `objects`: the hint from when the world was
+    /// made if it still names it, else a scan (a kitchen of 6,000 objects
+    /// asks for each object's location at every step).
+    fn position(&self, name: &str) -> Option<usize> {
+        let hint = if name.bytes().any(|b| b.is_ascii_uppercase()) {
+            self.at.get(&name.to_ascii_lowercase())
+        } else {
+            self.at.get(name)
+        };
+        if let Some(&i) = hint
+            && self
+                .objects
+                .get(i)
+                .is_some_and(|o| o.info.name.eq_ignore_ascii_case(name))
+        {
+            return Some(i);
+        }
         self.objects
-            .iter_mut()
-            .find(|o| o.info.name.eq_ignore_ascii_case(name))
+            .iter()
+            .position(|o| o.info.name.eq_ignore_ascii_case(name))
     }
 
     /// True if the name is a vocabulary location.

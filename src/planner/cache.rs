@@ -9,6 +9,14 @@ use rusqlite::{Connection, OptionalExtension, params};
 use serde_json::Value as Json;
 use std::path::{Path, PathBuf};
 
+/// SQLite's "database is locked" or "busy".
+fn busy(e: &rusqlite::Error) -> bool {
+    matches!(
+        e.sqlite_error_code(),
+        Some(rusqlite::ErrorCode::DatabaseBusy | rusqlite::ErrorCode::DatabaseLocked)
+    )
+}
+
 /// An open cache.
 pub struct Cache {
     conn: Connection,
@@ -56,24 +64,35 @@ impl Cache {
                 path.display()
             ))
         };
-        let conn = Connection::open(path).map_err(err)?;
-        conn.busy_timeout(std::time::Duration::from_secs(30))
-            .map_err(err)?;
-        conn.pragma_update(None, "journal_mode", "WAL")
-            .map_err(err)?;
-        conn.pragma_update(None, "synchronous", "NORMAL")
-            .map_err(err)?;
+        // Episodes open the cache at once (`--jobs 8` on a new file): the
+        // switch to WAL can report "database is locked" without waiting on
+        // the busy timeout, so a busy open is tried again, for as long.
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+        let conn = loop {
+            match Self::connect(path) {
+                Err(e) if busy(&e) && std::time::Instant::now() < deadline => {
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                }
+                r => break r.map_err(err)?,
+            }
+        };
+        Ok(Cache { conn })
+    }
+
+    fn connect(path: &Path) -> rusqlite::Result<Connection> {
+        let conn = Connection::open(path)?;
+        conn.busy_timeout(std::time::Duration::from_secs(30))?;
+        conn.pragma_update(None, "journal_mode", "WAL")?;
+        conn.pragma_update(None, "synchronous", "NORMAL")?;
         conn.execute(
             "CREATE TABLE IF NOT EXISTS responses (key TEXT PRIMARY KEY, body TEXT NOT NULL)",
             [],
-        )
-        .map_err(err)?;
+        )?;
         // A file that is a database but not ours, or damaged past its header.
         conn.query_row("SELECT COUNT(*) FROM responses WHERE key = ''", [], |r| {
             r.get::<_, i64>(0)
-        })
-        .map_err(err)?;
-        Ok(Cache { conn })
+        })?;
+        Ok(conn)
     }
 
     /// A stored response body.
@@ -110,5 +129,40 @@ impl Cache {
     /// True if nothing is stored.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Cache;
+
+    /// Sixteen episodes opening one new cache file at the same moment all
+    /// get it (the switch to WAL used to answer some with "database is
+    /// locked", which ended a `--jobs 8` eval).
+    #[test]
+    fn episodes_opening_a_new_cache_at_once_all_get_it() {
+        let dir = std::env::temp_dir().join(format!("monologue-cache-{}", std::process::id()));
+        for round in 0..10 {
+            let path = dir.join(format!("round-{round}.sqlite"));
+            let barrier = std::sync::Barrier::new(16);
+            std::thread::scope(|s| {
+                let handles: Vec<_> = (0..16)
+                    .map(|_| {
+                        s.spawn(|| {
+                            barrier.wait();
+                            Cache::open(&path).map(|c| c.put("k", "v"))
+                        })
+                    })
+                    .collect();
+                for h in handles {
+                    match h.join() {
+                        Ok(Ok(stored)) => assert!(stored),
+                        Ok(Err(e)) => panic!("round {round}: {e}"),
+                        Err(_) => panic!("round {round}: a thread panicked"),
+                    }
+                }
+            });
+        }
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

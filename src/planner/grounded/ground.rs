@@ -542,8 +542,10 @@ fn enumerate(
             continue;
         }
         let key = (si, j, binding.clone());
-        let cond = match memo.get(&key) {
-            Some(cond) => cond.clone(),
+        // Each round of the fixpoint asks again: the compiled conjunct is
+        // read in place, not copied.
+        let can = match memo.get(&key) {
+            Some(cond) => possible(c.t, r, cond, true),
             None => {
                 let statics: Vec<(String, Value)> = s
                     .params
@@ -553,11 +555,12 @@ fn enumerate(
                     .map(|(i, (n, _))| (n.clone(), s.values[i][binding[i] as usize].clone()))
                     .collect();
                 let cond = c.top(e, &statics);
-                memo.insert(key, cond.clone());
-                cond
+                let can = possible(c.t, r, &cond, true);
+                memo.insert(key, cond);
+                can
             }
         };
-        if !possible(c.t, r, &cond, true) {
+        if !can {
             return Ok(());
         }
     }

@@ -53,7 +53,6 @@ enum Derived {
 
 /// The relaxed task, and scratch space for evaluating it.
 pub struct Graph {
-    kind: Vec<Kind>,
     child_start: Vec<u32>,
     children: Vec<u32>,
     parent_start: Vec<u32>,
@@ -65,13 +64,36 @@ pub struct Graph {
     goal: u32,
     /// Per action: its precondition's node.
     pre: Vec<u32>,
-    cost: Vec<u32>,
-    unsat: Vec<u32>,
-    acc: Vec<u32>,
+    /// Every node as an evaluation starts: no cost yet, all children unmet.
+    fresh: Vec<Cell>,
+    cells: Vec<Cell>,
     best: Vec<u32>,
     marked: Vec<bool>,
     in_plan: Vec<bool>,
     queue: Queue,
+}
+
+/// What an evaluation reads and writes of a node, side by side: the loop
+/// over a node's parents touches one record per parent, not four arrays
+/// (a kitchen of 6,000 objects has half a million nodes).
+#[derive(Clone, Copy, Debug)]
+struct Cell {
+    cost: u32,
+    /// Children not reached yet (of an `And` or an effect).
+    unsat: u32,
+    /// The sum (hadd) or largest (hmax) of the reached children's costs.
+    acc: u32,
+    /// `OR`, `AND`, or the action of an effect.
+    tag: u32,
+}
+
+const OR: u32 = u32::MAX;
+const AND: u32 = u32::MAX - 1;
+
+impl Cell {
+    fn effect(&self) -> Option<u32> {
+        (self.tag < AND).then_some(self.tag)
+    }
 }
 
 /// Dijkstra's queue for small integer costs: a bucket per cost, and a heap
@@ -575,8 +597,22 @@ impl Graph {
         let leaves = (0..n as u32)
             .filter(|&i| b.kind[i as usize] != Kind::Or && b.kids[i as usize].is_empty())
             .collect();
+        let fresh = b
+            .kind
+            .iter()
+            .zip(&b.kids)
+            .map(|(k, kids)| Cell {
+                cost: INF,
+                unsat: kids.len() as u32,
+                acc: 0,
+                tag: match k {
+                    Kind::Or => OR,
+                    Kind::And => AND,
+                    Kind::Effect(a) => *a,
+                },
+            })
+            .collect::<Vec<_>>();
         Graph {
-            kind: b.kind,
             child_start,
             children,
             parent_start,
@@ -585,9 +621,8 @@ impl Graph {
             leaves,
             goal,
             pre,
-            cost: vec![INF; n],
-            unsat: vec![0; n],
-            acc: vec![0; n],
+            cells: fresh.clone(),
+            fresh,
             best: vec![NONE; n],
             marked: vec![false; n],
             in_plan: vec![false; t.actions.len()],
@@ -597,17 +632,17 @@ impl Graph {
 
     /// Nodes in the graph.
     pub fn len(&self) -> usize {
-        self.kind.len()
+        self.cells.len()
     }
 
     /// True for a graph of nothing.
     pub fn is_empty(&self) -> bool {
-        self.kind.is_empty()
+        self.cells.is_empty()
     }
 
     /// Bytes the graph holds.
     pub fn bytes(&self) -> usize {
-        self.kind.len() * (4 * 6 + 2 + 8) + (self.children.len() + self.parents.len()) * 4
+        self.cells.len() * (16 * 2 + 4 * 3 + 1) + (self.children.len() + self.parents.len()) * 4
     }
 
     fn kids(&self, n: u32) -> &[u32] {
@@ -615,76 +650,70 @@ impl Graph {
             [self.child_start[n as usize] as usize..self.child_start[n as usize + 1] as usize]
     }
 
-    fn parents_of(&self, n: u32) -> std::ops::Range<usize> {
-        self.parent_start[n as usize] as usize..self.parent_start[n as usize + 1] as usize
-    }
-
     /// The heuristic's value in a state (`INF`: the goal is out of reach
     /// even relaxed); with `Ff`, the preferred operators go to `preferred`.
     pub fn eval(&mut self, s: &[u32], h: Heuristic, preferred: &mut Vec<u32>) -> u32 {
         preferred.clear();
         let sum = h == Heuristic::Ff;
-        self.cost.fill(INF);
+        self.cells.copy_from_slice(&self.fresh);
         self.best.fill(NONE);
-        self.acc.fill(0);
-        for n in 0..self.kind.len() {
-            self.unsat[n] = self.child_start[n + 1] - self.child_start[n];
-        }
         self.queue.clear();
         for (v, list) in self.atoms.iter().enumerate() {
             if let Some(&x) = s.get(v)
                 && let Ok(i) = list.binary_search_by_key(&x, |(y, _)| *y)
             {
                 let n = list[i].1;
-                self.cost[n as usize] = 0;
+                self.cells[n as usize].cost = 0;
                 self.queue.push(0, n);
             }
         }
         for &n in &self.leaves {
-            let c = u32::from(matches!(self.kind[n as usize], Kind::Effect(_)));
-            self.cost[n as usize] = c;
+            let cell = &mut self.cells[n as usize];
+            let c = u32::from(cell.effect().is_some());
+            cell.cost = c;
             self.queue.push(c, n);
         }
         while let Some((c, n)) = self.queue.pop() {
-            if c > self.cost[n as usize] {
+            if c > self.cells[n as usize].cost {
                 continue;
             }
             if n == self.goal {
                 break;
             }
-            for i in self.parents_of(n) {
-                let p = self.parents[i] as usize;
-                match self.kind[p] {
-                    Kind::Or => {
-                        if c < self.cost[p] {
-                            self.cost[p] = c;
-                            self.best[p] = n;
-                            self.queue.push(c, p as u32);
-                        }
+            let (from, to) = (
+                self.parent_start[n as usize] as usize,
+                self.parent_start[n as usize + 1] as usize,
+            );
+            for &p in &self.parents[from..to] {
+                let cell = &mut self.cells[p as usize];
+                if cell.tag == OR {
+                    if c < cell.cost {
+                        cell.cost = c;
+                        self.best[p as usize] = n;
+                        self.queue.push(c, p);
                     }
-                    k => {
-                        if self.unsat[p] == 0 {
-                            continue;
-                        }
-                        self.unsat[p] -= 1;
-                        self.acc[p] = if sum {
-                            self.acc[p].saturating_add(c)
-                        } else {
-                            self.acc[p].max(c)
-                        };
-                        if self.unsat[p] == 0 {
-                            let extra = u32::from(matches!(k, Kind::Effect(_)));
-                            let total = self.acc[p].saturating_add(extra);
-                            if total < self.cost[p] {
-                                self.cost[p] = total;
-                                self.queue.push(total, p as u32);
-                            }
-                        }
+                    continue;
+                }
+                if cell.unsat == 0 {
+                    continue;
+                }
+                cell.unsat -= 1;
+                cell.acc = if sum {
+                    cell.acc.saturating_add(c)
+                } else {
+                    cell.acc.max(c)
+                };
+                if cell.unsat == 0 {
+                    let extra = u32::from(cell.effect().is_some());
+                    let total = cell.acc.saturating_add(extra);
+                    if total < cell.cost {
+                        cell.cost = total;
+                        self.queue.push(total, p);
                     }
                 }
             }
         }
-        let g = self.cost[self.goal as usize];
+        let g = self.cells[self.goal as usize].cost;
         if g == INF || !sum {
             return g;
         }
@@ -697,27 +726,28 @@ impl Graph {
             if std::mem::replace(&mut self.marked[n as usize], true) {
                 continue;
             }
-            match self.kind[n as usize] {
-                Kind::Or => {
+            match self.cells[n as usize].effect() {
+                None if self.cells[n as usize].tag == OR => {
                     let mut b = self.best[n as usize];
                     if b == NONE {
                         continue;
                     }
                     // Among supporters as cheap as the best, one the relaxed
                     // plan has already (fewer actions for the same cost).
-                    let c = self.cost[n as usize];
+                    let c = self.cells[n as usize].cost;
                     if let Some(&k) = self.kids(n).iter().find(|&&k| {
-                        self.cost[k as usize] == c
+                        self.cells[k as usize].cost == c
                             && (self.marked[k as usize]
-                                || matches!(self.kind[k as usize],
-                                    Kind::Effect(a) if self.in_plan[a as usize]))
+                                || self.cells[k as usize]
+                                    .effect()
+                                    .is_some_and(|a| self.in_plan[a as usize]))
                     }) {
                         b = k;
                     }
                     stack.push(b);
                 }
-                k => {
-                    if let Kind::Effect(a) = k
+                effect => {
+                    if let Some(a) = effect
                         && !std::mem::replace(&mut self.in_plan[a as usize], true)
                     {
                         plan.push(a);
@@ -727,7 +757,7 @@ impl Graph {
             }
         }
         for &a in &plan {
-            if self.cost[self.pre[a as usize] as usize] == 0 {
+            if self.cells[self.pre[a as usize] as usize].cost == 0 {
                 preferred.push(a);
             }
         }

@@ -441,6 +441,12 @@ impl<'t> Searcher<'t> {
             }
             self.stats.expanded += 1;
             self.index.applicable(t, &s, &mut apps);
+            if id == 0 && apps.len() > limit {
+                // The evaluations left could not cover even the start's
+                // successors (a kitchen of 6,000 objects has 6,000 of them,
+                // at 0.1 s an evaluation): stop before spending them.
+                return Err(Stop::States);
+            }
             for &a in &apps {
                 let mut child = s.clone();
                 if t.actions[a as usize]
