@@ -1,14 +1,21 @@
-//! An env's own predicates: each name is new (no built-in is hidden), each
-//! definition parses, names only what the world, its parameters and the
-//! other predicates offer, is a condition, and no predicate calls itself,
-//! directly or through others (so evaluating one always ends).
+//! An env's own predicates and derived functions: each name is new (no
+//! built-in, fact, number or predicate is hidden), each definition parses,
+//! names only what the world, its parameters and the other predicates and
+//! functions offer, a predicate's is a condition and a function's is of
+//! its `returns:` type, and none calls itself, directly or through others
+//! (so evaluating one always ends).
 
-use super::scope::{PredicateSig, Scope, Want, check_expr};
+use super::scope::{PredicateSig, Scope, Want, check_expr, returns_ty};
+use super::types::{Ty, arg_fits};
 use super::{Compiler, node_at};
 use crate::env::{
-    BUILTIN_FUNCTIONS, Predicate, Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions,
+    BUILTIN_FUNCTIONS, Predicate, Returns, Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions,
 };
+use crate::spec::Spanned;
+use crate::spec::types::ArgType;
+use indexmap::IndexMap;
 use crate::error::Diagnostic;
+use crate::lang::LangError;
 use crate::lang::expr::{self, Expr, ExprKind};
 use crate::spec::types::EnvSpec;
 use crate::spec::yaml::{Node, NodeValue};
@@ -18,8 +25,20 @@ const RESERVED: &[&str] = &[
     "and", "or", "not", "in", "all", "any", "true", "false", "none",
 ];
 
+/// One definition as written: a predicate's or a function's.
+struct Def<'s> {
+    name: &'s str,
+    /// `predicates` or `functions`.
+    section: &'static str,
+    params: &'s IndexMap<String, ArgType>,
+    def: &'s Spanned<String>,
+    /// A function's `returns:` as written.
+    returns: Option<&'s Spanned<String>>,
+}
+
 impl Compiler {
-    /// The env's predicates, checked; problems go to `diags`.
+    /// The env's predicates and derived functions, checked; problems go
+    /// to `diags`.
     pub(super) fn predicates(
         &self,
         spec: &EnvSpec,
@@ -29,8 +48,8 @@ impl Compiler {
     ) -> Vec<Predicate> {
         let mut out = vec![];
         // The key's own span (`clear:`), else the map's.
-        let key_span = |name: &str| {
-            let keys = node_at(node, &["predicates"]).and_then(|n| match &n.value {
+        let key_span = |section: &str, name: &str| {
+            let keys = node_at(node, &[section]).and_then(|n| match &n.value {
                 NodeValue::Map(entries) => entries
                     .iter()
                     .find(|(k, _)| matches!(&k.value, NodeValue::Scalar(s) if s == name))
@@ -39,76 +58,171 @@ impl Compiler {
             });
             keys.unwrap_or(node.span)
         };
-        // Every predicate may call every other (cycles are refused below).
-        let mut scope = Scope::world(vocab, spec.skills.keys().cloned().collect());
-        let declared = spec
+        let defs: Vec<Def> = spec
             .predicates
             .iter()
-            .map(|(name, p)| PredicateSig::typed(name, p.params.values().copied()));
+            .map(|(name, p)| Def {
+                name,
+                section: "predicates",
+                params: &p.params,
+                def: &p.def,
+                returns: None,
+            })
+            .chain(spec.functions.iter().map(|(name, f)| Def {
+                name,
+                section: "functions",
+                params: &f.params,
+                def: &f.def,
+                returns: Some(&f.returns),
+            }))
+            .collect();
+        // What each function returns (an unknown type is reported below;
+        // its calls are then typed as any value).
+        let returns: Vec<Option<Returns>> = defs
+            .iter()
+            .map(|d| d.returns.map(|r| Returns::parse(&r.value)))
+            .map(|r| r.map(|r| r.unwrap_or(Returns::One(ArgType::Str))))
+            .collect();
+        // Every predicate and function may call every other (cycles are
+        // refused below).
+        let mut scope = Scope::world(vocab, spec.skills.keys().cloned().collect());
+        let declared = defs.iter().map(|d| {
+            let mut sig = PredicateSig::typed(d.name, d.params.values().copied());
+            if let Some(w) = d.returns {
+                sig.returns = Returns::parse(&w.value).map_or(Ty::Any, returns_ty);
+            }
+            sig.typed_args = Some(d.params.values().copied().collect());
+            sig
+        });
         let facts = std::mem::take(&mut scope.predicates);
         scope.predicates = declared.chain(facts).collect();
-        for (name, p) in &spec.predicates {
-            if let Some(why) = bad_name(name, vocab) {
+        scope.add_function_names();
+        let mut defs_kept: Vec<&Def> = vec![];
+        for (d, ret) in defs.iter().zip(&returns) {
+            let what = if d.returns.is_some() {
+                "function"
+            } else {
+                "predicate"
+            };
+            let name = d.name;
+            let clash = (d.section == "functions" && spec.predicates.contains_key(name))
+                .then(|| format!("has the name of the predicate `{name}`"));
+            if let Some(why) = bad_name(name, vocab).or(clash) {
                 diags.push(
-                    self.diag(key_span(name), format!("predicate `{name}` {why}"))
-                        .with_hint(
-                            "name it with letters, digits and `_`, unlike any built-in function",
-                        ),
+                    self.diag(key_span(d.section, name), format!("{what} `{name}` {why}"))
+                        .with_hint(match what {
+                            "function" => "name it with letters, digits and `_`, unlike any built-in function or predicate",
+                            _ => "name it with letters, digits and `_`, unlike any built-in function",
+                        }),
                 );
                 continue;
             }
-            for param in p.params.keys() {
+            for param in d.params.keys() {
                 if scope.has_var(param) {
                     diags.push(self.diag(
-                        key_span(name),
+                        key_span(d.section, name),
                         format!(
                             "parameter `{param}` of `{name}` hides the world's `{param}`: rename it"
                         ),
                     ));
                 }
             }
-            let params: Vec<(String, _)> = p.params.iter().map(|(n, t)| (n.clone(), *t)).collect();
+            if let Some(r) = d.returns
+                && Returns::parse(&r.value).is_none()
+            {
+                let hint = match r.value.trim() {
+                    "bool" => "a true-or-false definition is a predicate: declare it under `predicates:`".to_string(),
+                    _ => format!("a function returns one of {}", Returns::WRITTEN.iter().map(|w| format!("`{w}`")).collect::<Vec<_>>().join(", ")),
+                };
+                diags.push(
+                    self.diag(r.span, format!("function `{name}` returns `{}`, which is not a type a function can return", r.value))
+                        .with_hint(hint),
+                );
+            }
+            let params: Vec<(String, _)> = d.params.iter().map(|(n, t)| (n.clone(), *t)).collect();
             let scope = scope.clone().with_params(&params);
-            let body = match expr::parse(&p.def.value) {
+            let body = match expr::parse(&d.def.value) {
                 Ok(e) => e,
                 Err(e) => {
-                    diags.push(self.lang_diag_s(&p.def, e));
+                    diags.push(self.lang_diag_s(d.def, e));
                     continue;
                 }
             };
-            let errs = check_expr(&body, &scope, Want::Condition("a predicate's definition"));
+            let errs = match ret {
+                None => check_expr(&body, &scope, Want::Condition("a predicate's definition")),
+                Some(_) => check_expr(&body, &scope, Want::Value),
+            };
+            let typed = errs.is_empty();
             for e in errs {
-                diags.push(self.lang_diag_s(&p.def, e));
+                diags.push(self.lang_diag_s(d.def, e));
             }
+            if let (Some(r), Some(written), true) = (ret, d.returns, typed)
+                && Returns::parse(&written.value).is_some()
+            {
+                let t = scope.infer(&body, &mut vec![]);
+                if !returns_fit(*r, &t) {
+                    let hint = match t {
+                        Ty::Bool => "a true-or-false definition is a predicate: declare it under `predicates:`".to_string(),
+                        _ => format!("make `def` give {}, or say what it gives in `returns:`", r.describe()),
+                    };
+                    diags.push(self.lang_diag_s(
+                        d.def,
+                        LangError::new(
+                            format!(
+                                "function `{name}` returns {}, but its definition gives {}",
+                                r.describe(),
+                                t.describe()
+                            ),
+                            body.span,
+                        )
+                        .hint(hint),
+                    ));
+                }
+            }
+            defs_kept.push(d);
             out.push(Predicate {
-                name: name.clone(),
+                name: name.to_string(),
                 params,
                 body,
+                returns: *ret,
             });
         }
         let graph = call_graph(&out);
         let cyclic = cycles(&out, &graph);
-        for p in &out {
+        for (p, d) in out.iter().zip(&defs_kept) {
             if let Some(path) = cyclic.get(&p.name) {
-                let def = &spec.predicates[&p.name].def;
+                let what = p.what();
                 diags.push(
                     self.diag(
-                        def.span,
-                        format!("predicate `{}` calls itself ({}): predicates cannot recurse", p.name, path.join(" -> ")),
+                        d.def.span,
+                        format!(
+                            "{what} `{}` calls itself ({}): {}",
+                            p.name,
+                            path.join(" -> "),
+                            match what {
+                                "function" => "functions and predicates cannot recurse",
+                                _ => "predicates cannot recurse",
+                            }
+                        ),
                     )
-                    .with_hint("say it with `all` / `any` over a list, or define the bounded cases one by one"),
+                    .with_hint(match what {
+                        "function" => "say it with a filter, `count` or `first` over a list, or define the bounded cases one by one",
+                        _ => "say it with `all` / `any` over a list, or define the bounded cases one by one",
+                    }),
                 );
             }
         }
         if cyclic.is_empty() {
             let limit = crate::env::world::MAX_PREDICATE_DEPTH;
             if let Some(chain) = deepest_chain(&out, &graph).filter(|c| c.len() > limit) {
-                let def = &spec.predicates[&chain[0]].def;
+                let at = out.iter().position(|p| p.name == chain[0]).unwrap_or(0);
+                let def = defs_kept[at].def;
                 diags.push(
                     self.diag(
                         def.span,
                         format!(
-                            "predicate `{}` opens a chain of {} predicate calls ({} -> ... -> {}): at most {limit} may be open at once",
+                            "{} `{}` opens a chain of {} predicate calls ({} -> ... -> {}): at most {limit} may be open at once",
+                            out[at].what(),
                             chain[0],
                             chain.len(),
                             chain[0],
@@ -120,6 +234,19 @@ impl Compiler {
             }
         }
         out
+    }
+}
+
+/// Whether a definition of type `t` gives what `r` says (what check cannot
+/// tell is allowed; the world checks the value when it is made).
+fn returns_fit(r: Returns, t: &Ty) -> bool {
+    match (r, t) {
+        (_, Ty::Any) => true,
+        (Returns::One(a), t) => arg_fits(a, t),
+        (Returns::List(a), Ty::List(item)) => {
+            matches!(**item, Ty::Any) || (!matches!(**item, Ty::None) && arg_fits(a, item))
+        }
+        _ => false,
     }
 }
 

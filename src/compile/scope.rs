@@ -10,8 +10,8 @@ use super::CompiledFormat;
 use super::names;
 use super::types::{Names, Ty, arg_ty, kind_ty, slot_ty};
 use crate::env::{
-    BUILTIN_FUNCTIONS, FACT_FUNCTIONS, HUMAN_CHANNEL, Param, Predicate, SAMPLER_FUNCTIONS,
-    Signature, Vocab, WORLD_FUNCTIONS, channels, kind_functions, world_vars,
+    BUILTIN_FUNCTIONS, FACT_FUNCTIONS, HUMAN_CHANNEL, Param, Predicate, Returns,
+    SAMPLER_FUNCTIONS, Signature, Vocab, WORLD_FUNCTIONS, channels, kind_functions, world_vars,
 };
 use crate::error::Diagnostic;
 use crate::lang::LangError;
@@ -23,23 +23,29 @@ use crate::spec::types::ArgType;
 use indexmap::IndexMap;
 use std::collections::HashMap;
 
-/// A predicate or declared fact as the checker sees it: a name and the
-/// kinds of its parameters (it is true or false).
+/// A predicate, derived function, declared fact, number or attribute as
+/// the checker sees it: a name, the kinds of its parameters and the type
+/// of its value.
 #[derive(Clone, Debug)]
 pub struct PredicateSig {
     pub name: String,
     pub params: Vec<Param>,
-    /// A declared number (an integer), not a condition.
-    pub int: bool,
+    /// What a call gives: `Bool` for predicates and facts, `Int` for
+    /// numbers and attributes, a function's declared type.
+    pub returns: Ty,
+    /// The declared parameter types of an env's own predicate or function,
+    /// against which the argument types are checked.
+    pub typed_args: Option<Vec<ArgType>>,
 }
 
 impl PredicateSig {
-    /// The signature of a defined predicate.
+    /// The signature of a defined predicate or function.
     pub fn of(p: &Predicate) -> PredicateSig {
         PredicateSig {
             name: p.name.clone(),
             params: p.param_kinds(),
-            int: false,
+            returns: p.returns.map_or(Ty::Bool, returns_ty),
+            typed_args: Some(p.params.iter().map(|(_, t)| *t).collect()),
         }
     }
 
@@ -48,8 +54,17 @@ impl PredicateSig {
         PredicateSig {
             name: name.to_string(),
             params: params.into_iter().map(Param::of).collect(),
-            int: false,
+            returns: Ty::Bool,
+            typed_args: None,
         }
+    }
+}
+
+/// The type of a derived function's value.
+pub fn returns_ty(r: Returns) -> Ty {
+    match r {
+        Returns::One(t) => arg_ty(t),
+        Returns::List(t) => Ty::List(Box::new(arg_ty(t))),
     }
 }
 
@@ -137,8 +152,14 @@ impl<'a> Scope<'a> {
         s.funcs
             .splice(builtins..builtins, FACT_FUNCTIONS.iter().copied());
         s.predicates = fact_sigs(self.vocab);
-        s.predicates
-            .extend(self.vocab.predicates.iter().map(PredicateSig::of));
+        // Predicates only: a start fact is a condition, not a value.
+        s.predicates.extend(
+            self.vocab
+                .predicates
+                .iter()
+                .filter(|p| p.returns.is_none())
+                .map(PredicateSig::of),
+        );
         s
     }
 
@@ -152,21 +173,36 @@ impl<'a> Scope<'a> {
         s.kind_funcs = kind_functions(vocab);
         s.skills = skills;
         s.predicates = vocab.predicates.iter().map(PredicateSig::of).collect();
+        s.add_function_names();
         s.predicates.extend(fact_sigs(vocab));
         for name in &vocab.attributes {
             let mut sig = PredicateSig::typed(name, [ArgType::Object]);
-            sig.int = true;
+            sig.returns = Ty::Int;
             s.predicates.push(sig);
         }
         for (name, d) in &vocab.numbers {
             let mut sig = PredicateSig::typed(name, d.params.iter().map(|(_, t)| *t));
-            sig.int = true;
+            sig.returns = Ty::Int;
             s.predicates.push(sig);
             if d.params.is_empty() {
                 s.vars.insert(name.clone(), Ty::Int);
             }
         }
         s
+    }
+
+    /// Each derived function of no parameters as a name of its type (it
+    /// is read bare, as a number of no parameters is).
+    pub(super) fn add_function_names(&mut self) {
+        let bare: Vec<(String, Ty)> = self
+            .predicates
+            .iter()
+            .filter(|p| p.params.is_empty() && p.returns != Ty::Bool)
+            .map(|p| (p.name.clone(), p.returns.clone()))
+            .collect();
+        for (name, ty) in bare {
+            self.vars.entry(name).or_insert(ty);
+        }
     }
 
     /// This scope with one more name (a later one of the same name wins).
@@ -275,7 +311,7 @@ impl<'a> Scope<'a> {
     /// The type of a call of `name` with arguments of these types.
     pub(super) fn call_ty(&self, name: &str, args: &[Ty]) -> Ty {
         if let Some(p) = self.predicates.iter().find(|p| p.name == name) {
-            return if p.int { Ty::Int } else { Ty::Bool };
+            return p.returns.clone();
         }
         if let Some(f) = self.funcs.iter().find(|f| f.name == name) {
             return kind_ty(f.returns, args);

@@ -19,6 +19,7 @@ use crate::source::Span;
 use crate::spec::Spanned;
 use crate::spec::types::{ActionSpec, ArgType, Backend, EnvSpec, SkillArg};
 use crate::spec::yaml::Node;
+use std::collections::HashMap;
 
 /// Most values one number's range may have (the grounded planner gives
 /// each number one variable with one value per integer of its range).
@@ -473,7 +474,10 @@ impl Compiler {
         guard: Option<&Expr>,
         diags: &mut Vec<Diagnostic>,
     ) -> Vec<Effect> {
-        let mut bounds = Bounds::default();
+        let mut bounds = Bounds {
+            derived: vocab.predicates.iter().map(|p| p.name.clone()).collect(),
+            ..Bounds::default()
+        };
         if let Some(g) = guard {
             bounds.add(g);
         }
@@ -512,7 +516,7 @@ impl Compiler {
         let mut errs = vec![];
         check_effect(&e, scope, vocab, &mut errs);
         if errs.is_empty() {
-            check_first_operands(&e, &s.value, &mut vec![], &mut errs);
+            check_first_operands(&e, &s.value, vocab, &mut vec![], &mut errs);
         }
         let ok = errs.is_empty();
         diags.extend(errs.into_iter().map(|x| self.lang_diag_s(s, x)));
@@ -639,15 +643,37 @@ fn check_effect(e: &Effect, scope: &Scope, vocab: &Vocab, errs: &mut Vec<LangErr
 }
 
 /// An effect needs names: a `first(...)` operand (none for an empty list)
-/// must be guarded by an enclosing `when first(...) != none:` of the same
-/// text, so no effect fails at run time on an empty list. `guards` are the
-/// enclosing `when` conditions' `!= none` operands, as written.
+/// or a call of a derived function whose value may be none (one that
+/// returns a name) must be guarded by an enclosing `when X != none:` of
+/// the same text, so no effect fails at run time on a missing name.
+/// `guards` are the enclosing `when` conditions' `!= none` operands, as
+/// written.
 fn check_first_operands(
     e: &Effect,
     src: &str,
+    vocab: &Vocab,
     guards: &mut Vec<String>,
     errs: &mut Vec<LangError>,
 ) {
+    // The function an operand calls whose value may be none, and why.
+    let maybe_none = |x: &Expr| -> Option<String> {
+        let (f, arity) = match &x.kind {
+            ExprKind::Call(f, args) => (f, args.len()),
+            ExprKind::Field(_, f) => (f, 1),
+            ExprKind::Var(f) => (f, 0),
+            _ => return None,
+        };
+        if f == "first" && arity == 1 {
+            return Some("`first` is none when its list is empty".into());
+        }
+        let r = vocab.defined(f, arity)?.returns?;
+        r.may_be_none().then(|| {
+            format!(
+                "function `{f}` returns {}, which is none when there is no such thing",
+                r.describe()
+            )
+        })
+    };
     let text = |x: &Expr| -> String {
         src.get(x.span.0..x.span.1)
             .unwrap_or("")
@@ -670,20 +696,17 @@ fn check_first_operands(
                     }
                 }
             }
-            check_first_operands(then, src, guards, errs);
+            check_first_operands(then, src, vocab, guards, errs);
             guards.truncate(n);
         }
         other => {
             for x in effect::operands(other) {
-                if matches!(&x.kind, ExprKind::Call(f, _) if f == "first")
+                if let Some(why) = maybe_none(x)
                     && !guards.contains(&text(x))
                 {
                     let written = src.get(x.span.0..x.span.1).unwrap_or("first(...)");
                     errs.push(
-                        LangError::new(
-                            "an effect needs a name here, and `first` is none when its list is empty",
-                            x.span,
-                        )
+                        LangError::new(format!("an effect needs a name here, and {why}"), x.span)
                         .hint(format!(
                             "guard it: `when {written} != none: ...`, or bind a skill argument with `{written}` in the precondition"
                         )),
@@ -738,6 +761,9 @@ fn ty_words(t: &Ty) -> &'static str {
 #[derive(Default)]
 struct Bounds {
     known: Vec<(String, Option<i64>, Option<i64>)>,
+    /// The env's predicates and derived functions: a guard that calls one
+    /// may read any number, so any `set` ends it.
+    derived: Vec<String>,
 }
 
 impl Bounds {
@@ -783,7 +809,12 @@ impl Bounds {
     fn changed(&mut self, number: Option<&str>) {
         match number {
             None => self.known.clear(),
-            Some(n) => self.known.retain(|(t, _, _)| !mentions(t, n)),
+            Some(n) => {
+                let derived = &self.derived;
+                self.known.retain(|(t, _, _)| {
+                    !mentions(t, n) && !derived.iter().any(|d| mentions(t, d))
+                })
+            }
         }
     }
 
@@ -833,11 +864,29 @@ fn canon(e: &Expr) -> Option<String> {
 /// The lowest and highest value an integer expression can have, given
 /// what `bounds` knows and the declared numbers' ranges.
 fn interval(e: &Expr, vocab: &Vocab, bounds: &Bounds) -> (Option<i64>, Option<i64>) {
+    interval_in(e, vocab, bounds, &mut HashMap::new())
+}
+
+/// A range: the lowest and highest value (`None`: unbounded that way).
+type Range = (Option<i64>, Option<i64>);
+
+/// [`interval`], with the ranges of the derived functions' definitions
+/// found so far (each function's once; one being found is unbounded, so
+/// a recursive definition `check` refuses elsewhere still ends).
+fn interval_in(
+    e: &Expr,
+    vocab: &Vocab,
+    bounds: &Bounds,
+    functions: &mut HashMap<String, Range>,
+) -> Range {
     use crate::lang::expr::ArithOp;
     match &e.kind {
         ExprKind::Lit(Lit::Int(k)) => (Some(*k), Some(*k)),
         ExprKind::Arith(op, a, b) => {
-            let (x, y) = (interval(a, vocab, bounds), interval(b, vocab, bounds));
+            let (x, y) = (
+                interval_in(a, vocab, bounds, functions),
+                interval_in(b, vocab, bounds, functions),
+            );
             let f = |p: Option<i64>, q: Option<i64>, add: bool| match (p, q) {
                 (Some(p), Some(q)) => {
                     if add {
@@ -855,7 +904,7 @@ fn interval(e: &Expr, vocab: &Vocab, bounds: &Bounds) -> (Option<i64>, Option<i6
         }
         _ => {
             let declared = match &e.kind {
-                ExprKind::Var(n) => vocab
+                ExprKind::Var(n) if vocab.numbers.contains_key(n) => vocab
                     .numbers
                     .get(n)
                     .filter(|d| d.params.is_empty())
@@ -865,11 +914,15 @@ fn interval(e: &Expr, vocab: &Vocab, bounds: &Bounds) -> (Option<i64>, Option<i6
                 {
                     Some((Some(0), None))
                 }
-                ExprKind::Call(n, args) => vocab
+                ExprKind::Call(n, args) if vocab.numbers.contains_key(n) => vocab
                     .numbers
                     .get(n)
                     .filter(|d| d.params.len() == args.len())
                     .map(|d| (Some(d.lo), Some(d.hi))),
+                // A derived integer: its definition's range, wherever it
+                // is called (what holds where it is called bounds it below).
+                ExprKind::Call(n, args) => function_range(n, args.len(), vocab, functions),
+                ExprKind::Var(n) => function_range(n, 0, vocab, functions),
                 _ => None,
             }
             .unwrap_or((None, None));
@@ -883,6 +936,25 @@ fn interval(e: &Expr, vocab: &Vocab, bounds: &Bounds) -> (Option<i64>, Option<i6
             )
         }
     }
+}
+
+/// The range of a derived integer function's definition, if `n` is one.
+fn function_range(
+    n: &str,
+    arity: usize,
+    vocab: &Vocab,
+    functions: &mut HashMap<String, Range>,
+) -> Option<Range> {
+    let f = vocab
+        .defined(n, arity)
+        .filter(|p| p.returns == Some(crate::env::Returns::One(ArgType::Int)))?;
+    if let Some(r) = functions.get(n) {
+        return Some(*r);
+    }
+    functions.insert(n.to_string(), (None, None));
+    let r = interval_in(&f.body, vocab, &Bounds::default(), functions);
+    functions.insert(n.to_string(), r);
+    Some(r)
 }
 
 /// The guard that keeps `X + k` (`X - k`) within `lo..hi`, for a hint.

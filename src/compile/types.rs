@@ -41,8 +41,48 @@ pub enum Ty {
     Any,
 }
 
+/// A declared type in words, for messages ("a location", "an integer").
+pub fn type_words(t: ArgType) -> &'static str {
+    match t {
+        ArgType::Object => "an object",
+        ArgType::Location => "a location",
+        ArgType::Place => "a place (an object, location or drawer)",
+        ArgType::Drawer => "a drawer",
+        ArgType::Color => "a color",
+        ArgType::Str => "text",
+        ArgType::Int => "an integer",
+        ArgType::Action => "an action",
+    }
+}
+
+/// Whether a value of type `t` may be passed where `want` is declared (or
+/// returned where it is): what check knows to be of another type is
+/// refused, what it cannot tell (`Any`) is allowed. A name may be none.
+pub fn arg_fits(want: ArgType, t: &Ty) -> bool {
+    let names = |ok: &[Names]| match t {
+        Ty::Any | Ty::None | Ty::Text(None) => true,
+        Ty::Text(Some(n)) => ok.contains(n),
+        _ => false,
+    };
+    match want {
+        ArgType::Int => matches!(t, Ty::Int | Ty::Any),
+        ArgType::Str | ArgType::Action => matches!(t, Ty::Any | Ty::None | Ty::Text(_)),
+        ArgType::Object => names(&[Names::Object, Names::Place]),
+        ArgType::Location => names(&[Names::Location, Names::Place]),
+        ArgType::Place => names(&[
+            Names::Object,
+            Names::Location,
+            Names::Place,
+            Names::Drawer,
+        ]),
+        ArgType::Drawer => names(&[Names::Drawer, Names::Place]),
+        ArgType::Color => names(&[Names::Color]),
+    }
+}
+
 impl Ty {
-    fn describe(&self) -> &'static str {
+    /// The type in words, for messages.
+    pub fn describe(&self) -> &'static str {
         match self {
             Ty::Bool => "a condition",
             Ty::Int => "an integer",
@@ -151,6 +191,28 @@ impl Scope<'_> {
                         )
                         .hint("give it a list: a kind's plural (`pallets`), a list `[a, b]` or a filter `[p in pallets if on(p, s)]`"),
                     );
+                }
+                if let Some(p) = self.predicates.iter().find(|p| &p.name == name)
+                    && let Some(want) = &p.typed_args
+                {
+                    for ((a, t), w) in args.iter().zip(&tys).zip(want) {
+                        if !arg_fits(*w, t) {
+                            errs.push(
+                                LangError::new(
+                                    format!(
+                                        "`{name}` takes {} here, but this is {}",
+                                        type_words(*w),
+                                        t.describe()
+                                    ),
+                                    a.span,
+                                )
+                                .hint(format!(
+                                    "pass {}: a parameter, a skill argument or a literal of that type, or an expression that gives one",
+                                    type_words(*w)
+                                )),
+                            );
+                        }
+                    }
                 }
                 self.call_ty(name, &tys)
             }

@@ -11,6 +11,7 @@ pub mod symbolic;
 pub mod tabletop;
 pub mod world;
 
+use crate::lang::evaluator::Value;
 use crate::spec::types::{ArgType, Backend, EnvSpec, LocationSpec, ObjectKind};
 use indexmap::IndexMap;
 
@@ -47,7 +48,8 @@ pub struct Vocab {
     pub tags: Vec<String>,
     /// Feedback channels and the fields their events carry.
     pub channels: IndexMap<String, Vec<String>>,
-    /// The env's own predicates (checked by the compiler, which fills this in).
+    /// The env's own predicates and derived functions (checked by the
+    /// compiler, which fills this in).
     pub predicates: Vec<Predicate>,
     /// A symbolic env's declared facts: name -> typed parameters.
     pub facts: IndexMap<String, Vec<(String, crate::spec::types::ArgType)>>,
@@ -71,7 +73,8 @@ pub struct NumberDecl {
     pub hi: i64,
 }
 
-/// A predicate an env file defines: a named condition with parameters.
+/// A predicate or a derived function an env file defines: a named
+/// condition (`returns` is `None`) or value with parameters.
 #[derive(Clone, Debug)]
 pub struct Predicate {
     pub name: String,
@@ -79,12 +82,130 @@ pub struct Predicate {
     pub params: Vec<(String, crate::spec::types::ArgType)>,
     /// The definition, over the parameters and the world.
     pub body: crate::lang::expr::Expr,
+    /// A function's type (`None`: a predicate, true or false).
+    pub returns: Option<Returns>,
 }
 
 impl Predicate {
     /// The parameters as a signature's parameter kinds.
     pub fn param_kinds(&self) -> Vec<Param> {
         self.params.iter().map(|(_, t)| Param::of(*t)).collect()
+    }
+
+    /// "predicate" or "function", for messages.
+    pub fn what(&self) -> &'static str {
+        match self.returns {
+            None => "predicate",
+            Some(_) => "function",
+        }
+    }
+
+    /// The value of a call from its definition's value: a predicate's
+    /// truth, a function's value if it is of the declared type (else the
+    /// error says what it gave).
+    pub fn result(&self, v: Value) -> Result<Value, String> {
+        match &self.returns {
+            None => Ok(Value::Bool(v.truthy())),
+            Some(r) => r.conform(v),
+        }
+    }
+}
+
+/// What a derived function returns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Returns {
+    /// One value: an integer (`int`), text (`str`), or a name of the type
+    /// (`object`, `location`, ...), which may be none.
+    One(crate::spec::types::ArgType),
+    /// A list of names of the type (`list(object)`).
+    List(crate::spec::types::ArgType),
+}
+
+impl Returns {
+    /// The types a function may return, as written.
+    pub const WRITTEN: &[&str] = &[
+        "int",
+        "str",
+        "object",
+        "location",
+        "place",
+        "drawer",
+        "color",
+        "list(object)",
+        "list(location)",
+        "list(place)",
+        "list(drawer)",
+        "list(color)",
+    ];
+
+    /// A `returns:` as written (`int`, `location`, `list(object)`).
+    pub fn parse(s: &str) -> Option<Returns> {
+        let s = s.trim();
+        let name = |n: &str| {
+            [
+                ArgType::Int,
+                ArgType::Str,
+                ArgType::Object,
+                ArgType::Location,
+                ArgType::Place,
+                ArgType::Drawer,
+                ArgType::Color,
+            ]
+            .into_iter()
+            .find(|t| t.name() == n.trim())
+        };
+        match s
+            .strip_prefix("list(")
+            .and_then(|r| r.strip_suffix(')'))
+        {
+            Some(inner) => name(inner)
+                .filter(|t| !matches!(t, ArgType::Int | ArgType::Str))
+                .map(Returns::List),
+            None => name(s).map(Returns::One),
+        }
+    }
+
+    /// The type in words ("an integer", "a location", "a list of objects").
+    pub fn describe(self) -> String {
+        match self {
+            Returns::One(ArgType::Int) => "an integer".into(),
+            Returns::One(ArgType::Str) => "text".into(),
+            Returns::One(t) => format!("{} {} (or none)", article(t.name()), t.name()),
+            Returns::List(t) => format!("a list of {}s", t.name()),
+        }
+    }
+
+    /// Whether a value of this type may be none (a name: none when there
+    /// is no such thing, as `location_of(o)` is).
+    pub fn may_be_none(self) -> bool {
+        !matches!(self, Returns::One(ArgType::Int) | Returns::List(_))
+    }
+
+    /// The value if it is of this type, else what it is instead.
+    pub fn conform(self, v: Value) -> Result<Value, String> {
+        let ok = match (self, &v) {
+            (Returns::One(ArgType::Int), Value::Int(_)) => true,
+            (Returns::One(ArgType::Int), _) => false,
+            (Returns::One(_), Value::None | Value::Str(_) | Value::Obj(_) | Value::Loc(_)) => true,
+            (Returns::List(_), Value::List(_)) => true,
+            _ => false,
+        };
+        match ok {
+            true => Ok(v),
+            false => Err(format!(
+                "it gives {}, but it returns {}",
+                v.type_name(),
+                self.describe()
+            )),
+        }
+    }
+}
+
+fn article(w: &str) -> &'static str {
+    if w.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
     }
 }
 
@@ -214,8 +335,15 @@ impl Vocab {
         }
     }
 
-    /// The env's predicate of this name taking `arity` arguments.
+    /// The env's predicate (a condition, not a function) of this name
+    /// taking `arity` arguments.
     pub fn predicate(&self, name: &str, arity: usize) -> Option<&Predicate> {
+        self.defined(name, arity).filter(|p| p.returns.is_none())
+    }
+
+    /// The env's predicate or derived function of this name taking
+    /// `arity` arguments (what evaluating a call runs).
+    pub fn defined(&self, name: &str, arity: usize) -> Option<&Predicate> {
         self.predicates
             .iter()
             .find(|p| p.name == name && p.params.len() == arity)

@@ -504,14 +504,15 @@ impl World {
         }))
     }
 
-    /// An env-defined predicate, evaluated on this world with its
-    /// parameters bound (`None`: no predicate of that name and arity).
+    /// An env-defined predicate or derived function, evaluated on this
+    /// world with its parameters bound (`None`: none of that name and
+    /// arity); a function's value must be of its declared type.
     /// Within one outermost call, each predicate and arguments is
     /// evaluated once (predicates that fan out into the same calls stay
     /// linear), at most [`MAX_PREDICATE_CALLS`] calls are made and at
     /// most [`MAX_PREDICATE_DEPTH`] are open at once.
     fn predicate(&self, name: &str, args: &[Value]) -> Option<Result<Value, String>> {
-        let p = self.vocab.predicate(name, args.len())?;
+        let p = self.vocab.defined(name, args.len())?;
         let key = format!("{name}{args:?}");
         let entered = PREDICATE_CALLS.with_borrow_mut(|c| c.enter(&key, name));
         if let Some(known) = entered {
@@ -524,8 +525,9 @@ impl World {
             .zip(args.iter().cloned())
             .collect();
         let v = crate::lang::evaluator::eval_with(&p.body, &mut Reading(self), &locals)
-            .map(|v| Value::Bool(v.truthy()))
-            .map_err(|e| format!("in predicate `{name}`: {}", e.message));
+            .map_err(|e| e.message)
+            .and_then(|v| p.result(v))
+            .map_err(|e| format!("in {} `{name}`: {e}", p.what()));
         PREDICATE_CALLS.with_borrow_mut(|c| c.leave(key, &v));
         Some(v)
     }

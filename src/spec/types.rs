@@ -87,6 +87,13 @@ pub struct EnvSpec {
     /// parameters and a definition over the world.
     #[serde(default)]
     pub predicates: IndexMap<String, PredicateSpec>,
+    /// Functions derived from the world, usable wherever world functions
+    /// are: name -> typed parameters, what they return (`int`, `str`, a
+    /// name type such as `location`, or `list(object)`) and a definition
+    /// (`aisle_of: {params: {s: location}, returns: location, def:
+    /// "first([a in tagged('aisle') if in_aisle(s, a)])"}`).
+    #[serde(default)]
+    pub functions: IndexMap<String, FunctionSpec>,
     /// A symbolic env's facts beyond the built-in world (what rests on or
     /// in what, `held`, `robot`): name -> typed parameters. True or false
     /// for each combination of arguments; readable as functions.
@@ -222,6 +229,23 @@ pub struct PredicateSpec {
     pub params: IndexMap<String, ArgType>,
     /// What it means: a condition in the expression language, over the
     /// parameters and the world (`not any o in objects: on(o, x)`).
+    pub def: Spanned<String>,
+    /// What it says, for docs and hints.
+    pub doc: Option<String>,
+}
+
+/// A function an env file derives from the world: a value, not a condition.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FunctionSpec {
+    /// Parameters, in call order: name -> type.
+    #[serde(default)]
+    pub params: IndexMap<String, ArgType>,
+    /// What it gives: `int`, `str`, `object`, `location`, `place`,
+    /// `drawer`, `color` (a name, or none), or `list(T)` of a name type.
+    pub returns: Spanned<String>,
+    /// What it is: an expression over the parameters and the world whose
+    /// value is of the `returns` type (`2 - count([p in pallets if on(p, s)])`).
     pub def: Spanned<String>,
     /// What it says, for docs and hints.
     pub doc: Option<String>,

@@ -318,6 +318,181 @@ fn a_set_checks_clean_only_when_its_guard_bounds_it() {
     assert_eq!(world.number("load", &["SHELF A"]), Some(2));
 }
 
+/// The aisles of `tests/fixtures/aisles/`, declared with derived
+/// functions: `aisle_of(s)` (a location, from a fact) in preconditions, an
+/// effect and the goal, `free(s)` (an integer, from the pallets on a
+/// shelf) in a precondition, a `set` and the goal, `stock(a)` (a list) and
+/// `room` (no parameters) in a channel.
+#[test]
+fn aisles_declared_with_derived_functions_check_solve_and_replay() {
+    let root = Path::new("tests/fixtures/aisles");
+    let tasks = [root.join("fill_aisle.yaml"), root.join("fill_aisle_plain.yaml")];
+    let mut files = vec![
+        root.join("aisles.yaml"),
+        root.join("aisles_plain.yaml"),
+        root.join("aisles_format.yaml"),
+    ];
+    files.extend(tasks.iter().cloned());
+    checks_solves_and_replays("aisles", &files, &tasks);
+}
+
+/// The aisles' `stock` line shows the derived functions as the world has
+/// them: `room` goes down by one with each lower that worked (and never
+/// otherwise), `left` is what the shelf just lowered onto has left (set
+/// from `free(shelf) - 1`), `here` lists the pallets of the aisle the
+/// forklift is in (none at the dock) and grows by the pallet lowered;
+/// each episode ends with the drawn aisle's shelves full.
+#[test]
+fn the_aisles_stock_line_follows_the_derived_functions() {
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/aisles/fill_aisle.yaml"))
+        .unwrap();
+    let dir = tmp("aisles-stock");
+    let cfg = planner(PlannerType::Oracle);
+    let mut aisles = std::collections::BTreeSet::new();
+    let mut failed_lowers = 0;
+    for seed in 0..20 {
+        let t = record(&task, seed, &cfg, &dir.join(format!("{seed}.jsonl")));
+        assert!(t.outcome.as_ref().unwrap().success, "seed {seed}");
+        let (mut room, mut here, mut lowered) = (6, vec![], 0);
+        let mut last: Option<(String, bool, String, Vec<String>)> = None;
+        let mut filled: std::collections::HashMap<String, i64> = Default::default();
+        for e in &t.events {
+            let d = &e.data;
+            if e.kind == "action" {
+                let arg = |k: &str| d.get(k).and_then(|v| v.as_str()).unwrap_or("").to_string();
+                last = Some((
+                    d["form"].as_str().unwrap_or("").to_string(),
+                    false,
+                    arg("shelf"),
+                    vec![arg("pallet")],
+                ));
+            }
+            if e.kind == "act"
+                && let Some(l) = last.as_mut()
+            {
+                l.1 = d["ok"] == true;
+            }
+            if e.kind != "stock" {
+                continue;
+            }
+            let (form, ok, shelf, pallet) = last.clone().unwrap();
+            let r = d["room"].as_i64().unwrap();
+            let h: Vec<String> = d["here"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_str().unwrap().to_string())
+                .collect();
+            let lower = form == "lower" && ok;
+            failed_lowers += usize::from(form == "lower" && !ok);
+            assert_eq!(r, room - i64::from(lower), "seed {seed} after {form}: {d:?}");
+            if lower {
+                let n = filled.entry(shelf.clone()).or_default();
+                *n += 1;
+                assert_eq!(d["left"].as_i64().unwrap(), 2 - *n, "seed {seed}: {d:?}");
+                let mut want = here.clone();
+                want.extend(pallet);
+                want.sort();
+                let mut got = h.clone();
+                got.sort();
+                assert_eq!(got, want, "seed {seed} after lowering: {d:?}");
+                lowered += 1;
+            }
+            if form == "back" && ok {
+                assert!(h.is_empty(), "seed {seed}: nothing is stored at the dock: {d:?}");
+            }
+            (room, here) = (r, h);
+        }
+        let aisle = t
+            .events
+            .iter()
+            .find(|e| e.kind == "instruction")
+            .and_then(|e| e.data["instruction"].as_str())
+            .and_then(|i| i.strip_prefix("fill the shelves of "))
+            .unwrap_or("")
+            .to_string();
+        let want = if aisle == "aisle 1" { 2 } else { 4 };
+        assert_eq!((lowered, room), (want, 6 - want), "seed {seed} ({aisle})");
+        aisles.insert(aisle);
+    }
+    assert_eq!(aisles.len(), 2, "the draws should give both aisles: {aisles:?}");
+    assert!(failed_lowers > 0, "no lower failed in 20 seeds");
+}
+
+/// `text_feedback`, whose belief is filtered by the `stock` line (the
+/// derived functions rendered on each world it keeps), fills the aisle at
+/// every seed, as the oracle does.
+#[test]
+fn text_feedback_fills_the_aisle_reading_the_stock_line() {
+    let task = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/aisles/fill_aisle.yaml"))
+        .unwrap();
+    let cfg = planner(PlannerType::TextFeedback);
+    for seed in 0..10 {
+        let (o, _) = crate::common::run(&task, seed, &cfg);
+        assert!(o.success, "seed {seed}: {o:?}");
+    }
+}
+
+/// A derived function's value is checked against its `returns:` when it
+/// is made: an item of a mixed list (a type `check` cannot tell) that is
+/// none where an integer is declared is an error naming the function when
+/// the world evaluates it; `check` refuses none written plainly.
+#[test]
+fn a_function_value_of_another_type_is_an_error_when_made() {
+    use monologue::internals::lang::evaluator::Value;
+    let dir = tmp("function-returns");
+    let env = std::fs::canonicalize("tests/fixtures/aisles/aisles.yaml").unwrap();
+    let write = |name: &str, def: &str| {
+        let path = dir.join(name);
+        std::fs::write(
+            &path,
+            format!(
+                "kind: env\nextends: {}\nname: mixed\nfunctions:\n  odd:\n    params: {{s: location}}\n    returns: int\n    def: \"{def}\"\n",
+                env.display()
+            ),
+        )
+        .unwrap();
+        path
+    };
+    let plain = write("plain.yaml", "none");
+    let report = monologue::check_paths(&[plain]).unwrap();
+    assert_eq!(report.errors.len(), 1, "{:?}", report.errors);
+    assert!(
+        report.errors[0]
+            .to_string()
+            .contains("function `odd` returns an integer, but its definition gives none"),
+        "{}",
+        report.errors[0]
+    );
+    let mixed = write("mixed.yaml", "[1, none, 1][free(s)]");
+    let report = monologue::check_paths(std::slice::from_ref(&mixed)).unwrap();
+    assert!(report.errors.is_empty(), "{:?}", report.errors);
+    let mut c = Compiler::new();
+    let compiled = c.compile_env(&mixed, None, None).unwrap();
+    let task = c
+        .compile_task(Path::new("tests/fixtures/aisles/fill_aisle.yaml"))
+        .unwrap();
+    let scene = task.scene(0).unwrap();
+    let vocab = std::sync::Arc::new(compiled.vocab.clone());
+    let (world, broken) = monologue::internals::env::symbolic::start_world(&vocab, &scene);
+    assert!(broken.is_none());
+    let shelf = |n: &str| [Value::Loc(n.into())];
+    // Every shelf is empty at the start: `[1, none, 1][2]` is 1.
+    assert_eq!(world.call_pure("odd", &shelf("shelf a")), Some(Ok(Value::Int(1))));
+    let mut full = world.clone();
+    let pallet = full.objects[0].info.name.clone();
+    full.object_mut(&pallet).unwrap().support =
+        monologue::internals::env::world::Support::Location("shelf a".into());
+    assert_eq!(
+        full.call_pure("odd", &shelf("shelf a")),
+        Some(Err(
+            "in function `odd`: it gives none, but it returns an integer".to_string()
+        ))
+    );
+}
+
 /// The Tower of Hanoi of `tests/fixtures/counter/`: the size order is an
 /// integer attribute (a kind's default, each object's own over it) that a
 /// precondition compares (`size(disc) < size(onto)`); the oracle moves the

@@ -199,7 +199,8 @@ fn a_goal_that_cannot_be_evaluated_is_a_failure_not_a_give_up() {
 /// successors are the env's, numbers included, along random walks long
 /// enough to drain the battery and fill the shelves; its start state is
 /// the start world (`charge` set to 3 by the env's start). The same for
-/// the Tower of Hanoi beside it, whose size order is an attribute.
+/// the Tower of Hanoi beside it, whose size order is an attribute, and for
+/// the aisles, declared with derived functions.
 #[test]
 fn grounded_successors_are_the_envs_with_numbers() {
     let task = Compiler::new()
@@ -229,6 +230,16 @@ fn grounded_successors_are_the_envs_with_numbers() {
         .unwrap();
     for seed in 0..4 {
         walk(&hanoi, seed, 40);
+    }
+    // The aisles of `tests/fixtures/aisles/`: derived functions (a location
+    // from a fact, an integer from the pallets on a shelf) in
+    // preconditions, a `when`-guarded `robot at aisle_of(shelf)` and a
+    // `set left to free(shelf) - 1`, and the goal.
+    let aisles = Compiler::new()
+        .compile_task(Path::new("tests/fixtures/aisles/fill_aisle.yaml"))
+        .unwrap();
+    for seed in 0..8 {
+        walk(&aisles, seed, 40);
     }
 }
 
@@ -297,6 +308,9 @@ fn pddl_out_validates_with_unified_planning_and_fast_downward() {
         "specs/tasks/household/fetch_the_apple.yaml",
         "specs/tasks/kitchen/coke_in_top_drawer.yaml",
         "specs/tasks/sim/stack_blocks.yaml",
+        // Derived functions (`aisle_of`, `free`) in preconditions, an
+        // effect and the goal.
+        "tests/fixtures/aisles/fill_aisle_plain.yaml",
     ];
     let root = std::env::temp_dir().join(format!("monologue-pddl-{}", std::process::id()));
     for task in tasks {

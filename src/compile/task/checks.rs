@@ -216,7 +216,7 @@ impl Compiler {
             if builtin.contains(&name) {
                 continue;
             }
-            match env.vocab.predicates.iter().find(|p| p.name == name) {
+            match env.vocab.predicates.iter().find(|p| p.name == name && p.returns.is_none()) {
                 Some(p) if p.params.len() == 2 => {}
                 Some(p) => diags.push(
                     self.diag(
@@ -231,7 +231,7 @@ impl Compiler {
                 ),
                 None => {
                     let mut valid: Vec<&str> = builtin.to_vec();
-                    valid.extend(env.vocab.predicates.iter().filter(|p| p.params.len() == 2).map(|p| p.name.as_str()));
+                    valid.extend(env.vocab.predicates.iter().filter(|p| p.params.len() == 2 && p.returns.is_none()).map(|p| p.name.as_str()));
                     diags.push(
                         self.diag(
                             *span,

@@ -960,7 +960,7 @@ impl<'a> Compiler<'a> {
                     Ok(bool_val(Cond::Is(var, 1)))
                 })
             }
-            _ => match vocab.predicate(name, args.len()) {
+            _ => match vocab.defined(name, args.len()) {
                 Some(p) => {
                     let memo_key = args
                         .iter()
@@ -987,9 +987,20 @@ impl<'a> Compiler<'a> {
                     self.depth += 1;
                     let r = self.val(&p.body, &mut pl);
                     self.depth -= 1;
-                    let v = match r? {
-                        Val::Error => Val::Error,
-                        v => bool_val(self.truth(v)),
+                    let v = match (r?, p.returns) {
+                        (Val::Error, _) => Val::Error,
+                        (v, None) => bool_val(self.truth(v)),
+                        // A state's name (the robot's place, ...) is a
+                        // name or none, which every name type allows.
+                        (v @ Val::Src(_), Some(ret)) if ret.may_be_none() => v,
+                        // A function's value, each case of the declared
+                        // type, as the world checks it.
+                        (v, Some(ret)) => self.map(&[v], |_, x| {
+                            Ok(match ret.conform(x[0].clone()) {
+                                Ok(x) => Val::Static(x),
+                                Err(_) => Val::Error,
+                            })
+                        })?,
                     };
                     if let Some(k) = memo_key {
                         self.memo.insert(k, v.clone());
