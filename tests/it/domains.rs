@@ -359,19 +359,9 @@ fn the_aisles_stock_line_follows_the_derived_functions() {
         let mut filled: std::collections::HashMap<String, i64> = Default::default();
         for e in &t.events {
             let d = &e.data;
-            if e.kind == "action" {
+            if e.kind == "act" {
                 let arg = |k: &str| d.get(k).and_then(|v| v.as_str()).unwrap_or("").to_string();
-                last = Some((
-                    d["form"].as_str().unwrap_or("").to_string(),
-                    false,
-                    arg("shelf"),
-                    vec![arg("pallet")],
-                ));
-            }
-            if e.kind == "act"
-                && let Some(l) = last.as_mut()
-            {
-                l.1 = d["ok"] == true;
+                last = Some((arg("skill"), d["ok"] == true, arg("shelf"), vec![arg("pallet")]));
             }
             if e.kind != "stock" {
                 continue;
