@@ -11,14 +11,14 @@ use super::{Compiler, node_at};
 use crate::env::{
     BUILTIN_FUNCTIONS, Predicate, Returns, Vocab, WORLD_FUNCTIONS, is_world_var, kind_functions,
 };
-use crate::spec::Spanned;
-use crate::spec::types::ArgType;
-use indexmap::IndexMap;
 use crate::error::Diagnostic;
 use crate::lang::LangError;
 use crate::lang::expr::{self, Expr, ExprKind};
+use crate::spec::Spanned;
+use crate::spec::types::ArgType;
 use crate::spec::types::EnvSpec;
 use crate::spec::yaml::{Node, NodeValue};
+use indexmap::IndexMap;
 
 /// Words the expression language reserves.
 const RESERVED: &[&str] = &[
@@ -131,8 +131,18 @@ impl Compiler {
                 && Returns::parse(&r.value).is_none()
             {
                 let hint = match r.value.trim() {
-                    "bool" => "a true-or-false definition is a predicate: declare it under `predicates:`".to_string(),
-                    _ => format!("a function returns one of {}", Returns::WRITTEN.iter().map(|w| format!("`{w}`")).collect::<Vec<_>>().join(", ")),
+                    "bool" => {
+                        "a true-or-false definition is a predicate: declare it under `predicates:`"
+                            .to_string()
+                    }
+                    _ => format!(
+                        "a function returns one of {}",
+                        Returns::WRITTEN
+                            .iter()
+                            .map(|w| format!("`{w}`"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
                 };
                 diags.push(
                     self.diag(r.span, format!("function `{name}` returns `{}`, which is not a type a function can return", r.value))
@@ -165,18 +175,20 @@ impl Compiler {
                         Ty::Bool => "a true-or-false definition is a predicate: declare it under `predicates:`".to_string(),
                         _ => format!("make `def` give {}, or say what it gives in `returns:`", r.describe()),
                     };
-                    diags.push(self.lang_diag_s(
-                        d.def,
-                        LangError::new(
-                            format!(
-                                "function `{name}` returns {}, but its definition gives {}",
-                                r.describe(),
-                                t.describe()
-                            ),
-                            body.span,
-                        )
-                        .hint(hint),
-                    ));
+                    diags.push(
+                        self.lang_diag_s(
+                            d.def,
+                            LangError::new(
+                                format!(
+                                    "function `{name}` returns {}, but its definition gives {}",
+                                    r.describe(),
+                                    t.describe()
+                                ),
+                                body.span,
+                            )
+                            .hint(hint),
+                        ),
+                    );
                 }
             }
             defs_kept.push(d);

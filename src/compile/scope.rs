@@ -10,8 +10,8 @@ use super::CompiledFormat;
 use super::names;
 use super::types::{Names, Ty, arg_ty, kind_ty, slot_ty};
 use crate::env::{
-    BUILTIN_FUNCTIONS, FACT_FUNCTIONS, HUMAN_CHANNEL, Param, Predicate, Returns,
-    SAMPLER_FUNCTIONS, Signature, Vocab, WORLD_FUNCTIONS, channels, kind_functions, world_vars,
+    BUILTIN_FUNCTIONS, FACT_FUNCTIONS, HUMAN_CHANNEL, Param, Predicate, Returns, SAMPLER_FUNCTIONS,
+    Signature, Vocab, WORLD_FUNCTIONS, channels, kind_functions, world_vars,
 };
 use crate::error::Diagnostic;
 use crate::lang::LangError;

@@ -811,9 +811,8 @@ impl Bounds {
             None => self.known.clear(),
             Some(n) => {
                 let derived = &self.derived;
-                self.known.retain(|(t, _, _)| {
-                    !mentions(t, n) && !derived.iter().any(|d| mentions(t, d))
-                })
+                self.known
+                    .retain(|(t, _, _)| !mentions(t, n) && !derived.iter().any(|d| mentions(t, d)))
             }
         }
     }

@@ -69,12 +69,7 @@ pub fn arg_fits(want: ArgType, t: &Ty) -> bool {
         ArgType::Str | ArgType::Action => matches!(t, Ty::Any | Ty::None | Ty::Text(_)),
         ArgType::Object => names(&[Names::Object, Names::Place]),
         ArgType::Location => names(&[Names::Location, Names::Place]),
-        ArgType::Place => names(&[
-            Names::Object,
-            Names::Location,
-            Names::Place,
-            Names::Drawer,
-        ]),
+        ArgType::Place => names(&[Names::Object, Names::Location, Names::Place, Names::Drawer]),
         ArgType::Drawer => names(&[Names::Drawer, Names::Place]),
         ArgType::Color => names(&[Names::Color]),
     }

@@ -154,10 +154,7 @@ impl Returns {
             .into_iter()
             .find(|t| t.name() == n.trim())
         };
-        match s
-            .strip_prefix("list(")
-            .and_then(|r| r.strip_suffix(')'))
-        {
+        match s.strip_prefix("list(").and_then(|r| r.strip_suffix(')')) {
             Some(inner) => name(inner)
                 .filter(|t| !matches!(t, ArgType::Int | ArgType::Str))
                 .map(Returns::List),

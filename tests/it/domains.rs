@@ -326,7 +326,10 @@ fn a_set_checks_clean_only_when_its_guard_bounds_it() {
 #[test]
 fn aisles_declared_with_derived_functions_check_solve_and_replay() {
     let root = Path::new("tests/fixtures/aisles");
-    let tasks = [root.join("fill_aisle.yaml"), root.join("fill_aisle_plain.yaml")];
+    let tasks = [
+        root.join("fill_aisle.yaml"),
+        root.join("fill_aisle_plain.yaml"),
+    ];
     let mut files = vec![
         root.join("aisles.yaml"),
         root.join("aisles_plain.yaml"),
@@ -361,7 +364,12 @@ fn the_aisles_stock_line_follows_the_derived_functions() {
             let d = &e.data;
             if e.kind == "act" {
                 let arg = |k: &str| d.get(k).and_then(|v| v.as_str()).unwrap_or("").to_string();
-                last = Some((arg("skill"), d["ok"] == true, arg("shelf"), vec![arg("pallet")]));
+                last = Some((
+                    arg("skill"),
+                    d["ok"] == true,
+                    arg("shelf"),
+                    vec![arg("pallet")],
+                ));
             }
             if e.kind != "stock" {
                 continue;
@@ -376,7 +384,11 @@ fn the_aisles_stock_line_follows_the_derived_functions() {
                 .collect();
             let lower = form == "lower" && ok;
             failed_lowers += usize::from(form == "lower" && !ok);
-            assert_eq!(r, room - i64::from(lower), "seed {seed} after {form}: {d:?}");
+            assert_eq!(
+                r,
+                room - i64::from(lower),
+                "seed {seed} after {form}: {d:?}"
+            );
             if lower {
                 let n = filled.entry(shelf.clone()).or_default();
                 *n += 1;
@@ -390,7 +402,10 @@ fn the_aisles_stock_line_follows_the_derived_functions() {
                 lowered += 1;
             }
             if form == "back" && ok {
-                assert!(h.is_empty(), "seed {seed}: nothing is stored at the dock: {d:?}");
+                assert!(
+                    h.is_empty(),
+                    "seed {seed}: nothing is stored at the dock: {d:?}"
+                );
             }
             (room, here) = (r, h);
         }
@@ -406,7 +421,11 @@ fn the_aisles_stock_line_follows_the_derived_functions() {
         assert_eq!((lowered, room), (want, 6 - want), "seed {seed} ({aisle})");
         aisles.insert(aisle);
     }
-    assert_eq!(aisles.len(), 2, "the draws should give both aisles: {aisles:?}");
+    assert_eq!(
+        aisles.len(),
+        2,
+        "the draws should give both aisles: {aisles:?}"
+    );
     assert!(failed_lowers > 0, "no lower failed in 20 seeds");
 }
 
@@ -470,7 +489,10 @@ fn a_function_value_of_another_type_is_an_error_when_made() {
     assert!(broken.is_none());
     let shelf = |n: &str| [Value::Loc(n.into())];
     // Every shelf is empty at the start: `[1, none, 1][2]` is 1.
-    assert_eq!(world.call_pure("odd", &shelf("shelf a")), Some(Ok(Value::Int(1))));
+    assert_eq!(
+        world.call_pure("odd", &shelf("shelf a")),
+        Some(Ok(Value::Int(1)))
+    );
     let mut full = world.clone();
     let pallet = full.objects[0].info.name.clone();
     full.object_mut(&pallet).unwrap().support =
