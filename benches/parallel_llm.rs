@@ -67,7 +67,8 @@ fn main() {
     let suite = comp
         .compile_suite(Path::new("specs/suites/kitchen_paper.yaml"))
         .unwrap();
-    let units = monologue::internals::eval::units(&mut comp, &suite).unwrap();
+    let units =
+        monologue::internals::eval::units(&mut comp, &suite, &PlannerConfig::oracle()).unwrap();
     let seeds = suite.spec.seeds;
 
     // Each episode: " done." at once, so one request per episode.

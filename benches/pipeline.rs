@@ -69,6 +69,7 @@ fn episode(c: &mut Criterion) {
     let off = VariantSpec {
         feedback: None,
         disturbances: Some(false),
+        ..VariantSpec::default()
     };
     let soda = comp
         .compile_task_with(
@@ -100,7 +101,8 @@ fn eval_throughput(c: &mut Criterion) {
     let suite = comp
         .compile_suite(Path::new("specs/suites/kitchen_paper.yaml"))
         .unwrap();
-    let units = monologue::internals::eval::units(&mut comp, &suite).unwrap();
+    let units =
+        monologue::internals::eval::units(&mut comp, &suite, &PlannerConfig::oracle()).unwrap();
     let mut planner = PlannerConfig::oracle();
     planner.spec.planner = PlannerType::TextFeedback;
     let mut g = c.benchmark_group("eval");

@@ -1001,8 +1001,8 @@ fn run_one(
 ) -> Result<ExitCode> {
     let mut c = Compiler::new();
     let variant = VariantSpec {
-        feedback: None,
         disturbances: no_disturbances.then_some(false),
+        ..VariantSpec::default()
     };
     let t = c.compile_task_with(task, None, &variant)?;
     let config = planner_config(&mut c, planner, llm)?;

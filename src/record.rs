@@ -330,6 +330,18 @@ pub fn transcript_files(dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(files)
 }
 
+/// The paths of a variant record's files, each changed by `f` (made
+/// relative to a transcript's or a run's directory).
+pub fn rebase_variant(record: &mut serde_json::Value, f: impl Fn(&str) -> String) {
+    for key in ["prefix", "format"] {
+        if let Some(serde_json::Value::String(p)) =
+            record.get_mut(key).and_then(|x| x.get_mut("path"))
+        {
+            *p = f(p);
+        }
+    }
+}
+
 /// `target` as a path relative to `dir` (both taken from the working
 /// directory when relative): what a header records so that the file is found
 /// from the transcript's own directory. Falls back to the absolute path.

@@ -162,6 +162,11 @@ impl Sources {
         &self.files[id.0 as usize]
     }
 
+    /// A loaded file, if `id` is one of these sources'.
+    pub fn get(&self, id: FileId) -> Option<&SourceFile> {
+        self.files.get(id.0 as usize)
+    }
+
     /// The span in the file of the characters `range` (char offsets) of a
     /// scalar's decoded value, where `scalar` is the scalar's span.
     pub fn span_in_scalar(&self, scalar: Span, value: &str, range: (usize, usize)) -> Span {

@@ -189,7 +189,7 @@ impl Compiler {
             Error::spec(vec![self.diag(span, e)])
         })?;
         if let Some(id) = prefix_file {
-            self.check_prefix_parses(&format, id, spec)?;
+            self.check_prefix_parses(&format, id)?;
         }
         let mut compiled = CompiledFormat {
             format,
@@ -675,10 +675,10 @@ impl Compiler {
     }
 
     /// Every line of the prefix parses in the format it is the prefix of.
-    fn check_prefix_parses(&self, format: &Format, id: FileId, spec: &FormatSpec) -> Result<()> {
+    pub(super) fn check_prefix_parses(&self, format: &Format, id: FileId) -> Result<()> {
         let file = self.loader.sources.file(id);
         let parsed = parse_text(format, &file.text);
-        let kind_names: Vec<&str> = spec.kinds.keys().map(String::as_str).collect();
+        let kind_names: Vec<&str> = format.kinds.iter().map(|k| k.name.as_str()).collect();
         let diags: Vec<Diagnostic> = parsed
             .unparsed
             .iter()
@@ -694,7 +694,7 @@ impl Compiler {
                     Span::new(id, start, start + len),
                     format!(
                         "this line of the few-shot prefix matches no pattern of format `{}`",
-                        spec.name
+                        format.name
                     ),
                 )
                 .with_hint(format!(

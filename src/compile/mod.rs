@@ -19,9 +19,11 @@ use crate::env::Vocab;
 use crate::error::{Diagnostic, Error, Result, names_hint};
 use crate::lang::{LangError, char_offset};
 use crate::source::Span;
-use crate::spec::types::{ArgType, EnvSpec, PlannerSpec, SpecKind, SuiteSpec, VariantSpec};
-use crate::spec::yaml::Node;
-use crate::spec::{Loaded, Loader, Spanned, normalize};
+use crate::spec::types::{
+    ArgType, EnvSpec, PlannerSpec, PlannerType, SpecKind, SuiteSpec, VariantSpec,
+};
+use crate::spec::yaml::{Node, NodeValue};
+use crate::spec::{Loaded, Loader, Spanned, json_node, normalize};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -496,10 +498,77 @@ impl Compiler {
         Ok(loaded.spec)
     }
 
+    /// The planner a suite variant runs: its `planner:` fields merged over
+    /// `base` (the run's planner), each a field that changes a planner of
+    /// that type, of its type and in range; `None` when it sets none.
+    pub fn variant_planner(
+        &self,
+        base: &PlannerSpec,
+        v: &VariantSpec,
+    ) -> Result<Option<PlannerSpec>> {
+        let Some(fields) = &v.planner else {
+            return Ok(None);
+        };
+        let written = v.node.as_ref().and_then(|n| n.get("planner"));
+        let span = written.map_or(Span::new(crate::source::FileId(0), 0, 0), |n| n.span);
+        let child = match written {
+            Some(n) => n.clone(),
+            None => json_node(&serde_json::Value::Object(fields.clone()), span),
+        };
+        let allowed = variant_planner_fields(base.planner);
+        let type_name = serde_json::to_value(base.planner)
+            .ok()
+            .and_then(|t| t.as_str().map(str::to_string))
+            .unwrap_or_default();
+        let mut diags = vec![];
+        if let NodeValue::Map(entries) = &child.value {
+            for (k, _) in entries {
+                let name = k.as_str().unwrap_or_default();
+                if allowed.contains(&name) {
+                    continue;
+                }
+                let can = if allowed.is_empty() {
+                    format!("a variant can set no field of a `{type_name}` planner")
+                } else {
+                    format!(
+                        "fields a variant can set for a `{type_name}` planner: {}",
+                        allowed.join(", ")
+                    )
+                };
+                let msg = if PLANNER_FIELDS.contains(&name) {
+                    format!(
+                        "a variant cannot set `{name}` of the planner `{}` (a `{type_name}` planner)",
+                        base.name
+                    )
+                } else {
+                    format!("unknown planner field `{name}`")
+                };
+                let hint = match crate::error::did_you_mean(name, allowed.iter().copied()) {
+                    Some(d) if !PLANNER_FIELDS.contains(&name) => format!("{d} ({can})"),
+                    _ => can,
+                };
+                diags.push(self.diag(k.span, msg).with_hint(hint));
+            }
+        }
+        if !diags.is_empty() {
+            return Err(Error::spec(diags));
+        }
+        let base_json = serde_json::to_value(base).map_err(|e| Error::run(e.to_string()))?;
+        let merged = crate::spec::merge(json_node(&base_json, span), child);
+        let spec: PlannerSpec = crate::spec::de::from_node(&merged)
+            .map_err(|e| Error::spec(vec![self.loader.de_diag(e, span)]))?;
+        self.check_ranges(&merged, ranges::PLANNER, &mut diags);
+        if !diags.is_empty() {
+            return Err(Error::spec(diags));
+        }
+        Ok(Some(spec))
+    }
+
     /// The variant `name` of a suite, for rendering a task as it runs under
     /// it (`render --suite S --variant V`).
     pub fn suite_variant(&mut self, suite: &Path, name: &str) -> Result<VariantSpec> {
-        let loaded: Loaded<SuiteSpec> = self.loader.load(suite, None, SpecKind::Suite)?;
+        let mut loaded: Loaded<SuiteSpec> = self.loader.load(suite, None, SpecKind::Suite)?;
+        keep_variant_nodes(&mut loaded, suite);
         if let Some(v) = loaded.spec.variants.get(name) {
             return Ok(v.clone());
         }
@@ -520,7 +589,8 @@ impl Compiler {
 
     /// Loads a suite and checks that its files exist and are tasks and a planner.
     pub fn compile_suite(&mut self, path: &Path) -> Result<CompiledSuite> {
-        let loaded: Loaded<SuiteSpec> = self.loader.load(path, None, SpecKind::Suite)?;
+        let mut loaded: Loaded<SuiteSpec> = self.loader.load(path, None, SpecKind::Suite)?;
+        keep_variant_nodes(&mut loaded, path);
         let spec = loaded.spec;
         let mut diags = vec![];
         let mut tasks = vec![];
@@ -584,16 +654,29 @@ impl Compiler {
                 }
             }
         }
-        let planner = match &spec.planner {
+        let (planner, base) = match &spec.planner {
             Some(p) => {
                 let path = self.loader.resolve_spanned(p);
-                if let Err(e) = self.load_planner(&path, Some(p.span)) {
+                let base = match self.load_planner(&path, Some(p.span)) {
+                    Ok(b) => Some(b),
+                    Err(e) => {
+                        diags.extend(e.diagnostics().iter().cloned());
+                        None
+                    }
+                };
+                (Some(path), base)
+            }
+            None => (None, Some(oracle_spec())),
+        };
+        // A variant's planner fields against the suite's planner (`eval
+        // --planner P` checks them against P).
+        if let Some(base) = &base {
+            for v in spec.variants.values() {
+                if let Err(e) = self.variant_planner(base, v) {
                     diags.extend(e.diagnostics().iter().cloned());
                 }
-                Some(path)
             }
-            None => None,
-        };
+        }
         self.check_ranges(&loaded.node, ranges::SUITE, &mut diags);
         if !diags.is_empty() {
             return Err(Error::spec(diags));
@@ -731,6 +814,106 @@ pub fn check_paths(paths: &[PathBuf]) -> Result<CheckReport> {
 }
 
 /// The node at a path of map keys.
+/// Every field of a planner file.
+const PLANNER_FIELDS: &[&str] = &[
+    "kind",
+    "name",
+    "description",
+    "type",
+    "base_url",
+    "model",
+    "mode",
+    "scoring",
+    "temperature",
+    "max_tokens",
+    "api_key_env",
+    "timeout_s",
+    "attempts",
+    "backoff_ms",
+    "score_max_tokens",
+    "max_parallel",
+    "constrain",
+    "constrain_field",
+    "schema_style",
+    "system",
+    "messages",
+    "completions",
+    "file",
+    "search",
+    "command",
+];
+
+/// The fields of a planner file a suite variant may set for a planner
+/// type: the ones that change what that planner does in an episode (not
+/// its name or type, nor a run's `max_parallel`, nor a path).
+pub fn variant_planner_fields(t: PlannerType) -> &'static [&'static str] {
+    match t {
+        PlannerType::Openai => &[
+            "base_url",
+            "model",
+            "mode",
+            "scoring",
+            "temperature",
+            "max_tokens",
+            "api_key_env",
+            "timeout_s",
+            "attempts",
+            "backoff_ms",
+            "score_max_tokens",
+            "constrain",
+            "constrain_field",
+            "schema_style",
+            "system",
+            "messages",
+        ],
+        PlannerType::Oracle | PlannerType::TextFeedback => &["search"],
+        PlannerType::Pddl => &["search", "command", "timeout_s"],
+        PlannerType::Scripted => &["completions"],
+        PlannerType::Recorded => &[],
+    }
+}
+
+/// The planner a suite without `planner:` runs: the oracle, as a planner
+/// file with only its name and type would give it.
+pub fn oracle_spec() -> PlannerSpec {
+    PlannerSpec {
+        kind: None,
+        name: "oracle".into(),
+        description: None,
+        planner: PlannerType::Oracle,
+        base_url: None,
+        model: None,
+        mode: Default::default(),
+        scoring: false,
+        temperature: 0.0,
+        max_tokens: 64,
+        api_key_env: None,
+        timeout_s: 60.0,
+        attempts: 5,
+        backoff_ms: 500,
+        constrain: Default::default(),
+        constrain_field: None,
+        schema_style: Default::default(),
+        system: None,
+        messages: Default::default(),
+        completions: vec![],
+        file: None,
+        score_max_tokens: 0,
+        max_parallel: None,
+        search: Default::default(),
+        command: vec![],
+    }
+}
+
+/// Each variant of a suite keeps its node (for merging its `overrides`,
+/// `env_params` and `planner` with their positions).
+fn keep_variant_nodes(loaded: &mut Loaded<SuiteSpec>, suite: &Path) {
+    for (name, v) in loaded.spec.variants.iter_mut() {
+        v.node = node_at(&loaded.node, &["variants", name]).cloned();
+        v.written_in = Some(normalize(suite));
+    }
+}
+
 pub(crate) fn node_at<'a>(node: &'a Node, path: &[&str]) -> Option<&'a Node> {
     let mut cur = node;
     for k in path {

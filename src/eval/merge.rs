@@ -205,6 +205,9 @@ pub fn merge(shards: &[PathBuf], opts: &MergeOptions) -> Result<Summary> {
     for f in &mut merged.inputs {
         f.path = moved(&f.path);
     }
+    for v in &mut merged.variants {
+        crate::record::rebase_variant(v, &moved);
+    }
     merged.forced = vec![];
     merged.retries = vec![];
     for d in &dirs {
@@ -392,6 +395,13 @@ fn copy_transcript(out: &Path, from: &Path, to: &Path) -> Result<()> {
             );
             f.path = moved;
         }
+    }
+    // A variant's files are among the inputs (the same path), so the
+    // edit above moved them too.
+    if let Some(v) = want.variant.as_mut() {
+        crate::record::rebase_variant(v, |p| {
+            relative_path(&crate::spec::normalize(&src.join(p)), dst)
+        });
     }
     // The edit changed the paths and nothing else, or it is not made.
     match serde_json::from_str::<Record>(&line) {

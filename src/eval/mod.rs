@@ -20,6 +20,7 @@ use crate::run::human::Scripted;
 use crate::run::sink::Recorder;
 use crate::spec::types::VariantSpec;
 use manifest::{DirLock, Manifest, TaskRef};
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -40,22 +41,73 @@ pub struct Unit {
     pub spec: VariantSpec,
     /// The task with the variant applied.
     pub task: CompiledTask,
+    /// The run's planner with the variant's `planner:` fields merged over
+    /// it, if it sets any.
+    pub planner: Option<PlannerConfig>,
 }
 
 impl Unit {
     /// The variant as transcript headers record it.
     pub fn variant_record(&self) -> serde_json::Value {
-        variant_record(&self.variant, &self.spec)
+        variant_record(&self.variant, &self.spec, &self.task)
     }
 }
 
-/// A variant as transcript headers record it: name, feedback, disturbances.
-pub fn variant_record(name: &str, v: &VariantSpec) -> serde_json::Value {
-    serde_json::json!({
+/// A variant as transcript headers record it: name, feedback, disturbances,
+/// and those of its other settings it makes: the prefix (`"none"`, or the
+/// file's path and hash), the format file's path and hash, the env
+/// overrides, env parameters and planner fields as written. Paths are as
+/// the loader read them (a header makes them relative to its transcript,
+/// a manifest to its run directory).
+pub fn variant_record(name: &str, v: &VariantSpec, task: &CompiledTask) -> serde_json::Value {
+    use serde_json::Value;
+    let mut r = serde_json::json!({
         "name": name,
         "feedback": v.feedback.as_ref().map(|f| f.iter().map(|c| c.value.clone()).collect::<Vec<_>>()),
         "disturbances": v.disturbances,
-    })
+    });
+    let file = |p: &Path| {
+        let sha = task
+            .inputs
+            .iter()
+            .find(|(q, _)| q == p)
+            .map(|(_, h)| h.clone())
+            .unwrap_or_default();
+        serde_json::json!({ "path": p.display().to_string(), "sha256": sha })
+    };
+    let Some(m) = r.as_object_mut() else {
+        return r;
+    };
+    match (&v.prefix, &task.variant_files.prefix) {
+        (Some(p), _) if p.value == crate::spec::types::NO_PREFIX => {
+            m.insert("prefix".into(), Value::String(p.value.clone()));
+        }
+        (Some(_), Some(p)) => {
+            m.insert("prefix".into(), file(p));
+        }
+        _ => {}
+    }
+    if let Some(p) = &task.variant_files.format {
+        m.insert("format".into(), file(p));
+    }
+    let written = |key: &str| {
+        v.node
+            .as_ref()
+            .and_then(|n| n.get(key))
+            .and_then(|n| crate::spec::de::from_node::<Value>(n).ok())
+    };
+    if v.overrides.is_some()
+        && let Some(o) = written("overrides")
+    {
+        m.insert("overrides".into(), o);
+    }
+    if let Some(p) = &v.env_params {
+        m.insert("env_params".into(), Value::Object(p.clone()));
+    }
+    if let Some(p) = &v.planner {
+        m.insert("planner".into(), Value::Object(p.clone()));
+    }
+    r
 }
 
 /// Options of an evaluation.
@@ -96,8 +148,13 @@ impl Ran {
     }
 }
 
-/// Compiles every task of a suite under every variant.
-pub fn units(c: &mut Compiler, suite: &CompiledSuite) -> Result<Vec<Unit>> {
+/// Compiles every task of a suite under every variant, each variant's
+/// planner fields merged over the run's `planner`.
+pub fn units(
+    c: &mut Compiler,
+    suite: &CompiledSuite,
+    planner: &PlannerConfig,
+) -> Result<Vec<Unit>> {
     let variants: Vec<(String, VariantSpec)> = if suite.spec.variants.is_empty() {
         vec![("default".into(), Default::default())]
     } else {
@@ -108,15 +165,24 @@ pub fn units(c: &mut Compiler, suite: &CompiledSuite) -> Result<Vec<Unit>> {
             .map(|(k, v)| (k.clone(), v.clone()))
             .collect()
     };
+    let mut planners = vec![];
+    for (_, v) in &variants {
+        let spec = c.variant_planner(&planner.spec, v)?;
+        planners.push(spec.map(|spec| PlannerConfig {
+            spec,
+            ..planner.clone()
+        }));
+    }
     let mut out = vec![];
     for (family, path) in &suite.tasks {
-        for (vname, v) in &variants {
+        for ((vname, v), p) in variants.iter().zip(&planners) {
             let task = c.compile_task_with(path, None, v)?;
             out.push(Unit {
                 family: family.clone(),
                 variant: vname.clone(),
                 spec: v.clone(),
                 task,
+                planner: p.clone(),
             });
         }
     }
@@ -194,6 +260,15 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
     let failure: Mutex<Option<Error>> = Mutex::new(None);
     let (errors_kept, retried) = (AtomicU64::new(0), AtomicU64::new(0));
     let record = opts.planner.record();
+    // What each unit's transcripts record as its planner.
+    let records: Vec<serde_json::Value> = units
+        .iter()
+        .map(|u| {
+            u.planner
+                .as_ref()
+                .map_or_else(|| record.clone(), PlannerConfig::record)
+        })
+        .collect();
     let workers = opts
         .planner
         .workers(opts.jobs.min(MAX_JOBS))
@@ -217,6 +292,9 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
                     Ok(p) => p,
                     Err(e) => return fail(e),
                 };
+                // Variants with planner fields of their own: one planner
+                // each, opened when first needed.
+                let mut own: HashMap<&str, Box<dyn crate::planner::Planner>> = HashMap::new();
                 loop {
                     if stop.load(Ordering::SeqCst) || interrupted() {
                         return;
@@ -240,8 +318,22 @@ pub fn run(units: &[Unit], suite_seeds: u32, opts: &EvalOptions) -> Result<Ran> 
                             if matches!(found, Found::Error) {
                                 retried.fetch_add(1, Ordering::SeqCst);
                             }
-                            run_one(unit, seed, &opts.out, &path, planner.as_mut(), &record)
-                                .map(|o| (o, true))
+                            let p = match &unit.planner {
+                                None => Ok((planner.as_mut(), &record)),
+                                Some(config) => match own.entry(unit.variant.as_str()) {
+                                    std::collections::hash_map::Entry::Occupied(e) => {
+                                        Ok(e.into_mut())
+                                    }
+                                    std::collections::hash_map::Entry::Vacant(e) => {
+                                        config.open().map(|p| e.insert(p))
+                                    }
+                                }
+                                .map(|p| (p.as_mut(), &records[i])),
+                            };
+                            p.and_then(|(p, record)| {
+                                run_one(unit, seed, &opts.out, &path, p, record)
+                            })
+                            .map(|o| (o, true))
                         }
                     };
                     match result {
@@ -366,7 +458,8 @@ pub fn manifest_of(
         .collect::<Result<Vec<_>>>()?;
     let mut variants: Vec<serde_json::Value> = vec![];
     for u in units {
-        let v = u.variant_record();
+        let mut v = u.variant_record();
+        crate::record::rebase_variant(&mut v, |p| crate::record::relative_path(Path::new(p), out));
         if !variants.contains(&v) {
             variants.push(v);
         }
@@ -445,7 +538,7 @@ pub fn inputs_of(
 /// recorded whole, writes the summaries.
 pub fn eval_suite(c: &mut Compiler, suite: &CompiledSuite, opts: &EvalOptions) -> Result<Summary> {
     let seeds = seeds_of(suite.spec.seeds, opts)?;
-    let units = units(c, suite)?;
+    let units = units(c, suite, &opts.planner)?;
     let _lock = DirLock::take(&opts.out)?;
     let mut manifest = manifest::claim(
         &opts.out,

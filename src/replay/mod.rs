@@ -112,10 +112,34 @@ impl Against {
     }
 }
 
-/// The variant a transcript's header records, as a suite would give it.
-fn recorded_variant(t: &Transcript) -> VariantSpec {
+/// The variant a transcript's header records, as a suite would give it:
+/// its files where `against` reads them (the recorded paths are relative
+/// to the transcript's directory), its overrides, env parameters and
+/// planner fields as recorded.
+fn recorded_variant(t: &Transcript, at: &Path, against: &Against) -> VariantSpec {
     let v = t.header.variant.as_ref();
     let span = crate::source::Span::new(crate::source::FileId(0), 0, 0);
+    let dir = at.parent().unwrap_or(Path::new(""));
+    let file = |key: &str| -> Option<Spanned<String>> {
+        let x = v?.get(key)?;
+        if let Some(word) = x.as_str() {
+            return Some(Spanned::new(span, word.to_string()));
+        }
+        let p = crate::spec::normalize(&dir.join(x.get("path")?.as_str()?));
+        let p = match against {
+            Against::Specs(specs) => reroot(&p, specs).unwrap_or(p),
+            _ => p,
+        };
+        Some(Spanned::new(span, p.display().to_string()))
+    };
+    // Overrides, env parameters and planner fields as a node, as the suite
+    // wrote them (positions aside).
+    let written: serde_json::Map<String, serde_json::Value> =
+        ["overrides", "env_params", "planner"]
+            .iter()
+            .filter_map(|k| Some((k.to_string(), v?.get(*k)?.clone())))
+            .collect();
+    let node = crate::spec::json_node(&serde_json::Value::Object(written), span);
     VariantSpec {
         feedback: v
             .and_then(|v| v.get("feedback"))
@@ -129,6 +153,21 @@ fn recorded_variant(t: &Transcript) -> VariantSpec {
         disturbances: v
             .and_then(|v| v.get("disturbances"))
             .and_then(|d| d.as_bool()),
+        prefix: file("prefix"),
+        format: file("format"),
+        overrides: node
+            .get("overrides")
+            .and_then(|n| crate::spec::de::from_node(n).ok()),
+        env_params: v
+            .and_then(|v| v.get("env_params"))
+            .and_then(|p| p.as_object())
+            .cloned(),
+        planner: v
+            .and_then(|v| v.get("planner"))
+            .and_then(|p| p.as_object())
+            .cloned(),
+        node: Some(node),
+        written_in: None,
     }
 }
 
@@ -136,7 +175,7 @@ fn recorded_variant(t: &Transcript) -> VariantSpec {
 /// from the files `against` says.
 pub fn task_of(t: &Transcript, at: &Path, against: &Against) -> Result<CompiledTask> {
     let (mut c, path) = task_source(t, at, against)?;
-    c.compile_task_with(&path, None, &recorded_variant(t))
+    c.compile_task_with(&path, None, &recorded_variant(t, at, against))
 }
 
 /// The compiler (its loader reading the right files) and the task path to
@@ -280,7 +319,7 @@ impl Tasks {
                     _ => String::new(),
                 };
                 let c = self.compilers.entry(set).or_insert(fresh);
-                c.compile_task_with(&path, None, &recorded_variant(t))
+                c.compile_task_with(&path, None, &recorded_variant(t, at, &self.against))
             });
             let compiled = compiled.map_err(|e| {
                 e.to_string()

@@ -112,6 +112,11 @@ impl Sink for Recorder {
             for f in files {
                 f.path = crate::record::relative_path(Path::new(&f.path), dir);
             }
+            if let Some(v) = h.variant.as_mut() {
+                crate::record::rebase_variant(v, |p| {
+                    crate::record::relative_path(Path::new(p), dir)
+                });
+            }
         }
         self.write(&Record::Header(h))
     }

@@ -474,7 +474,11 @@ fn unified(a: &str, b: &str) -> String {
 fn snapshot_key(root: &Path, p: &Path) -> String {
     let abs = crate::spec::normalize(&std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
     let rel = abs.strip_prefix(root).unwrap_or(&abs).with_extension("");
+    // Names only: a task outside the root (a suite's `../` task) keeps its
+    // whole path in the name, never a `/` that would put the snapshot
+    // outside the snapshot folder.
     rel.components()
+        .filter(|c| matches!(c, std::path::Component::Normal(_)))
         .map(|c| c.as_os_str().to_string_lossy().to_string())
         .collect::<Vec<_>>()
         .join("__")

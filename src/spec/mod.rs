@@ -606,8 +606,42 @@ fn partial_schema(v: &serde_json::Value) -> serde_json::Value {
     }
 }
 
+/// A JSON value as a YAML node: strings quoted, so they stay strings.
+pub fn json_node(v: &serde_json::Value, span: Span) -> Node {
+    use serde_json::Value;
+    let scalar = |s: String, style| Node {
+        value: NodeValue::Scalar(s),
+        span: Span { style, ..span },
+    };
+    match v {
+        Value::Null => scalar("null".into(), crate::source::ScalarStyle::Plain),
+        Value::Bool(b) => scalar(b.to_string(), crate::source::ScalarStyle::Plain),
+        Value::Number(n) => scalar(n.to_string(), crate::source::ScalarStyle::Plain),
+        Value::String(s) => scalar(s.clone(), crate::source::ScalarStyle::DoubleQuoted),
+        Value::Array(items) => Node {
+            value: NodeValue::Seq(items.iter().map(|x| json_node(x, span)).collect()),
+            span,
+        },
+        Value::Object(m) => Node {
+            value: NodeValue::Map(
+                m.iter()
+                    .map(|(k, x)| {
+                        (
+                            scalar(k.clone(), crate::source::ScalarStyle::Plain),
+                            json_node(x, span),
+                        )
+                    })
+                    .collect(),
+            ),
+            span,
+        },
+    }
+}
+
 /// Merges a suite variant's changes into a task's YAML: `feedback:` replaced,
-/// and with `disturbances: false` the env's disturbances cleared.
+/// `overrides:` and `env_params:` merged over the task's, and with
+/// `disturbances: false` the env's disturbances cleared (whatever the
+/// overrides say).
 pub fn apply_variant(node: Node, v: &VariantSpec) -> Node {
     let span = node.span;
     let scalar = |s: &str, span| Node {
@@ -615,6 +649,12 @@ pub fn apply_variant(node: Node, v: &VariantSpec) -> Node {
         span,
     };
     let mut entries: Vec<(Node, Node)> = vec![];
+    // As written in the suite (positions and all), or as a recording kept them.
+    for key in ["overrides", "env_params"] {
+        if let Some(n) = v.node.as_ref().and_then(|n| n.get(key)) {
+            entries.push((scalar(key, n.span), n.clone()));
+        }
+    }
     if let Some(fb) = &v.feedback {
         let items = fb.iter().map(|c| scalar(&c.value, c.span)).collect();
         entries.push((

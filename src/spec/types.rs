@@ -1305,4 +1305,32 @@ pub struct VariantSpec {
     pub feedback: Option<Vec<Spanned<String>>>,
     /// Turns the env's disturbances on or off.
     pub disturbances: Option<bool>,
+    /// The few-shot prefix: a text file (relative to the suite) in place of
+    /// the format's, or `none` for no examples. Without it the format's
+    /// prefix is shown as the variant's feedback leaves it.
+    pub prefix: Option<Spanned<String>>,
+    /// A format file (relative to the suite) in place of the task's.
+    pub format: Option<Spanned<String>>,
+    /// The env's policy and perception changed, merged over the task's
+    /// `overrides:` (failure rates, detector noise, disturbance rates).
+    pub overrides: Option<EnvOverrides>,
+    /// Reset parameters of a process env, merged over the task's `env_params`.
+    pub env_params: Option<serde_json::Map<String, serde_json::Value>>,
+    /// Fields of the planner file merged over the run's planner
+    /// (`temperature`, `model`, `max_tokens`, `search: {budget_states}` ...).
+    pub planner: Option<serde_json::Map<String, serde_json::Value>>,
+    /// The variant as written (its position in the suite), for merging
+    /// `overrides`, `env_params` and `planner` with positions.
+    #[serde(skip)]
+    #[schemars(skip)]
+    pub node: Option<crate::spec::yaml::Node>,
+    /// The suite file that wrote it: `prefix` and `format` are relative to
+    /// its directory (whichever compiler reads them). `None`: they are
+    /// paths as the loader reads them (a recording's variant).
+    #[serde(skip)]
+    #[schemars(skip)]
+    pub written_in: Option<std::path::PathBuf>,
 }
+
+/// The word a variant's `prefix:` takes for no few-shot examples.
+pub const NO_PREFIX: &str = "none";

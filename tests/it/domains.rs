@@ -740,7 +740,7 @@ fn text_feedback_recovers_from_a_slide_only_a_declared_channel_shows() {
                     .map(|c| Spanned::new(Span::new(FileId(0), 0, 0), c.to_string()))
                     .collect(),
             ),
-            disturbances: None,
+            ..VariantSpec::default()
         };
         Compiler::new()
             .compile_task_with(path, None, &variant)

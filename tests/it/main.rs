@@ -26,3 +26,4 @@ mod snapshots;
 mod tabletop;
 mod textworld;
 mod trust;
+mod variants;

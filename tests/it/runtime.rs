@@ -30,6 +30,7 @@ fn the_oracle_solves_every_kitchen_task_at_every_seed_without_disturbances() {
     let off = VariantSpec {
         feedback: None,
         disturbances: Some(false),
+        ..VariantSpec::default()
     };
     let oracle = PlannerConfig::oracle();
     for path in kitchen_tasks() {

@@ -32,6 +32,7 @@ fn noiseless(c: &mut Compiler, path: &Path) -> CompiledTask {
             &VariantSpec {
                 feedback: None,
                 disturbances: Some(false),
+                ..VariantSpec::default()
             },
         )
         .unwrap();

@@ -167,7 +167,7 @@ fn an_interrupted_episode_is_an_error_not_a_failure() {
     let suite = c
         .compile_suite(Path::new("tests/fixtures/suite_small.yaml"))
         .unwrap();
-    let units = units(&mut c, &suite).unwrap();
+    let units = units(&mut c, &suite, &PlannerConfig::oracle()).unwrap();
     let outcome = |reason, success| Outcome {
         success,
         reward: 0.0,

@@ -19,7 +19,7 @@ use crate::lang::flow;
 use crate::prompt::format::Matcher;
 use crate::record::sha256_hex;
 use crate::source::{FileId, Span};
-use crate::spec::types::{HumanSpec, SpecKind, TaskSpec, VariantSpec};
+use crate::spec::types::{Backend, HumanSpec, NO_PREFIX, SpecKind, TaskSpec, VariantSpec};
 use crate::spec::yaml::Node;
 use crate::spec::{Spanned, de, normalize};
 use std::path::{Path, PathBuf};
@@ -69,6 +69,17 @@ pub struct CompiledTask {
     pub env_params: serde_json::Map<String, serde_json::Value>,
     /// Every file it was compiled from, with its SHA-256, in first-read order.
     pub inputs: Vec<(PathBuf, String)>,
+    /// The files a suite variant put in place of the task's.
+    pub variant_files: VariantFiles,
+}
+
+/// The files a suite variant put in place of the task's, as read.
+#[derive(Clone, Debug, Default)]
+pub struct VariantFiles {
+    /// The format file (`format:`).
+    pub format: Option<PathBuf>,
+    /// The few-shot prefix file (`prefix:`, not `none`).
+    pub prefix: Option<PathBuf>,
 }
 
 impl CompiledTask {
@@ -128,12 +139,24 @@ impl Compiler {
         variant: &VariantSpec,
     ) -> Result<CompiledTask> {
         let (file, node, spec) = self.load_task(path, from, variant)?;
-        let fpath = self.loader.resolve_spanned(&spec.format);
-        let format = self.compile_format(&fpath, Some(spec.format.span))?;
+        let mut variant_files = VariantFiles::default();
+        let format = match &variant.format {
+            Some(f) => {
+                let p = self.variant_file(variant, f);
+                variant_files.format = Some(p.clone());
+                self.compile_format(&p, self.variant_span(variant, f))?
+            }
+            None => {
+                let fpath = self.loader.resolve_spanned(&spec.format);
+                self.compile_format(&fpath, Some(spec.format.span))?
+            }
+        };
+        let format = self.variant_prefix_file(format, variant, &mut variant_files)?;
         let epath = self.loader.resolve_spanned(&spec.env);
         let env = self.compile_env(&epath, Some(spec.env.span), node.get("overrides"))?;
         let sha256 = sha256_hex(self.loader.sources.file(file).text.as_bytes());
         let mut diags: Vec<Diagnostic> = vec![];
+        self.check_variant_env_params(variant, &env, &node, &mut diags);
 
         let feedback = self.feedback_channels(&spec, &env, &mut diags);
         self.check_segment_name(&node, &["name"], "task", &spec.name, &mut diags);
@@ -228,7 +251,93 @@ impl Compiler {
             interjection_goals,
             env_params: spec.env_params.clone(),
             inputs: vec![],
+            variant_files,
         })
+    }
+
+    /// A variant's file path: relative to the suite that wrote it, or as
+    /// a recording gives it.
+    fn variant_file(&self, variant: &VariantSpec, f: &Spanned<String>) -> PathBuf {
+        match &variant.written_in {
+            Some(suite) => {
+                let dir = suite.parent().unwrap_or(Path::new(""));
+                normalize(&dir.join(&f.value))
+            }
+            None => normalize(Path::new(&f.value)),
+        }
+    }
+
+    /// Where the variant wrote a path, when this compiler read that suite
+    /// (a variant handed to another compiler, or a recording's, has no
+    /// place here to point at).
+    fn variant_span(&self, variant: &VariantSpec, f: &Spanned<String>) -> Option<Span> {
+        let suite = variant.written_in.as_ref()?;
+        self.loader
+            .sources
+            .get(f.span.file)
+            .filter(|file| file.path == *suite)
+            .map(|_| f.span)
+    }
+
+    /// The format with the variant's `prefix:` in place of its own: a file
+    /// that must parse in the format, or `none`.
+    fn variant_prefix_file(
+        &mut self,
+        format: Arc<CompiledFormat>,
+        variant: &VariantSpec,
+        files: &mut VariantFiles,
+    ) -> Result<Arc<CompiledFormat>> {
+        let Some(p) = &variant.prefix else {
+            return Ok(format);
+        };
+        let mut f = (*format).clone();
+        if p.value == NO_PREFIX {
+            f.format.prefix = String::new();
+            f.prefix_file = None;
+            return Ok(Arc::new(f));
+        }
+        let path = self.variant_file(variant, p);
+        let id = self
+            .loader
+            .read_text(&path, self.variant_span(variant, p))?;
+        files.prefix = Some(path);
+        self.check_prefix_parses(&f.format, id)?;
+        f.format.prefix = self.loader.sources.file(id).text.clone();
+        f.prefix_file = Some(id);
+        Ok(Arc::new(f))
+    }
+
+    /// A variant's `env_params` are reset parameters of a process env: any
+    /// other env has none.
+    fn check_variant_env_params(
+        &self,
+        variant: &VariantSpec,
+        env: &CompiledEnv,
+        task: &Node,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        if variant.env_params.is_none() || env.vocab.backend == Backend::Process {
+            return;
+        }
+        let span = variant
+            .node
+            .as_ref()
+            .and_then(|n| crate::compile::key_at(n, &["env_params"]))
+            .filter(|k| self.loader.sources.get(k.span.file).is_some())
+            .map_or(task.span, |k| k.span);
+        diags.push(
+            self.diag(
+                span,
+                format!(
+                    "`env_params` are the reset parameters of a process env; the env `{}` is a {} env and has none",
+                    env.spec.name,
+                    env.spec.backend.name()
+                ),
+            )
+            .with_hint(
+                "a variant changes a symbolic or tabletop env's rates and noise with `overrides: {policy: ..., perception: ...}`",
+            ),
+        );
     }
 
     /// The format with the prefix a variant's feedback shows
@@ -244,6 +353,10 @@ impl Compiler {
         let Some(channels) = &variant.feedback else {
             return Ok(format);
         };
+        if variant.prefix.is_some() {
+            // The variant's own prefix, as written.
+            return Ok(format);
+        }
         let text = prefix::for_feedback(&format.format, &env.vocab, feedback).map_err(|e| {
             let what = format!(
                 "the few-shot prefix of {} without the channels this variant turns off does not render: {e}",
