@@ -206,7 +206,7 @@ pub fn merge(shards: &[PathBuf], opts: &MergeOptions) -> Result<Summary> {
         f.path = moved(&f.path);
     }
     for v in &mut merged.variants {
-        crate::record::rebase_variant(v, &moved);
+        crate::record::rebase_variant(v, moved);
     }
     merged.forced = vec![];
     merged.retries = vec![];
