@@ -249,3 +249,46 @@ fn snap_snapshots_each_variants_prompt() {
     assert!(!own.contains("water bottle"), "{own}");
     assert!(prompt("terse_format").contains("Robot: I am a kitchen robot."));
 }
+
+#[test]
+fn shards_of_a_variant_run_merge_and_the_merge_replays() {
+    // The variants' prefix and format paths are rewritten with the inputs'.
+    let dir = tmp("variant-merge");
+    let shard = |i: u32| {
+        let out = dir.join(format!("s{i}"));
+        let o = monologue(&[
+            "eval",
+            SUITE,
+            "--shard",
+            &format!("{i}/2"),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        // tiny_budget's episodes end as planner_gave_up: exit 3.
+        assert_eq!(o.status.code(), Some(3), "{o:?}");
+        out
+    };
+    let (a, b) = (shard(0), shard(1));
+    let all = dir.join("merged/deeper");
+    let o = monologue(&[
+        "merge",
+        a.to_str().unwrap(),
+        b.to_str().unwrap(),
+        "--out",
+        all.to_str().unwrap(),
+        "--allow-errors",
+    ]);
+    assert!(o.status.success(), "{o:?}");
+    let t = Transcript::read(&all.join("own_examples/pick_up_soda/seed-0001.jsonl")).unwrap();
+    let p = header_variant(&t)["prefix"]["path"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let brief = std::fs::read("tests/fixtures/variant_fields/brief_prefix.txt").unwrap();
+    assert_eq!(
+        std::fs::read(all.join("own_examples/pick_up_soda").join(p)).unwrap(),
+        brief
+    );
+    let r = replay_dir(&all, EnvMode::Recorded, &Against::Recorded).unwrap();
+    assert_eq!((r.episodes, r.identical), (12, 12), "{}", r.text());
+}
