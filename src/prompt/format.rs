@@ -640,6 +640,8 @@ pub struct TextBuilder<'f> {
     pub(crate) text: String,
     owner: Option<Layout>,
     cont: bool,
+    /// The layout of the first event pushed.
+    first: Option<Layout>,
 }
 
 impl<'f> TextBuilder<'f> {
@@ -655,7 +657,13 @@ impl<'f> TextBuilder<'f> {
             text: String::new(),
             owner: None,
             cont: false,
+            first: None,
         }
+    }
+
+    /// The layout of the episode's first event (none pushed yet: `None`).
+    pub fn first_layout(&self) -> Option<Layout> {
+        self.first
     }
 
     /// What goes before a new event of this layout (newlines and blank lines).
@@ -680,6 +688,7 @@ impl<'f> TextBuilder<'f> {
     /// Appends already-rendered text with a layout.
     pub fn push_text(&mut self, layout: Layout, text: &str, gap: Option<u32>) {
         let j = self.join_for(layout, gap);
+        self.first.get_or_insert(layout);
         self.text.push_str(&j);
         self.text.push_str(text);
         if !layout.inline {

@@ -53,10 +53,18 @@ impl Episode<'_> {
             Some(sep) if !ends_with_line(&fmt.prefix, sep) => format!("{sep}\n"),
             _ => String::new(),
         };
+        // The episode's first line keeps its kind's blank lines after a
+        // prefix (between two lines of the episode, the builder adds them).
+        let first = self.text.first_layout().unwrap_or(fmt.kinds[*kind].layout);
+        let lead = if fmt.prefix.is_empty() || first.inline {
+            String::new()
+        } else {
+            "\n".repeat(first.blank_before as usize)
+        };
         let ctx = minijinja::context! {
             prefix => fmt.prefix.as_str(),
             separator => separator,
-            history => self.text.text.as_str(),
+            history => format!("{lead}{}", self.text.text),
             cue => cue,
             instruction => self.instruction.as_str(),
             step => self.step,
