@@ -813,7 +813,6 @@ pub fn check_paths(paths: &[PathBuf]) -> Result<CheckReport> {
     Ok(report)
 }
 
-/// The node at a path of map keys.
 /// Every field of a planner file.
 const PLANNER_FIELDS: &[&str] = &[
     "kind",
@@ -914,6 +913,7 @@ fn keep_variant_nodes(loaded: &mut Loaded<SuiteSpec>, suite: &Path) {
     }
 }
 
+/// The node at a path of map keys.
 pub(crate) fn node_at<'a>(node: &'a Node, path: &[&str]) -> Option<&'a Node> {
     let mut cur = node;
     for k in path {

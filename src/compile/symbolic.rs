@@ -527,13 +527,13 @@ impl Compiler {
 fn check_effect(e: &Effect, scope: &Scope, vocab: &Vocab, errs: &mut Vec<LangError>) {
     match e {
         Effect::Add(f) | Effect::Del(f) => {
+            let what = if matches!(e, Effect::Add(_)) {
+                "add"
+            } else {
+                "del"
+            };
             match vocab.facts.get(&f.name) {
                 None if vocab.numbers.contains_key(&f.name) => {
-                    let what = if matches!(e, Effect::Add(_)) {
-                        "add"
-                    } else {
-                        "del"
-                    };
                     errs.push(
                         LangError::new(
                             format!("`{what}` names `{}`, which is a number, not a fact", f.name),
@@ -544,11 +544,6 @@ fn check_effect(e: &Effect, scope: &Scope, vocab: &Vocab, errs: &mut Vec<LangErr
                 }
                 None => {
                     let valid: Vec<&str> = vocab.facts.keys().map(String::as_str).collect();
-                    let what = if matches!(e, Effect::Add(_)) {
-                        "add"
-                    } else {
-                        "del"
-                    };
                     errs.push(
                         LangError::new(
                             format!("`{what}` names `{}`, which is not a declared fact", f.name),
