@@ -525,3 +525,97 @@ fn pddl_planner_runs_fast_downward() {
     );
     let _ = std::fs::remove_dir_all(&root);
 }
+
+/// Sixteen blocks (instance 0 of `benches/planning_compare.py`'s 16-block
+/// set), the shipped blocksworld's model over named blocks: the greedy
+/// search finds a plan in a few hundred evaluations (Fast Downward's
+/// lama-first evaluates 81 states). When the relaxed plan put a held block
+/// onto another block, which the plan must still pick up, rather than on
+/// the table (equally cheap relaxed), it took 21,946.
+#[test]
+fn sixteen_blocks_take_hundreds_of_evaluations_not_thousands() {
+    let dir = std::env::temp_dir().join(format!("monologue-bw16-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let blocks: String = (1..=16)
+        .map(|i| format!("    b{i}: {{kind: block}}\n"))
+        .collect();
+    let env = format!(
+        "kind: env\nname: blocksworld_bench\ndescription: sixteen named blocks\n\
+         backend: symbolic\nvocabulary:\n  kinds:\n    block: {{}}\n  objects:\n{blocks}\
+         \x20 locations:\n    table: {{tags: [surface]}}\npredicates:\n  clear:\n\
+         \x20   params: {{x: object}}\n    def: \"not any o in objects: on(o, x)\"\n\
+         \x20 directly_on:\n    params: {{x: object, y: object}}\n\
+         \x20   def: \"stacked([x, y]) and bottom([x, y]) == y\"\nskills:\n\
+         \x20 pick_up: {{object: object}}\n  put_on: {{object: object, place: place}}\n\
+         \x20 done: {{}}\nactions:\n  pick_up:\n    pre: \"held == none and clear(object)\"\n\
+         \x20   effects: [\"hold object\"]\n  put_on:\n\
+         \x20   pre: \"held == object and place != object and (place == 'table' or clear(place))\"\n\
+         \x20   effects: [\"put object on place\"]\n"
+    );
+    let start = [
+        ("b4", "table"),
+        ("b2", "table"),
+        ("b10", "b2"),
+        ("b6", "b10"),
+        ("b9", "b6"),
+        ("b7", "b4"),
+        ("b16", "b7"),
+        ("b5", "table"),
+        ("b3", "b9"),
+        ("b12", "b3"),
+        ("b11", "b5"),
+        ("b1", "b11"),
+        ("b13", "b16"),
+        ("b15", "b13"),
+        ("b14", "table"),
+        ("b8", "b14"),
+    ];
+    let goal = [
+        ("b11", "b13"),
+        ("b9", "b11"),
+        ("b4", "b9"),
+        ("b1", "b15"),
+        ("b7", "b16"),
+        ("b6", "b4"),
+        ("b3", "b7"),
+        ("b2", "b1"),
+        ("b10", "b12"),
+        ("b14", "b6"),
+        ("b8", "b14"),
+    ];
+    let format = Path::new("specs/formats/blocksworld.yaml")
+        .canonicalize()
+        .unwrap();
+    let task = format!(
+        "kind: task\nname: bw16\nenv: env.yaml\nformat: {}\nscene:\n  draw:\n\
+         \x20   blocks: \"of_kind('block')\"\n  start:\n{}instruction: build the towers\n\
+         goal: \"{}\"\nmax_steps: 1000\n",
+        format.display(),
+        start
+            .iter()
+            .map(|(a, b)| format!("    - \"on('{a}', '{b}')\"\n"))
+            .collect::<String>(),
+        goal.iter()
+            .map(|(a, b)| format!("directly_on('{a}', '{b}')"))
+            .collect::<Vec<_>>()
+            .join(" and "),
+    );
+    std::fs::write(dir.join("env.yaml"), env).unwrap();
+    std::fs::write(dir.join("task.yaml"), task).unwrap();
+    let out = monologue_cmd(&["plan", dir.join("task.yaml").to_str().unwrap(), "--json"]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["solved"], true, "{v}");
+    let first = v["stats"]["first_length"].as_u64().unwrap();
+    let evaluations = v["stats"]["evaluations"].as_u64().unwrap();
+    // The evaluations count the shorter-plan search too (up to four times
+    // the first search's).
+    assert!(evaluations < 2_000, "{evaluations} evaluations: {v}");
+    assert!(first < 100, "first plan {first} steps: {v}");
+    assert!(v["length"].as_u64().unwrap() <= 50, "{v}");
+}

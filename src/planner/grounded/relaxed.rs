@@ -68,6 +68,14 @@ pub struct Graph {
     fresh: Vec<Cell>,
     cells: Vec<Cell>,
     best: Vec<u32>,
+    /// Per effect node: its action's skill and how many conditions it
+    /// needs (its precondition's and guard's parts); `(NONE, 0)` for the
+    /// other nodes. Of two equally cheap supporters that are one skill on
+    /// different arguments, the one needing fewer conditions is best: a
+    /// held block goes to the table (no `clear(place)`), not onto a block
+    /// the relaxed plan must still pick up. Between different skills the
+    /// first reached stays, so the declared kitchen keeps its plans.
+    rank: Vec<(u32, u32)>,
     marked: Vec<bool>,
     in_plan: Vec<bool>,
     queue: Queue,
@@ -597,6 +605,26 @@ impl Graph {
         let leaves = (0..n as u32)
             .filter(|&i| b.kind[i as usize] != Kind::Or && b.kids[i as usize].is_empty())
             .collect();
+        let parts = |k: u32| -> u32 {
+            match b.kind[k as usize] {
+                _ if k == b.yes => 0,
+                Kind::And => b.kids[k as usize].len() as u32,
+                _ => 1,
+            }
+        };
+        let mut skills: HashMap<&str, u32> = HashMap::new();
+        let rank = (0..n)
+            .map(|i| match b.kind[i] {
+                Kind::Effect(a) => {
+                    let next = skills.len() as u32;
+                    let skill = *skills
+                        .entry(t.actions[a as usize].skill.as_str())
+                        .or_insert(next);
+                    (skill, b.kids[i].iter().map(|&k| parts(k)).sum())
+                }
+                _ => (NONE, 0),
+            })
+            .collect();
         let fresh = b
             .kind
             .iter()
@@ -624,6 +652,7 @@ impl Graph {
             cells: fresh.clone(),
             fresh,
             best: vec![NONE; n],
+            rank,
             marked: vec![false; n],
             in_plan: vec![false; t.actions.len()],
             queue: Queue::default(),
@@ -642,7 +671,7 @@ impl Graph {
 
     /// Bytes the graph holds.
     pub fn bytes(&self) -> usize {
-        self.cells.len() * (16 * 2 + 4 * 3 + 1) + (self.children.len() + self.parents.len()) * 4
+        self.cells.len() * (16 * 2 + 4 * 3 + 8 + 1) + (self.children.len() + self.parents.len()) * 4
     }
 
     fn kids(&self, n: u32) -> &[u32] {
@@ -691,6 +720,13 @@ impl Graph {
                         cell.cost = c;
                         self.best[p as usize] = n;
                         self.queue.push(c, p);
+                    } else if c == cell.cost
+                        && let Some(&old) = self.rank.get(self.best[p as usize] as usize)
+                    {
+                        let new = self.rank[n as usize];
+                        if new.0 != NONE && new.0 == old.0 && new.1 < old.1 {
+                            self.best[p as usize] = n;
+                        }
                     }
                     continue;
                 }
