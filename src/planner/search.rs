@@ -295,8 +295,10 @@ pub struct PlanStats {
     pub states: usize,
     pub expanded: usize,
     pub evaluations: usize,
-    /// The first plan's length (before it was shortened).
+    /// The first plan's length (before it was shortened), and the
+    /// heuristic evaluations that found it.
     pub first_length: Option<usize>,
+    pub first_evaluations: Option<usize>,
     /// Nodes of the relaxed graph.
     pub graph_nodes: usize,
 }
@@ -382,6 +384,7 @@ pub fn plan_stats(
                 st.expanded = stats.expanded;
                 st.evaluations = stats.evaluations;
                 st.first_length = stats.first_length;
+                st.first_evaluations = stats.first_evaluations;
                 st.graph_nodes = stats.graph_nodes;
                 let task = &entry.task;
                 let outcome = match found {

@@ -526,21 +526,16 @@ fn pddl_planner_runs_fast_downward() {
     let _ = std::fs::remove_dir_all(&root);
 }
 
-/// Sixteen blocks (instance 0 of `benches/planning_compare.py`'s 16-block
-/// set), the shipped blocksworld's model over named blocks: the greedy
-/// search finds a plan in a few hundred evaluations (Fast Downward's
-/// lama-first evaluates 81 states). When the relaxed plan put a held block
-/// onto another block, which the plan must still pick up, rather than on
-/// the table (equally cheap relaxed), it took 21,946.
-#[test]
-fn sixteen_blocks_take_hundreds_of_evaluations_not_thousands() {
-    let dir = std::env::temp_dir().join(format!("monologue-bw16-{}", std::process::id()));
+/// `monologue plan --json` on the shipped blocksworld's model over `n`
+/// named blocks, from `start` to `goal` (pairs: block, what it rests on).
+fn plan_blocks(n: usize, start: &[(&str, &str)], goal: &[(&str, &str)]) -> serde_json::Value {
+    let dir = std::env::temp_dir().join(format!("monologue-bw{n}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let blocks: String = (1..=16)
+    let blocks: String = (1..=n)
         .map(|i| format!("    b{i}: {{kind: block}}\n"))
         .collect();
     let env = format!(
-        "kind: env\nname: blocksworld_bench\ndescription: sixteen named blocks\n\
+        "kind: env\nname: blocksworld_bench\ndescription: named blocks\n\
          backend: symbolic\nvocabulary:\n  kinds:\n    block: {{}}\n  objects:\n{blocks}\
          \x20 locations:\n    table: {{tags: [surface]}}\npredicates:\n  clear:\n\
          \x20   params: {{x: object}}\n    def: \"not any o in objects: on(o, x)\"\n\
@@ -552,6 +547,44 @@ fn sixteen_blocks_take_hundreds_of_evaluations_not_thousands() {
          \x20   pre: \"held == object and place != object and (place == 'table' or clear(place))\"\n\
          \x20   effects: [\"put object on place\"]\n"
     );
+    let format = Path::new("specs/formats/blocksworld.yaml")
+        .canonicalize()
+        .unwrap();
+    let task = format!(
+        "kind: task\nname: bw{n}\nenv: env.yaml\nformat: {}\nscene:\n  draw:\n\
+         \x20   blocks: \"of_kind('block')\"\n  start:\n{}instruction: build the towers\n\
+         goal: \"{}\"\nmax_steps: 1000\n",
+        format.display(),
+        start
+            .iter()
+            .map(|(a, b)| format!("    - \"on('{a}', '{b}')\"\n"))
+            .collect::<String>(),
+        goal.iter()
+            .map(|(a, b)| format!("directly_on('{a}', '{b}')"))
+            .collect::<Vec<_>>()
+            .join(" and "),
+    );
+    std::fs::write(dir.join("env.yaml"), env).unwrap();
+    std::fs::write(dir.join("task.yaml"), task).unwrap();
+    let out = monologue_cmd(&["plan", dir.join("task.yaml").to_str().unwrap(), "--json"]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["solved"], true, "{v}");
+    v
+}
+
+/// Sixteen blocks (instance 0 of `benches/planning_compare.py`'s 16-block
+/// set): the first search finds a plan in a couple of hundred evaluations
+/// (Fast Downward's lama-first evaluates 81 states). When the relaxed plan
+/// put a held block onto another block, which the plan must still pick
+/// up, rather than on the table (equally cheap relaxed), it took 21,946.
+#[test]
+fn sixteen_blocks_take_hundreds_of_evaluations_not_thousands() {
     let start = [
         ("b4", "table"),
         ("b2", "table"),
@@ -583,39 +616,63 @@ fn sixteen_blocks_take_hundreds_of_evaluations_not_thousands() {
         ("b14", "b6"),
         ("b8", "b14"),
     ];
-    let format = Path::new("specs/formats/blocksworld.yaml")
-        .canonicalize()
-        .unwrap();
-    let task = format!(
-        "kind: task\nname: bw16\nenv: env.yaml\nformat: {}\nscene:\n  draw:\n\
-         \x20   blocks: \"of_kind('block')\"\n  start:\n{}instruction: build the towers\n\
-         goal: \"{}\"\nmax_steps: 1000\n",
-        format.display(),
-        start
-            .iter()
-            .map(|(a, b)| format!("    - \"on('{a}', '{b}')\"\n"))
-            .collect::<String>(),
-        goal.iter()
-            .map(|(a, b)| format!("directly_on('{a}', '{b}')"))
-            .collect::<Vec<_>>()
-            .join(" and "),
-    );
-    std::fs::write(dir.join("env.yaml"), env).unwrap();
-    std::fs::write(dir.join("task.yaml"), task).unwrap();
-    let out = monologue_cmd(&["plan", dir.join("task.yaml").to_str().unwrap(), "--json"]);
-    let _ = std::fs::remove_dir_all(&dir);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["solved"], true, "{v}");
-    let first = v["stats"]["first_length"].as_u64().unwrap();
-    let evaluations = v["stats"]["evaluations"].as_u64().unwrap();
-    // The evaluations count the shorter-plan search too (up to four times
-    // the first search's).
-    assert!(evaluations < 2_000, "{evaluations} evaluations: {v}");
-    assert!(first < 100, "first plan {first} steps: {v}");
+    let v = plan_blocks(16, &start, &goal);
+    let first = v["stats"]["first_evaluations"].as_u64().unwrap();
+    assert!(first < 500, "{first} evaluations: {v}");
+    assert!(v["stats"]["first_length"].as_u64().unwrap() < 100, "{v}");
     assert!(v["length"].as_u64().unwrap() <= 50, "{v}");
+}
+
+/// Twenty blocks (instance 3 of the 20-block set), whose goal is nearly
+/// met in a trap: breaking ties in the hFF queues by the count of unmet
+/// goal conjuncts led the first search deep into it (6,819 evaluations,
+/// and a 30-block instance unsolved in 10 s). The count has queues of its
+/// own now, as LAMA's landmark count does, and the hFF queues are first in
+/// first out among equals: 204 (Fast Downward: 397).
+#[test]
+fn twenty_blocks_escape_a_nearly_met_goal() {
+    let start = [
+        ("b14", "table"),
+        ("b1", "b14"),
+        ("b16", "table"),
+        ("b7", "b16"),
+        ("b17", "table"),
+        ("b11", "b1"),
+        ("b3", "b7"),
+        ("b13", "table"),
+        ("b6", "b3"),
+        ("b5", "b6"),
+        ("b20", "table"),
+        ("b2", "b11"),
+        ("b15", "b5"),
+        ("b18", "b15"),
+        ("b19", "b13"),
+        ("b10", "b20"),
+        ("b8", "table"),
+        ("b12", "b18"),
+        ("b4", "b12"),
+        ("b9", "b8"),
+    ];
+    let goal = [
+        ("b18", "b17"),
+        ("b15", "b7"),
+        ("b3", "b18"),
+        ("b4", "b16"),
+        ("b6", "b4"),
+        ("b9", "b3"),
+        ("b1", "b9"),
+        ("b10", "b14"),
+        ("b2", "b15"),
+        ("b19", "b6"),
+        ("b11", "b2"),
+        ("b20", "b1"),
+        ("b12", "b19"),
+        ("b13", "b20"),
+        ("b8", "b10"),
+        ("b5", "b12"),
+    ];
+    let v = plan_blocks(20, &start, &goal);
+    let first = v["stats"]["first_evaluations"].as_u64().unwrap();
+    assert!(first < 1_000, "{first} evaluations: {v}");
+    assert!(v["length"].as_u64().unwrap() <= 80, "{v}");
 }

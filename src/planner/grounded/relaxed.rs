@@ -21,8 +21,12 @@ use std::sync::Arc;
 /// A cost no relaxed plan reaches.
 pub const INF: u32 = u32::MAX;
 const NONE: u32 = u32::MAX;
-/// Largest domain whose `v != x` is one disjunction of the other values.
-const CHAIN_FROM: usize = 64;
+/// Largest domain whose `v != x` is one disjunction of the other values;
+/// past it, `v != x` reads two shared chains (below). With 30 blocks each
+/// `clear(p)` in 930 preconditions has 58 such conditions over 31 values:
+/// 117,000 edges spelled out, 67,000 with chains, and an evaluation
+/// twice as fast.
+const CHAIN_FROM: usize = 8;
 /// Largest `stacked` list the graph spells out.
 const MAX_STACKED: usize = 12;
 

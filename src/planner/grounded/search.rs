@@ -1,6 +1,7 @@
 //! Searches on a grounded task. Satisficing: greedy best-first search with
-//! lazy evaluation and preferred operators on hFF (LAMA's first search
-//! without landmarks) finds a plan, action elimination drops the steps it
+//! lazy evaluation and preferred operators on hFF and on the count of
+//! unmet goal conjuncts (LAMA's first search, the count for its landmarks)
+//! finds a plan, action elimination drops the steps it
 //! does not need, then weighted A* (weights 2, then 1) looks for a shorter
 //! one within four times the heuristic evaluations the first search made,
 //! so the plan returned depends only on the task. Optimal: A*
@@ -42,8 +43,9 @@ pub struct Stats {
     pub states: usize,
     pub depth: usize,
     pub evaluations: usize,
-    /// The first plan's length.
+    /// The first plan's length, and the evaluations that found it.
     pub first_length: Option<usize>,
+    pub first_evaluations: Option<usize>,
     /// Nodes of the relaxed graph.
     pub graph_nodes: usize,
 }
@@ -294,7 +296,9 @@ impl<'t> Searcher<'t> {
         out
     }
 
-    /// Greedy best-first search, lazy, with preferred operators on hFF.
+    /// Greedy best-first search, lazy, with preferred operators, on hFF
+    /// and on the count of unmet goal conjuncts (LAMA's first search, the
+    /// count standing in for its landmark count).
     pub fn gbfs(&mut self) -> Result<Vec<u32>, Stop> {
         let t = self.t;
         if t.goal_holds(&self.start) {
@@ -302,29 +306,28 @@ impl<'t> Searcher<'t> {
         }
         let mut parents: HashMap<u32, (u32, u32)> = HashMap::from([(0, NO_PARENT)]);
         let mut depth: HashMap<u32, usize> = HashMap::from([(0, 0)]);
-        // (key, sequence, parent, action); 0: every successor, 1: preferred.
-        // Three queues taken in turn (the preferred one more often after
-        // progress): every successor by hFF, then how many of the goal's
-        // conjuncts do not hold; the preferred successors likewise; every
-        // successor by that count, then hFF. The count sees what the
-        // relaxation cannot (a move that undoes a conjunct), as LAMA's
-        // landmark count does.
+        // (key, sequence, parent, action). Four queues, taken in turn:
+        // every successor and the preferred ones by their parent's hFF (it
+        // is evaluated when taken out), first in first out among equals;
+        // every successor and the preferred ones by their own count of
+        // unmet goal conjuncts (cheap, so counted at once), then the
+        // parent's hFF. The count sees what the relaxation cannot (a move
+        // that undoes a conjunct). When either value reaches a new best,
+        // the preferred queues get 1,000 turns ahead.
         type Entry = Reverse<(u64, u64, u32, u32)>;
-        let mut open: [BinaryHeap<Entry>; 3] =
-            [BinaryHeap::new(), BinaryHeap::new(), BinaryHeap::new()];
-        let mut priority = [0i64, 0, 0];
+        const PREFERRED: [bool; 4] = [false, true, false, true];
+        let mut open: [BinaryHeap<Entry>; 4] = Default::default();
+        let mut priority = [0i64; 4];
         let mut seq = 0u64;
         let mut best = self.evaluate(0, Heuristic::Ff);
+        let mut best_unmet = self.unmet(&self.start);
         let mut push_successors =
-            |this: &mut Self, id: u32, h: u32, open: &mut [BinaryHeap<Entry>; 3]| {
+            |this: &mut Self, id: u32, h: u32, open: &mut [BinaryHeap<Entry>; 4]| {
                 this.stats.expanded += 1;
                 let s = this.reg.get(id).to_vec();
                 let mut apps = std::mem::take(&mut this.scratch);
                 this.index.applicable(t, &s, &mut apps);
-                let preferred = this.preferred.clone();
-                // Each successor's key: its parent's hFF (it is evaluated when
-                // taken out), then its own count of unmet goal conjuncts.
-                let mut keyed = Vec::with_capacity(apps.len());
+                let h = u64::from(h);
                 for &a in &apps {
                     let mut child = s.clone();
                     let unmet = if t.actions[a as usize]
@@ -337,28 +340,23 @@ impl<'t> Searcher<'t> {
                     } else {
                         u64::from(u32::MAX)
                     };
-                    keyed.push(((u64::from(h) << 32) | unmet, a));
-                    open[2].push(Reverse(((unmet << 32) | u64::from(h), seq, id, a)));
-                    seq += 1;
-                }
-                for &(k, a) in &keyed {
-                    if preferred.binary_search(&a).is_ok() {
-                        open[1].push(Reverse((k, seq, id, a)));
-                        seq += 1;
+                    let preferred = this.preferred.binary_search(&a).is_ok();
+                    let keys = [h << 32, h << 32, (unmet << 32) | h, (unmet << 32) | h];
+                    for (q, key) in keys.into_iter().enumerate() {
+                        if preferred || !PREFERRED[q] {
+                            open[q].push(Reverse((key, seq, id, a)));
+                            seq += 1;
+                        }
                     }
-                }
-                for &(k, a) in &keyed {
-                    open[0].push(Reverse((k, seq, id, a)));
-                    seq += 1;
                 }
                 this.scratch = apps;
             };
         push_successors(self, 0, best, &mut open);
         loop {
-            let Some(q) = [1, 0, 2]
-                .into_iter()
-                .filter(|&i| !open[i].is_empty())
-                .min_by_key(|&i| priority[i])
+            // The queue with the fewest turns; a preferred one on a tie.
+            let Some(q) = (0..4)
+                .filter(|&q| !open[q].is_empty())
+                .min_by_key(|&q| (priority[q], !PREFERRED[q]))
             else {
                 return Err(Stop::Exhausted);
             };
@@ -389,9 +387,13 @@ impl<'t> Searcher<'t> {
                 return Ok(Self::path(&parents, id));
             }
             let h = self.evaluate(id, Heuristic::Ff);
-            if h < best {
-                best = h;
-                priority[1] -= 1000;
+            let unmet = self.unmet(&child);
+            if h < best || unmet < best_unmet {
+                best = best.min(h);
+                best_unmet = best_unmet.min(unmet);
+                for q in (0..4).filter(|&q| PREFERRED[q]) {
+                    priority[q] -= 1000;
+                }
             }
             push_successors(self, id, h, &mut open);
         }
@@ -550,6 +552,7 @@ pub fn solve(
             Err(e) => Err(e),
             Ok(plan) => {
                 s.stats.first_length = Some(plan.len());
+                s.stats.first_evaluations = Some(s.stats.evaluations);
                 let mut plan = eliminate(t, start, plan);
                 // Shorter plans, within four times the heuristic evaluations
                 // the first search made (at least 64), stopping at the budget.
