@@ -529,7 +529,23 @@ fn pddl_planner_runs_fast_downward() {
 /// `monologue plan --json` on the shipped blocksworld's model over `n`
 /// named blocks, from `start` to `goal` (pairs: block, what it rests on).
 fn plan_blocks(n: usize, start: &[(&str, &str)], goal: &[(&str, &str)]) -> serde_json::Value {
-    let dir = std::env::temp_dir().join(format!("monologue-bw{n}-{}", std::process::id()));
+    let dir = write_blocks(n, start, goal, "plan");
+    let out = monologue_cmd(&["plan", dir.join("task.yaml").to_str().unwrap(), "--json"]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["solved"], true, "{v}");
+    v
+}
+
+/// A temp dir with `env.yaml` (the shipped blocksworld's model over `n`
+/// named blocks) and `task.yaml` (from `start` to `goal`).
+fn write_blocks(n: usize, start: &[(&str, &str)], goal: &[(&str, &str)], tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("monologue-bw{n}-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let blocks: String = (1..=n)
         .map(|i| format!("    b{i}: {{kind: block}}\n"))
@@ -566,16 +582,85 @@ fn plan_blocks(n: usize, start: &[(&str, &str)], goal: &[(&str, &str)]) -> serde
     );
     std::fs::write(dir.join("env.yaml"), env).unwrap();
     std::fs::write(dir.join("task.yaml"), task).unwrap();
-    let out = monologue_cmd(&["plan", dir.join("task.yaml").to_str().unwrap(), "--json"]);
-    let _ = std::fs::remove_dir_all(&dir);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    dir
+}
+
+/// Along seeded random walks, the relaxed graph with groups (nodes with
+/// the same children counted once) gives what the graph without them
+/// gives: the same hFF, the same preferred operators, the same hmax.
+/// Which of two equally cheap supporters the relaxed plan takes depends on
+/// the order nodes are reached in; the groups keep that order, so no plan
+/// changes. The shipped tasks, and twelve blocks, where the 13 actions
+/// that need `clear(p)` each make a group.
+fn graphs_agree(task: &CompiledTask, seed: u64, steps: usize) -> usize {
+    use grounded::relaxed::{Graph, Heuristic};
+    let scene = scene::sample(&task.sampler, &task.env.vocab, seed).unwrap();
+    let env = env::open(
+        &task.env.spec,
+        task.env.vocab.clone(),
+        &scene,
+        seed,
+        &task.env_params,
     );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["solved"], true, "{v}");
-    v
+    let d = env.declared().expect("a declared model");
+    let t = grounded::build(&d.model, &d.skills, env.world(), &task.goal, limits()).unwrap();
+    let (mut grouped, mut plain) = (Graph::new(&t), Graph::ungrouped(&t));
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut s = t.start.clone();
+    let (mut p, mut q) = (vec![], vec![]);
+    for step in 0..steps {
+        for h in [Heuristic::Ff, Heuristic::Max] {
+            let a = grouped.eval(&s, h, &mut p);
+            let b = plain.eval(&s, h, &mut q);
+            let at = format!("{} seed {seed} step {step} {h:?}", task.name);
+            assert_eq!(a, b, "value, {at}");
+            assert_eq!(p, q, "preferred, {at}");
+        }
+        let next: Vec<Vec<u32>> = t
+            .actions
+            .iter()
+            .filter_map(|a| t.successor(a, &s))
+            .collect();
+        if next.is_empty() {
+            break;
+        }
+        s = next[rng.random_range(0..next.len())].clone();
+    }
+    grouped.groups()
+}
+
+#[test]
+fn grouped_relaxed_graph_evaluates_as_the_ungrouped() {
+    let mut c = Compiler::new();
+    for path in shipped_tasks() {
+        let task = c.compile_task(&path).unwrap();
+        for seed in 0..3 {
+            graphs_agree(&task, seed, 20);
+        }
+    }
+    let start: Vec<(String, String)> = (1..=12)
+        .map(|i| {
+            (
+                format!("b{i}"),
+                if i % 3 == 1 {
+                    "table".into()
+                } else {
+                    format!("b{}", i - 1)
+                },
+            )
+        })
+        .collect();
+    let goal: Vec<(String, String)> = (2..=12)
+        .map(|i| (format!("b{}", i - 1), format!("b{i}")))
+        .collect();
+    fn pairs(v: &[(String, String)]) -> Vec<(&str, &str)> {
+        v.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect()
+    }
+    let dir = write_blocks(12, &pairs(&start), &pairs(&goal), "groups");
+    let task = c.compile_task(&dir.join("task.yaml")).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let groups = graphs_agree(&task, 0, 60);
+    assert!(groups >= 12, "{groups} groups");
 }
 
 /// Sixteen blocks (instance 0 of `benches/planning_compare.py`'s 16-block

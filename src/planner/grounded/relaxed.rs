@@ -11,11 +11,17 @@
 //! its negation: they lead to something else), so nothing negative is left
 //! for the relaxation to guess at. What the graph cannot see (an opaque
 //! expression, `stacked` over more than a dozen objects) counts as free.
+//!
+//! Nodes with the same children (`clear(p)` in each action that needs it)
+//! form groups that count their children once; a group reaches its
+//! members in the order they would have been reached alone, so the
+//! relaxed plan, whose ties depend on that order, is the same.
 
 use super::compile::{and, not, or};
 use super::{Cond, List, Name, Obj, Sup, Task};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap};
+use std::hash::{BuildHasherDefault, Hasher};
 use std::sync::Arc;
 
 /// A cost no relaxed plan reaches.
@@ -83,6 +89,26 @@ pub struct Graph {
     marked: Vec<bool>,
     in_plan: Vec<bool>,
     queue: Queue,
+    /// The first group node (groups are numbered after the nodes).
+    first_group: u32,
+    groups: Groups,
+    /// Members of a group reached in the current parent list, waiting for
+    /// their places in it: (place, member), the nearest last.
+    pending: Vec<(u32, u32)>,
+}
+
+/// `And` nodes with the same children, reached as one (see `group`).
+#[derive(Default)]
+struct Groups {
+    /// Per group: the range of its members in `members`.
+    ranges: Vec<(u32, u32)>,
+    members: Vec<u32>,
+    /// Per entry of the parent lists: its place in the list without groups.
+    place: Vec<u32>,
+    /// Per group entry of the parent lists: the range in `places` of the
+    /// places its members but the first have in the list without groups.
+    spread: HashMap<u32, (u32, u32)>,
+    places: Vec<u32>,
 }
 
 /// What an evaluation reads and writes of a node, side by side: the loop
@@ -101,10 +127,12 @@ struct Cell {
 
 const OR: u32 = u32::MAX;
 const AND: u32 = u32::MAX - 1;
+/// A group of nodes with the same children, reached as one (see `group`).
+const GROUP: u32 = u32::MAX - 2;
 
 impl Cell {
     fn effect(&self) -> Option<u32> {
-        (self.tag < AND).then_some(self.tag)
+        (self.tag < GROUP).then_some(self.tag)
     }
 }
 
@@ -535,6 +563,21 @@ fn bottom(t: &Task, l: &List, i: Option<usize>) -> Cond {
 impl Graph {
     /// The relaxed graph of a task.
     pub fn new(t: &Task) -> Graph {
+        Graph::build(t, true)
+    }
+
+    /// The relaxed graph without groups, each node reached through its
+    /// own children: what `new` must evaluate to, to the last tie.
+    pub fn ungrouped(t: &Task) -> Graph {
+        Graph::build(t, false)
+    }
+
+    /// Groups in the graph (nodes reached as one).
+    pub fn groups(&self) -> usize {
+        self.groups.ranges.len()
+    }
+
+    fn build(t: &Task, share: bool) -> Graph {
         let mut b = Builder {
             t,
             kind: vec![],
@@ -597,6 +640,11 @@ impl Graph {
                 fill[c as usize] += 1;
             }
         }
+        let (groups, parent_start, parents) = if share {
+            group(&b.kind, &b.kids, &parent_start, &parents)
+        } else {
+            (Groups::default(), parent_start, parents)
+        };
         let mut atoms: Vec<Vec<(u32, u32)>> = vec![vec![]; t.vars.len()];
         for (&(v, x), &node) in &b.atom {
             if let Some(list) = atoms.get_mut(v as usize) {
@@ -617,7 +665,7 @@ impl Graph {
             }
         };
         let mut skills: HashMap<&str, u32> = HashMap::new();
-        let rank = (0..n)
+        let mut rank: Vec<(u32, u32)> = (0..n)
             .map(|i| match b.kind[i] {
                 Kind::Effect(a) => {
                     let next = skills.len() as u32;
@@ -629,7 +677,7 @@ impl Graph {
                 _ => (NONE, 0),
             })
             .collect();
-        let fresh = b
+        let mut fresh = b
             .kind
             .iter()
             .zip(&b.kids)
@@ -644,6 +692,15 @@ impl Graph {
                 },
             })
             .collect::<Vec<_>>();
+        for &(from, _) in &groups.ranges {
+            let first = groups.members[from as usize] as usize;
+            fresh.push(Cell {
+                tag: GROUP,
+                ..fresh[first]
+            });
+            rank.push((NONE, 0));
+        }
+        let n = fresh.len();
         Graph {
             child_start,
             children,
@@ -660,6 +717,9 @@ impl Graph {
             marked: vec![false; n],
             in_plan: vec![false; t.actions.len()],
             queue: Queue::default(),
+            first_group: b.kind.len() as u32,
+            groups,
+            pending: vec![],
         }
     }
 
@@ -675,12 +735,60 @@ impl Graph {
 
     /// Bytes the graph holds.
     pub fn bytes(&self) -> usize {
-        self.cells.len() * (16 * 2 + 4 * 3 + 8 + 1) + (self.children.len() + self.parents.len()) * 4
+        let g = &self.groups;
+        self.cells.len() * (16 * 2 + 4 * 3 + 8 + 1)
+            + (self.children.len() + self.parents.len()) * 4
+            + (g.members.len() + g.place.len() + g.places.len()) * 4
+            + g.spread.len() * 16
     }
 
     fn kids(&self, n: u32) -> &[u32] {
         &self.children
             [self.child_start[n as usize] as usize..self.child_start[n as usize + 1] as usize]
+    }
+
+    /// A group's child reached at cost `c`, through entry `i` of its parent
+    /// list: counted once for all members; with the last child, each
+    /// member gets the group's cost and is pushed at its own place.
+    fn reach_group(&mut self, g: u32, i: u32, c: u32, sum: bool) {
+        let cell = &mut self.cells[g as usize];
+        if cell.unsat == 0 {
+            return;
+        }
+        cell.unsat -= 1;
+        cell.acc = if sum {
+            cell.acc.saturating_add(c)
+        } else {
+            cell.acc.max(c)
+        };
+        if cell.unsat > 0 || cell.acc >= cell.cost {
+            return;
+        }
+        let total = cell.acc;
+        cell.cost = total;
+        let gr = &self.groups;
+        let (from, to) = gr.ranges[(g - self.first_group) as usize];
+        let members = &gr.members[from as usize..to as usize];
+        for &m in members {
+            self.cells[m as usize].cost = total;
+        }
+        self.queue.push(total, members[0]);
+        if let Some(&(a, b)) = gr.spread.get(&i) {
+            let places = &gr.places[a as usize..b as usize];
+            self.pending
+                .extend(places.iter().copied().zip(members[1..].iter().copied()));
+            self.pending.sort_unstable_by_key(|x| Reverse(x.0));
+        }
+    }
+
+    /// Pushes the waiting members whose places come before `place`.
+    fn flush(&mut self, place: u32) {
+        while let Some(&(at, m)) = self.pending.last()
+            && at < place
+        {
+            self.pending.pop();
+            self.queue.push(self.cells[m as usize].cost, m);
+        }
     }
 
     /// The heuristic's value in a state (`INF`: the goal is out of reach
@@ -691,6 +799,7 @@ impl Graph {
         self.cells.copy_from_slice(&self.fresh);
         self.best.fill(NONE);
         self.queue.clear();
+        self.pending.clear();
         for (v, list) in self.atoms.iter().enumerate() {
             if let Some(&x) = s.get(v)
                 && let Ok(i) = list.binary_search_by_key(&x, |(y, _)| *y)
@@ -717,8 +826,18 @@ impl Graph {
                 self.parent_start[n as usize] as usize,
                 self.parent_start[n as usize + 1] as usize,
             );
-            for &p in &self.parents[from..to] {
+            for i in from..to {
+                if let Some(&(at, _)) = self.pending.last()
+                    && at < self.groups.place[i]
+                {
+                    self.flush(self.groups.place[i]);
+                }
+                let p = self.parents[i];
                 let cell = &mut self.cells[p as usize];
+                if cell.tag == GROUP {
+                    self.reach_group(p, i as u32, c, sum);
+                    continue;
+                }
                 if cell.tag == OR {
                     if c < cell.cost {
                         cell.cost = c;
@@ -752,6 +871,7 @@ impl Graph {
                     }
                 }
             }
+            self.flush(u32::MAX);
         }
         let g = self.cells[self.goal as usize].cost;
         if g == INF || !sum {
@@ -803,5 +923,198 @@ impl Graph {
         }
         preferred.sort_unstable();
         plan.len() as u32
+    }
+}
+
+/// The groups of a graph: `And` nodes with the same children in the same
+/// order, such as `clear(p)` in each of the 30 actions that put a block on
+/// `p` at 30 blocks. A group counts its children once for all its members
+/// and is reached as each member would have been alone: the same cost,
+/// each member pushed at its own place in the parent list that completes
+/// it, so that ties fall as in the graph without groups
+/// (`Graph::ungrouped`). In a child's parent list a member stands as one
+/// run of entries (`k` of them for a child `k` times among the children:
+/// a node's parents are listed node by node); the group's entry replaces
+/// the first member's run, the other runs go. A candidate whose members'
+/// runs are not in that shape, in the members' order, stays apart.
+/// Returns the groups and the new parent lists (the groups, numbered after
+/// the nodes, have none).
+fn group(
+    kind: &[Kind],
+    kids: &[Vec<u32>],
+    parent_start: &[u32],
+    parents: &[u32],
+) -> (Groups, Vec<u32>, Vec<u32>) {
+    let found = same_children(kind, kids);
+    if found.is_empty() {
+        return (Groups::default(), parent_start.to_vec(), parents.to_vec());
+    }
+    // Per node: its candidate and its place among the members, if any.
+    let mut cand: Vec<Option<(usize, usize)>> = vec![None; kind.len()];
+    // The children of candidates, each once.
+    let mut children = vec![];
+    let mut is_child = vec![false; kind.len()];
+    for (g, ms) in found.iter().enumerate() {
+        for (j, &m) in ms.iter().enumerate() {
+            cand[m as usize] = Some((g, j));
+        }
+        for &c in &kids[ms[0] as usize] {
+            if !std::mem::replace(&mut is_child[c as usize], true) {
+                children.push(c as usize);
+            }
+        }
+    }
+    let parents_of = |c: usize| &parents[parent_start[c] as usize..parent_start[c + 1] as usize];
+    // One pass over each child's parents: which candidates have their
+    // members' runs in order, and where each run starts.
+    let mut valid = vec![true; found.len()];
+    let mut starts: HashMap<(usize, usize), Vec<u32>> = HashMap::new();
+    // Per candidate: (the child it was last met in, its count k of that
+    // child, member now, entries of its run so far, last place).
+    let mut seen = vec![(usize::MAX, 0, 0, 0, 0); found.len()];
+    let mut met = vec![];
+    for &c in &children {
+        met.clear();
+        for (i, &p) in parents_of(c).iter().enumerate() {
+            let Some((g, j)) = cand[p as usize] else {
+                continue;
+            };
+            let st = &mut seen[g];
+            if st.0 != c {
+                let k = kids[found[g][0] as usize]
+                    .iter()
+                    .filter(|&&x| x as usize == c);
+                *st = (c, k.count(), usize::MAX, 0, 0);
+                met.push(g);
+            }
+            let k = st.1;
+            if st.2 == usize::MAX && j == 0 || st.2 != usize::MAX && st.2 + 1 == j && st.3 == k {
+                (st.2, st.3, st.4) = (j, 1, i);
+                starts.entry((g, c)).or_default().push(i as u32);
+            } else if st.2 == j && st.3 < k && st.4 + 1 == i {
+                st.3 += 1;
+                st.4 = i;
+            } else {
+                valid[g] = false;
+            }
+        }
+        for &g in &met {
+            let (_, k, j, n, _) = seen[g];
+            if j.wrapping_add(1) != found[g].len() || n != k {
+                valid[g] = false;
+            }
+        }
+    }
+    let base = kind.len() as u32;
+    let mut gr = Groups::default();
+    // Per candidate kept: its group's node.
+    let mut node = vec![NONE; found.len()];
+    for (g, ms) in found.iter().enumerate().filter(|(g, _)| valid[*g]) {
+        node[g] = base + gr.ranges.len() as u32;
+        let from = gr.members.len() as u32;
+        gr.members.extend_from_slice(ms);
+        gr.ranges.push((from, gr.members.len() as u32));
+    }
+    let mut new_start = Vec::with_capacity(parent_start.len() + gr.ranges.len());
+    let mut new_parents = Vec::with_capacity(parents.len());
+    for c in 0..kind.len() {
+        new_start.push(new_parents.len() as u32);
+        let list = parents_of(c);
+        if !is_child[c] {
+            new_parents.extend_from_slice(list);
+            gr.place.extend(0..list.len() as u32);
+            continue;
+        }
+        for (i, &p) in list.iter().enumerate() {
+            match cand[p as usize] {
+                Some((g, j)) if node[g] != NONE => {
+                    if j == 0 {
+                        let at = &starts[&(g, c)][1..];
+                        let from = gr.places.len() as u32;
+                        gr.places.extend_from_slice(at);
+                        gr.spread
+                            .insert(new_parents.len() as u32, (from, gr.places.len() as u32));
+                        gr.place.push(i as u32);
+                        new_parents.push(node[g]);
+                    }
+                }
+                _ => {
+                    gr.place.push(i as u32);
+                    new_parents.push(p);
+                }
+            }
+        }
+    }
+    for _ in 0..=gr.ranges.len() {
+        new_start.push(new_parents.len() as u32);
+    }
+    (gr, new_start, new_parents)
+}
+
+/// The `And` nodes with the same children in the same order, in sets of
+/// two or more, each in node order.
+fn same_children(kind: &[Kind], kids: &[Vec<u32>]) -> Vec<Vec<u32>> {
+    // Nodes by a hash of their children (FxHash's step); equal hashes are
+    // told apart by their children, along a chain of first nodes.
+    let key = |ks: &[u32]| {
+        ks.iter().fold(ks.len() as u64, |h, &k| {
+            (h.rotate_left(5) ^ u64::from(k)).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95)
+        })
+    };
+    let ands = kind.iter().filter(|k| **k == Kind::And).count();
+    let mut by_key: HashMap<u64, usize, BuildHasherDefault<Hashed>> =
+        HashMap::with_capacity_and_hasher(ands, BuildHasherDefault::default());
+    // Per set: its first node, the others, the next set of the same hash.
+    let mut sets: Vec<(u32, Vec<u32>, usize)> = Vec::with_capacity(ands);
+    for (i, (k, ks)) in kind.iter().zip(kids).enumerate() {
+        if *k != Kind::And || ks.is_empty() {
+            continue;
+        }
+        let new = sets.len();
+        let mut g = *by_key.entry(key(ks)).or_insert(new);
+        if g == new {
+            sets.push((i as u32, vec![], usize::MAX));
+            continue;
+        }
+        loop {
+            if kids[sets[g].0 as usize] == *ks {
+                sets[g].1.push(i as u32);
+                break;
+            }
+            if sets[g].2 == usize::MAX {
+                sets[g].2 = sets.len();
+                sets.push((i as u32, vec![], usize::MAX));
+                break;
+            }
+            g = sets[g].2;
+        }
+    }
+    sets.into_iter()
+        .filter(|s| !s.1.is_empty())
+        .map(|(first, more, _)| {
+            let mut ms = vec![first];
+            ms.extend(more);
+            ms
+        })
+        .collect()
+}
+
+/// A hasher for keys that are hashes already: the key itself.
+#[derive(Default)]
+struct Hashed(u64);
+
+impl Hasher for Hashed {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 << 8) | u64::from(b);
+        }
+    }
+
+    fn write_u64(&mut self, n: u64) {
+        self.0 = n;
     }
 }
