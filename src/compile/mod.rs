@@ -535,7 +535,7 @@ impl Compiler {
                         allowed.join(", ")
                     )
                 };
-                let msg = if PLANNER_FIELDS.contains(&name) {
+                let msg = if planner_fields().iter().any(|f| f == name) {
                     format!(
                         "a variant cannot set `{name}` of the planner `{}` (a `{type_name}` planner)",
                         base.name
@@ -544,7 +544,9 @@ impl Compiler {
                     format!("unknown planner field `{name}`")
                 };
                 let hint = match crate::error::did_you_mean(name, allowed.iter().copied()) {
-                    Some(d) if !PLANNER_FIELDS.contains(&name) => format!("{d} ({can})"),
+                    Some(d) if !planner_fields().iter().any(|f| f == name) => {
+                        format!("{d} ({can})")
+                    }
                     _ => can,
                 };
                 diags.push(self.diag(k.span, msg).with_hint(hint));
@@ -813,34 +815,19 @@ pub fn check_paths(paths: &[PathBuf]) -> Result<CheckReport> {
     Ok(report)
 }
 
-/// Every field of a planner file.
-const PLANNER_FIELDS: &[&str] = &[
-    "kind",
-    "name",
-    "description",
-    "type",
-    "base_url",
-    "model",
-    "mode",
-    "scoring",
-    "temperature",
-    "max_tokens",
-    "api_key_env",
-    "timeout_s",
-    "attempts",
-    "backoff_ms",
-    "score_max_tokens",
-    "max_parallel",
-    "constrain",
-    "constrain_field",
-    "schema_style",
-    "system",
-    "messages",
-    "completions",
-    "file",
-    "search",
-    "command",
-];
+/// Every field of a planner file, read off its schema (no list to keep
+/// beside the struct).
+pub fn planner_fields() -> &'static [String] {
+    static FIELDS: std::sync::LazyLock<Vec<String>> = std::sync::LazyLock::new(|| {
+        let schema = schemars::schema_for!(PlannerSpec);
+        schema
+            .get("properties")
+            .and_then(|p| p.as_object())
+            .map(|m| m.keys().cloned().collect())
+            .unwrap_or_default()
+    });
+    &FIELDS
+}
 
 /// The fields of a planner file a suite variant may set for a planner
 /// type: the ones that change what that planner does in an episode (not

@@ -292,3 +292,40 @@ fn shards_of_a_variant_run_merge_and_the_merge_replays() {
     let r = replay_dir(&all, EnvMode::Recorded, &Against::Recorded).unwrap();
     assert_eq!((r.episodes, r.identical), (12, 12), "{}", r.text());
 }
+
+/// The fields a variant may set, per planner type, are fields of a planner
+/// file (read off `PlannerSpec`'s schema), and the schema has the fields
+/// every planner file names (a renamed field would fail here, not in a
+/// user's suite).
+#[test]
+fn variant_planner_fields_are_planner_fields() {
+    use monologue::internals::compile::{planner_fields, variant_planner_fields};
+    use monologue::internals::spec::types::PlannerType;
+    let all = planner_fields();
+    for f in [
+        "kind",
+        "name",
+        "type",
+        "model",
+        "search",
+        "command",
+        "completions",
+    ] {
+        assert!(all.iter().any(|x| x == f), "{f} not in {all:?}");
+    }
+    for t in [
+        PlannerType::Openai,
+        PlannerType::Oracle,
+        PlannerType::Scripted,
+        PlannerType::Recorded,
+        PlannerType::TextFeedback,
+        PlannerType::Pddl,
+    ] {
+        for f in variant_planner_fields(t) {
+            assert!(
+                all.iter().any(|x| x == f),
+                "{t:?}: `{f}` is not a planner field"
+            );
+        }
+    }
+}
