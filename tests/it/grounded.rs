@@ -90,7 +90,8 @@ fn limits() -> grounded::Limits {
     }
 }
 
-fn walk(task: &CompiledTask, seed: u64, steps: usize) {
+/// A task's env at `seed`, and the grounded task from its start.
+fn ground(task: &CompiledTask, seed: u64) -> (Box<dyn env::Environment>, grounded::Task) {
     let scene = scene::sample(&task.sampler, &task.env.vocab, seed).unwrap();
     let env = env::open(
         &task.env.spec,
@@ -99,9 +100,14 @@ fn walk(task: &CompiledTask, seed: u64, steps: usize) {
         seed,
         &task.env_params,
     );
-    let start = env.world().clone();
     let d = env.declared().expect("a declared model");
-    let t = grounded::build(&d.model, &d.skills, &start, &task.goal, limits()).unwrap();
+    let t = grounded::build(&d.model, &d.skills, env.world(), &task.goal, limits()).unwrap();
+    (env, t)
+}
+
+fn walk(task: &CompiledTask, seed: u64, steps: usize) {
+    let (env, t) = ground(task, seed);
+    let start = env.world().clone();
     assert_eq!(digest(&t.world(&t.start)), digest(&start));
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let (mut s, mut w) = (t.start.clone(), start.clone());
@@ -209,16 +215,7 @@ fn grounded_successors_are_the_envs_with_numbers() {
     for seed in 0..8 {
         walk(&task, seed, 40);
     }
-    let scene = scene::sample(&task.sampler, &task.env.vocab, 0).unwrap();
-    let env = env::open(
-        &task.env.spec,
-        task.env.vocab.clone(),
-        &scene,
-        0,
-        &task.env_params,
-    );
-    let d = env.declared().unwrap();
-    let t = grounded::build(&d.model, &d.skills, env.world(), &task.goal, limits()).unwrap();
+    let (_, t) = ground(&task, 0);
     assert_eq!(
         t.world(&t.start).numbers,
         vec![("charge".to_string(), vec![], 3)]
@@ -594,16 +591,7 @@ fn write_blocks(n: usize, start: &[(&str, &str)], goal: &[(&str, &str)], tag: &s
 /// that need `clear(p)` each make a group.
 fn graphs_agree(task: &CompiledTask, seed: u64, steps: usize) -> usize {
     use grounded::relaxed::{Graph, Heuristic};
-    let scene = scene::sample(&task.sampler, &task.env.vocab, seed).unwrap();
-    let env = env::open(
-        &task.env.spec,
-        task.env.vocab.clone(),
-        &scene,
-        seed,
-        &task.env_params,
-    );
-    let d = env.declared().expect("a declared model");
-    let t = grounded::build(&d.model, &d.skills, env.world(), &task.goal, limits()).unwrap();
+    let (_, t) = ground(task, seed);
     let (mut grouped, mut plain) = (Graph::new(&t), Graph::ungrouped(&t));
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let mut s = t.start.clone();

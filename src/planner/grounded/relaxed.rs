@@ -134,6 +134,22 @@ impl Cell {
     fn effect(&self) -> Option<u32> {
         (self.tag < GROUP).then_some(self.tag)
     }
+
+    /// One more child of an `And`, an effect or a group reached at cost
+    /// `c` (summed for hadd, the largest for hmax): true when it was the
+    /// last one missing.
+    fn count(&mut self, c: u32, sum: bool) -> bool {
+        if self.unsat == 0 {
+            return false;
+        }
+        self.unsat -= 1;
+        self.acc = if sum {
+            self.acc.saturating_add(c)
+        } else {
+            self.acc.max(c)
+        };
+        self.unsat == 0
+    }
 }
 
 /// Dijkstra's queue for small integer costs: a bucket per cost, and a heap
@@ -752,16 +768,7 @@ impl Graph {
     /// member gets the group's cost and is pushed at its own place.
     fn reach_group(&mut self, g: u32, i: u32, c: u32, sum: bool) {
         let cell = &mut self.cells[g as usize];
-        if cell.unsat == 0 {
-            return;
-        }
-        cell.unsat -= 1;
-        cell.acc = if sum {
-            cell.acc.saturating_add(c)
-        } else {
-            cell.acc.max(c)
-        };
-        if cell.unsat > 0 || cell.acc >= cell.cost {
+        if !cell.count(c, sum) || cell.acc >= cell.cost {
             return;
         }
         let total = cell.acc;
@@ -853,16 +860,7 @@ impl Graph {
                     }
                     continue;
                 }
-                if cell.unsat == 0 {
-                    continue;
-                }
-                cell.unsat -= 1;
-                cell.acc = if sum {
-                    cell.acc.saturating_add(c)
-                } else {
-                    cell.acc.max(c)
-                };
-                if cell.unsat == 0 {
+                if cell.count(c, sum) {
                     let extra = u32::from(cell.effect().is_some());
                     let total = cell.acc.saturating_add(extra);
                     if total < cell.cost {
