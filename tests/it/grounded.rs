@@ -749,3 +749,61 @@ fn twenty_blocks_escape_a_nearly_met_goal() {
     assert!(first < 1_000, "{first} evaluations: {v}");
     assert!(v["length"].as_u64().unwrap() <= 80, "{v}");
 }
+
+/// Plan neighbourhood graph search, given room to see every state near a
+/// long plan (five blocks: the whole state space), returns a shortest plan
+/// (the length optimal A* finds), valid from the start; with no room it
+/// returns the plan as it was.
+#[test]
+fn plan_neighbourhood_search_finds_a_shortest_plan_around_a_long_one() {
+    use grounded::relaxed::Graph;
+    use grounded::search::{Budget, Mode, Searcher, solve};
+    let start = [
+        ("b1", "table"),
+        ("b2", "b1"),
+        ("b3", "b2"),
+        ("b4", "table"),
+        ("b5", "b4"),
+    ];
+    let goal = [("b3", "b4"), ("b1", "b3"), ("b5", "b2")];
+    let dir = write_blocks(5, &start, &goal, "pngs");
+    let task = Compiler::new()
+        .compile_task(&dir.join("task.yaml"))
+        .unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let (_, t) = ground(&task, 0);
+    let budget = Budget {
+        states: 1_000_000,
+        deadline: None,
+        bytes: 1 << 30,
+    };
+    let mut graph = Graph::new(&t);
+    let shortest = solve(&t, &t.start, &mut graph, Mode::Optimal, budget)
+        .0
+        .unwrap()
+        .len();
+    // A seeded random walk of 40 steps, then a plan from where it ends.
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let mut s = t.start.clone();
+    let mut long = vec![];
+    for _ in 0..40 {
+        let next: Vec<(u32, Vec<u32>)> = (0..t.actions.len() as u32)
+            .filter_map(|a| t.successor(&t.actions[a as usize], &s).map(|n| (a, n)))
+            .collect();
+        let (a, n) = next[rng.random_range(0..next.len())].clone();
+        long.push(a);
+        s = n;
+    }
+    let rest = Searcher::new(&t, &s, &mut graph, budget).gbfs().unwrap();
+    long.extend(rest);
+    assert!(long.len() > shortest + 10, "{} vs {shortest}", long.len());
+    let mut searcher = Searcher::new(&t, &t.start, &mut graph, budget);
+    assert_eq!(searcher.neighbourhood(long.clone(), 0), long);
+    let found = searcher.neighbourhood(long.clone(), 1_000_000);
+    assert_eq!(found.len(), shortest, "{found:?}");
+    let mut s = t.start.clone();
+    for &a in &found {
+        s = t.successor(&t.actions[a as usize], &s).expect("applicable");
+    }
+    assert!(t.goal_holds(&s));
+}

@@ -670,19 +670,19 @@ impl Task {
                 _ => bottoms += 1,
             }
         }
-        bottoms == 1
-            && l.names.iter().all(|&n| {
-                self.objects
-                    .iter()
-                    .enumerate()
-                    .filter(|(i, name)| {
-                        Self::in_list(l, **name)
-                            && matches!(self.sups[s[*i] as usize],
-                                Sup::Object(b) | Sup::Inside(b) if b == n)
-                    })
-                    .count()
-                    <= 1
-            })
+        if bottoms != 1 {
+            return false;
+        }
+        // No item has two of the list's objects on or in it (each object
+        // counted once, however often it is listed).
+        let under = |o: Obj| match self.sups[s[o as usize] as usize] {
+            Sup::Object(b) | Sup::Inside(b) if Self::in_list(l, b) => Some(b),
+            _ => None,
+        };
+        let objs = || l.objs.iter().flatten().copied();
+        objs().enumerate().all(|(i, o)| {
+            under(o).is_none_or(|b| !objs().take(i).any(|p| p != o && under(p) == Some(b)))
+        })
     }
 
     /// `World::bottom`: the index of the first item not resting on another.

@@ -782,9 +782,16 @@ impl Graph {
         self.queue.push(total, members[0]);
         if let Some(&(a, b)) = gr.spread.get(&i) {
             let places = &gr.places[a as usize..b as usize];
-            self.pending
-                .extend(places.iter().copied().zip(members[1..].iter().copied()));
-            self.pending.sort_unstable_by_key(|x| Reverse(x.0));
+            // Places ascend along a group, and `pending` descends: two
+            // runs, which the stable sort merges in one pass.
+            self.pending.extend(
+                places
+                    .iter()
+                    .copied()
+                    .zip(members[1..].iter().copied())
+                    .rev(),
+            );
+            self.pending.sort_by_key(|x| Reverse(x.0));
         }
     }
 

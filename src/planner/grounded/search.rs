@@ -1,10 +1,12 @@
 //! Searches on a grounded task. Satisficing: greedy best-first search with
 //! lazy evaluation and preferred operators on hFF and on the count of
 //! unmet goal conjuncts (LAMA's first search, the count for its landmarks)
-//! finds a plan, action elimination drops the steps it
-//! does not need, then weighted A* (weights 2, then 1) looks for a shorter
-//! one within four times the heuristic evaluations the first search made,
-//! so the plan returned depends only on the task. Optimal: A*
+//! finds a plan, action elimination drops the steps it does not need,
+//! weighted A* (weights 2, then 1) looks for a shorter one within a few
+//! hundred heuristic evaluations, and plan neighbourhood graph search for
+//! a shorter path among the states near the plan's, without heuristic
+//! evaluations; each within a budget tied to the first search's
+//! evaluations, so the plan returned depends only on the task. Optimal: A*
 //! on hmax. States are rows of one array, found again through a hash table
 //! of their indices; a successor is its parent's row with an action's few
 //! changes.
@@ -490,6 +492,109 @@ impl<'t> Searcher<'t> {
         }
         Ok(None)
     }
+
+    /// A plan shorter than `plan` through the states near it, if one
+    /// turns up within `limit` generated states (plan neighbourhood graph
+    /// search, Nakhost and Müller 2010): a breadth-first search from all
+    /// of the plan's states at once, then a shortest path from the start
+    /// to a goal state over the transitions it saw. The neighbourhood
+    /// doubles while no shorter plan turns up. No heuristic evaluations,
+    /// so it stays cheap where an evaluation is dear (30 blocks).
+    pub fn neighbourhood(&mut self, mut plan: Vec<u32>, limit: usize) -> Vec<u32> {
+        let mut size = 256usize;
+        let mut spent = 0usize;
+        while plan.len() > 1 && spent < limit {
+            let n = size.min(limit - spent);
+            let (found, generated) = self.around(&plan, n);
+            spent += generated;
+            match found {
+                Some(p) if p.len() < plan.len() => plan = eliminate(self.t, &self.start, p),
+                Some(_) if generated < n => break,
+                None => break,
+                Some(_) => size *= 2,
+            }
+        }
+        plan
+    }
+
+    /// One round of [`Self::neighbourhood`] with at most `n` generated
+    /// states: a shortest plan through them (`None`: the deadline or the
+    /// memory budget stopped it), and how many it generated.
+    fn around(&mut self, plan: &[u32], n: usize) -> (Option<Vec<u32>>, usize) {
+        let t = self.t;
+        let mut reg = Registry::new(self.start.len());
+        let mut s = self.start.clone();
+        reg.insert(&s);
+        for &a in plan {
+            match t.successor(&t.actions[a as usize], &s) {
+                Some(next) => s = next,
+                None => return (None, 0),
+            }
+            reg.insert(&s);
+        }
+        // Expanded states are 0..offsets.len()-1, in the order they were
+        // found (breadth first from the plan's states); their transitions
+        // are edges[offsets[i]..offsets[i + 1]].
+        let mut offsets = vec![0usize];
+        let mut edges: Vec<(u32, u32)> = vec![];
+        let mut apps = vec![];
+        let mut generated = 0usize;
+        let mut next = 0usize;
+        while next < reg.len() && generated < n {
+            if next % 64 == 63
+                && (self.budget.deadline.is_some_and(|d| Instant::now() > d)
+                    || reg.bytes() + edges.capacity() * 8 > self.budget.bytes / 2)
+            {
+                return (None, generated);
+            }
+            let s = reg.get(next as u32).to_vec();
+            self.index.applicable(t, &s, &mut apps);
+            for &a in &apps {
+                let mut child = s.clone();
+                if t.actions[a as usize]
+                    .ops
+                    .iter()
+                    .try_for_each(|op| t.apply(op, &mut child))
+                    .is_err()
+                {
+                    continue;
+                }
+                generated += 1;
+                edges.push((a, reg.insert(&child).0));
+            }
+            offsets.push(edges.len());
+            next += 1;
+        }
+        self.stats.expanded += next;
+        // Breadth first from the start over what was seen.
+        let mut parent = vec![NO_PARENT; reg.len()];
+        let mut queue = std::collections::VecDeque::from([0u32]);
+        parent[0] = (0, u32::MAX);
+        while let Some(u) = queue.pop_front() {
+            if t.goal_holds(reg.get(u)) {
+                let mut out = vec![];
+                let mut v = u;
+                while v != 0 {
+                    let (p, a) = parent[v as usize];
+                    out.push(a);
+                    v = p;
+                }
+                out.reverse();
+                return (Some(out), generated);
+            }
+            let u = u as usize;
+            if u + 1 >= offsets.len() {
+                continue;
+            }
+            for &(a, v) in &edges[offsets[u]..offsets[u + 1]] {
+                if parent[v as usize] == NO_PARENT {
+                    parent[v as usize] = (u as u32, a);
+                    queue.push_back(v);
+                }
+            }
+        }
+        (Some(plan.to_vec()), generated)
+    }
 }
 
 /// The plan with the steps it does not need taken out: greedily, each step
@@ -554,21 +659,27 @@ pub fn solve(
                 s.stats.first_length = Some(plan.len());
                 s.stats.first_evaluations = Some(s.stats.evaluations);
                 let mut plan = eliminate(t, start, plan);
-                // Shorter plans, within four times the heuristic evaluations
-                // the first search made (at least 64), stopping at the budget.
-                let limit = (s.stats.evaluations * 4).max(64);
-                let spent = s.stats.evaluations;
+                let first = s.stats.evaluations;
+                // Shorter plans: weighted A* within four times the
+                // heuristic evaluations the first search made, at least
+                // 64 and at most 300 (past 20 blocks it finds nothing
+                // shorter in four times and that failure was most of the
+                // time), stopping at the budget; then the plan's
+                // neighbourhood, within 128 generated states per first
+                // evaluation (at most 200,000: about 30 MB at 30 blocks).
+                let limit = (first * 4).clamp(64, 300);
                 for w in [2, 1] {
                     if plan.len() <= 1 {
                         break;
                     }
-                    let left = limit.saturating_sub(s.stats.evaluations - spent);
+                    let left = limit.saturating_sub(s.stats.evaluations - first);
                     match s.wastar(w, plan.len(), Heuristic::Ff, left, false) {
                         Ok(Some(p)) if p.len() < plan.len() => plan = eliminate(t, start, p),
                         Ok(_) => {}
                         Err(_) => break,
                     }
                 }
+                let plan = s.neighbourhood(plan, (first * 128).min(200_000));
                 Ok(plan)
             }
         },
