@@ -5,7 +5,6 @@
 
 use super::search::{PlanStats, plan_stats};
 use crate::compile::CompiledTask;
-use crate::env;
 use crate::error::{Error, Result};
 use crate::spec::types::{SearchMode, SearchSpec};
 use serde::Serialize;
@@ -37,13 +36,7 @@ pub struct PlanReport {
 /// Plans once from the start of a task's scene at `seed`.
 pub fn plan_task(task: &CompiledTask, seed: u64, search: &SearchSpec) -> Result<PlanReport> {
     let sc = task.scene(seed)?;
-    let env = env::open(
-        &task.env.spec,
-        task.env.vocab.clone(),
-        &sc,
-        seed,
-        &task.env_params,
-    );
+    let env = task.open_env(&sc, seed);
     if let Some(e) = env.failure() {
         return Err(Error::run(format!("{}: {e}", task.path.display())));
     }

@@ -1186,13 +1186,7 @@ fn grounding_gives_up(
 pub fn for_task(task: &crate::compile::CompiledTask, seed: u64) -> crate::error::Result<Pddl> {
     use crate::error::Error;
     let sc = task.scene(seed)?;
-    let env = crate::env::open(
-        &task.env.spec,
-        task.env.vocab.clone(),
-        &sc,
-        seed,
-        &task.env_params,
-    );
+    let env = task.open_env(&sc, seed);
     if let Some(e) = env.failure() {
         return Err(Error::run(format!("{}: {e}", task.path.display())));
     }

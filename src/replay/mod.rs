@@ -398,11 +398,10 @@ fn run_again(
         // The feedback as recorded; the world from a live env stepped
         // alongside (not a process env's: its program may be gone).
         EnvMode::Recorded => Some(Box::new(move |scene: &crate::env::scene::Scene| {
-            let vocab = task.env.vocab.clone();
             let env = if task.env.spec.backend == Backend::Process {
-                RecordedEnv::new(recorded, scene.world(vocab))
+                RecordedEnv::new(recorded, scene.world(task.env.vocab.clone()))
             } else {
-                let live = crate::env::open(&task.env.spec, vocab, scene, seed, &task.env_params);
+                let live = task.open_env(scene, seed);
                 RecordedEnv::with_shadow(recorded, live)
             };
             Box::new(env) as Box<dyn Environment>

@@ -91,13 +91,7 @@ impl<'t> Episode<'t> {
         let scene = task.scene(seed)?;
         let env = match make_env {
             Some(make) => make(&scene),
-            None => crate::env::open(
-                &task.env.spec,
-                task.env.vocab.clone(),
-                &scene,
-                seed,
-                &task.env_params,
-            ),
+            None => task.open_env(&scene, seed),
         };
         // An env that could not start, or a start the instruction cannot be
         // made from, still makes an episode: it ends at once.

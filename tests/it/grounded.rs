@@ -93,13 +93,7 @@ fn limits() -> grounded::Limits {
 /// A task's env at `seed`, and the grounded task from its start.
 fn ground(task: &CompiledTask, seed: u64) -> (Box<dyn env::Environment>, grounded::Task) {
     let scene = scene::sample(&task.sampler, &task.env.vocab, seed).unwrap();
-    let env = env::open(
-        &task.env.spec,
-        task.env.vocab.clone(),
-        &scene,
-        seed,
-        &task.env_params,
-    );
+    let env = task.open_env(&scene, seed);
     let d = env.declared().expect("a declared model");
     let t = grounded::build(&d.model, &d.skills, env.world(), &task.goal, limits()).unwrap();
     (env, t)
@@ -178,13 +172,7 @@ fn a_goal_that_cannot_be_evaluated_is_a_failure_not_a_give_up() {
     ] {
         let task = c.compile_task(&root.join(rel)).unwrap();
         let scene = scene::sample(&task.sampler, &task.env.vocab, 0).unwrap();
-        let env = env::open(
-            &task.env.spec,
-            task.env.vocab.clone(),
-            &scene,
-            0,
-            &task.env_params,
-        );
+        let env = task.open_env(&scene, 0);
         // `len` of a number fails whatever the state.
         let goal = expr::parse("len(3) > 0").unwrap();
         let err = plan(env.as_ref(), env.world(), &goal, &SearchSpec::default()).unwrap_err();

@@ -96,6 +96,22 @@ impl CompiledTask {
         })
     }
 
+    /// The task's env on a scene of seed `seed`, with the task's env
+    /// parameters (an env that cannot start says so in `failure()`).
+    pub fn open_env(
+        &self,
+        scene: &crate::env::scene::Scene,
+        seed: u64,
+    ) -> Box<dyn crate::env::Environment> {
+        crate::env::open(
+            &self.env.spec,
+            self.env.vocab.clone(),
+            scene,
+            seed,
+            &self.env_params,
+        )
+    }
+
     /// Renders the instruction from the scene's names.
     pub fn render_instruction(&self, ctx: minijinja::Value) -> std::result::Result<String, String> {
         self.templates

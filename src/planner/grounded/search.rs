@@ -665,8 +665,11 @@ pub fn solve(
                 // 64 and at most 300 (past 20 blocks it finds nothing
                 // shorter in four times and that failure was most of the
                 // time), stopping at the budget; then the plan's
-                // neighbourhood, within 128 generated states per first
-                // evaluation (at most 200,000: about 30 MB at 30 blocks).
+                // neighbourhood, within about what the first search cost:
+                // per evaluation, a state generated for each 32 nodes of
+                // the relaxed graph (at 30 blocks an evaluation takes 20 ns
+                // a node, a generated state 0.7 us), at most 200,000 in
+                // all (about 30 MB at 30 blocks).
                 let limit = (first * 4).clamp(64, 300);
                 for w in [2, 1] {
                     if plan.len() <= 1 {
@@ -679,7 +682,8 @@ pub fn solve(
                         Err(_) => break,
                     }
                 }
-                let plan = s.neighbourhood(plan, (first * 128).min(200_000));
+                let room = (first * s.graph.len() / 32).min(200_000);
+                let plan = s.neighbourhood(plan, room);
                 Ok(plan)
             }
         },
