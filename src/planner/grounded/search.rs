@@ -667,9 +667,12 @@ pub fn solve(
                 // time), stopping at the budget; then the plan's
                 // neighbourhood, within about what the first search cost:
                 // per evaluation, a state generated for each 32 nodes of
-                // the relaxed graph (at 30 blocks an evaluation takes 20 ns
-                // a node, a generated state 0.7 us), at most 200,000 in
-                // all (about 30 MB at 30 blocks).
+                // the relaxed graph (at 30 blocks, 32 variables, an
+                // evaluation takes 20 ns a node and a generated state
+                // 0.7 us), or for each n nodes with n > 32 variables (a
+                // state is copied and hashed whole: a kitchen of 6,000
+                // objects has 6,000), at most 200,000 in all (about 30 MB
+                // at 30 blocks).
                 let limit = (first * 4).clamp(64, 300);
                 for w in [2, 1] {
                     if plan.len() <= 1 {
@@ -682,7 +685,7 @@ pub fn solve(
                         Err(_) => break,
                     }
                 }
-                let room = (first * s.graph.len() / 32).min(200_000);
+                let room = (first * s.graph.len() / start.len().max(32)).min(200_000);
                 let plan = s.neighbourhood(plan, room);
                 Ok(plan)
             }
