@@ -3,8 +3,8 @@ plan against them (tests/it/grounded.rs runs it on what `monologue pddl` writes)
 
     python pddl_validate.py DOMAIN PROBLEM PLAN...
 
-Each PLAN has one ground action a line, `(name)` or `name` (`;` comments
-are skipped). Prints `PLAN: N actions: STATUS` for each (parsing once);
+Each PLAN has one ground action a line, `(name arg...)` or `name arg...`
+(`;` comments are skipped). Prints `PLAN: N actions: STATUS` for each (parsing once);
 exits 0 when every plan is valid, 1 when one is not, 2 when the files do
 not parse.
 """
@@ -32,8 +32,8 @@ def main():
                 line = line.strip()
                 if not line or line.startswith(";"):
                     continue
-                name = line.strip("()").split()[0]
-                steps.append(ActionInstance(p.action(name)))
+                name, *args = line.strip("()").split()
+                steps.append(ActionInstance(p.action(name), [p.object(a) for a in args]))
         status = validator.validate(p, SequentialPlan(steps)).status
         print(f"{plan_path}: {len(steps)} actions: {status.name}")
         ok = ok and status.name == "VALID"

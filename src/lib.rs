@@ -42,6 +42,7 @@ pub use junit::{of_check as junit_of_check, of_run as junit_of_run, of_snap as j
 pub use output::write_output;
 pub use planner::once::{PlanReport, plan_task};
 pub use planner::pddl::{Pddl, for_task as pddl_for_task, write as write_pddl};
+pub use planner::pddl_in::{Imported, import as import_pddl, write as write_imported};
 pub use planner::{Completion, PlanRequest, Planner, PlannerConfig, PlannerError, PlannerOptions};
 pub use record::{EndReason, Event, Header, Outcome, OutcomeClass, Transcript};
 pub use replay::diff::{EpisodeDiff, RunDiff, diff, diff_runs};

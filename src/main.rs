@@ -431,6 +431,19 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Read a STRIPS domain and problem (typing, negative preconditions,
+    /// equality) and write them as a declared env, a task and a format
+    /// whose action lines are PDDL plan lines (env.yaml, task.yaml,
+    /// format.yaml) into a directory.
+    FromPddl {
+        /// The domain file.
+        domain: PathBuf,
+        /// The problem file.
+        problem: PathBuf,
+        /// The directory to write into (made if missing).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Print a task's compiled episode graph.
     Graph {
         /// The task file.
@@ -824,6 +837,11 @@ fn run(cmd: Command) -> Result<ExitCode> {
             json,
         } => plan(&task, seed, planner.as_deref(), json),
         Command::Pddl { task, seed, out } => pddl(&task, seed, &out),
+        Command::FromPddl {
+            domain,
+            problem,
+            out,
+        } => from_pddl(&domain, &problem, &out),
         Command::Graph { task, format } => graph(&task, format),
         Command::Import {
             format,
@@ -983,6 +1001,21 @@ fn pddl(task: &Path, seed: u64, out: &Path) -> Result<ExitCode> {
         outln!("wrote {}", f.display());
     }
     outln!("{} PDDL actions", p.actions.len());
+    Ok(ExitCode::SUCCESS)
+}
+
+fn from_pddl(domain: &Path, problem: &Path, out: &Path) -> Result<ExitCode> {
+    let imported = monologue::import_pddl(domain, problem)?;
+    let files = monologue::write_imported(&imported, out)?;
+    // What was written must check: an error here is the import's, not the
+    // user's, and the diagnostics point into the written files.
+    Compiler::new().compile_task(&out.join("task.yaml"))?;
+    for f in files {
+        outln!("wrote {}", f.display());
+    }
+    for (from, to) in &imported.renamed {
+        outln!("renamed `{from}` to `{to}`");
+    }
     Ok(ExitCode::SUCCESS)
 }
 

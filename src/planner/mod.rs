@@ -10,6 +10,7 @@ pub mod once;
 pub mod openai;
 pub mod oracle;
 pub mod pddl;
+pub mod pddl_in;
 pub mod scripted;
 pub mod search;
 pub mod text_feedback;

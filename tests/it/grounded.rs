@@ -232,7 +232,7 @@ fn grounded_successors_are_the_envs_with_numbers() {
 
 /// The planning venv's python and Fast Downward (`scripts/process-envs.sh`);
 /// missing, the test fails saying how to make them.
-fn planning_tools() -> (PathBuf, PathBuf) {
+pub(crate) fn planning_tools() -> (PathBuf, PathBuf) {
     let get = |var: &str| -> PathBuf {
         let p = std::env::var_os(var).map(PathBuf::from).unwrap_or_else(|| {
             panic!(
@@ -253,7 +253,7 @@ fn planning_tools() -> (PathBuf, PathBuf) {
     )
 }
 
-fn monologue_cmd(args: &[&str]) -> std::process::Output {
+pub(crate) fn monologue_cmd(args: &[&str]) -> std::process::Output {
     std::process::Command::new(env!("CARGO_BIN_EXE_monologue"))
         .args(args)
         .output()
@@ -262,7 +262,7 @@ fn monologue_cmd(args: &[&str]) -> std::process::Output {
 
 /// unified-planning's verdict on plans (`scripts/pddl_validate.py`, one
 /// parse): each plan's status (`VALID`, `INVALID`), or the parse error.
-fn validate(python: &Path, dir: &Path, plans: &[&Path]) -> Result<Vec<String>, String> {
+pub(crate) fn validate(python: &Path, dir: &Path, plans: &[&Path]) -> Result<Vec<String>, String> {
     let out = std::process::Command::new(python)
         .arg("scripts/pddl_validate.py")
         .arg(dir.join("domain.pddl"))

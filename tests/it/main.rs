@@ -11,6 +11,7 @@ mod grounded;
 mod hostile;
 mod no_panic;
 mod openai;
+mod pddl_in;
 mod process;
 mod real_llm;
 mod replay;
