@@ -1014,7 +1014,7 @@ fn from_pddl(domain: &Path, problem: &Path, out: &Path) -> Result<ExitCode> {
         outln!("wrote {}", f.display());
     }
     for (from, to) in &imported.renamed {
-        outln!("renamed `{from}` to `{to}`");
+        outln!("{from} is `{to}`");
     }
     Ok(ExitCode::SUCCESS)
 }

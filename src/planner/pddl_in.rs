@@ -57,7 +57,8 @@ pub struct Imported {
     pub env: String,
     pub task: String,
     pub format: String,
-    /// PDDL names renamed on the way (`on` -> `on_`), for the user.
+    /// Types and predicates renamed on the way (`predicate `on``, `on_`),
+    /// for the user.
     pub renamed: Vec<(String, String)>,
 }
 
@@ -678,7 +679,9 @@ struct Namer {
 }
 
 impl Namer {
-    fn ident(&mut self, pddl: &str) -> String {
+    /// `what`: what the name is, for the list of renamings (`None`: not
+    /// listed).
+    fn ident(&mut self, what: Option<&str>, pddl: &str) -> String {
         let mut s: String = pddl
             .chars()
             .map(|c| {
@@ -696,8 +699,10 @@ impl Namer {
             s.push('_');
         }
         self.taken.insert(s.clone());
-        if s != pddl {
-            self.renamed.push((pddl.to_string(), s.clone()));
+        if let Some(what) = what
+            && s != pddl
+        {
+            self.renamed.push((format!("{what} `{pddl}`"), s.clone()));
         }
         s
     }
@@ -745,13 +750,20 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
     let mut kinds: BTreeMap<String, String> = BTreeMap::new();
     for (_, t) in &p.objects {
         if !kinds.contains_key(t) {
-            let k = namer.ident(if t == "object" { "thing" } else { t });
+            let k = if t == "object" {
+                namer.ident(None, "thing")
+            } else {
+                namer.ident(Some("type"), t)
+            };
             namer.taken.insert(crate::env::Vocab::plural(&k));
             kinds.insert(t.clone(), k);
         }
     }
-    let facts: BTreeMap<&String, String> =
-        d.predicates.keys().map(|n| (n, namer.ident(n))).collect();
+    let facts: BTreeMap<&String, String> = d
+        .predicates
+        .keys()
+        .map(|n| (n, namer.ident(Some("predicate"), n)))
+        .collect();
     // The types each type covers (itself and below).
     let below = |t: &str| -> Vec<&String> {
         kinds
@@ -771,12 +783,22 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
             })
             .collect()
     };
-    let stop = {
-        let mut s = "done".to_string();
-        while d.actions.iter().any(|a| a.name == s) {
-            s.push('_');
-        }
-        s
+    // Skills are named as the PDDL actions, but for `done`, the skill that
+    // ends an episode (the form's text keeps the PDDL name).
+    let stop = "done";
+    let skills: Vec<String> = {
+        let mut taken: HashSet<String> = HashSet::from([stop.to_string()]);
+        d.actions
+            .iter()
+            .map(|a| {
+                let mut s = a.name.clone();
+                while taken.contains(&s) {
+                    s.push('_');
+                }
+                taken.insert(s.clone());
+                s
+            })
+            .collect()
     };
 
     let mut env = String::new();
@@ -806,7 +828,7 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
             taken: namer.taken.clone(),
             renamed: vec![],
         };
-        let names: Vec<String> = ps.iter().map(|x| local.ident(x)).collect();
+        let names: Vec<String> = ps.iter().map(|x| local.ident(None, x)).collect();
         let _ = writeln!(
             env,
             "  {}: {{{}}}",
@@ -821,7 +843,7 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
     }
     let _ = writeln!(env, "skills:");
     let mut skill_params = vec![];
-    for a in &d.actions {
+    for (a, skill) in d.actions.iter().zip(&skills) {
         let mut local = Namer {
             taken: namer.taken.clone(),
             renamed: vec![],
@@ -829,12 +851,12 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
         let ps: Vec<(String, String)> = a
             .params
             .iter()
-            .map(|(v, _)| (v.clone(), local.ident(v)))
+            .map(|(v, _)| (v.clone(), local.ident(None, v)))
             .collect();
         let _ = writeln!(
             env,
             "  {}: {{{}}}",
-            yq(&a.name),
+            yq(skill),
             ps.iter()
                 .map(|(_, x)| format!("{x}: object"))
                 .collect::<Vec<_>>()
@@ -843,7 +865,7 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
         skill_params.push(ps);
     }
     let _ = writeln!(env, "  {stop}: {{}}\nactions:");
-    for (a, ps) in d.actions.iter().zip(&skill_params) {
+    for ((a, ps), skill) in d.actions.iter().zip(&skill_params).zip(&skills) {
         let term = |t: &Term| match t {
             Term::Var(v) => ps
                 .iter()
@@ -891,7 +913,7 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
         let _ = writeln!(
             env,
             "  {}:\n    pre: {}\n    effects: [{}]",
-            yq(&a.name),
+            yq(skill),
             yq(&pre),
             effects.join(", ")
         );
@@ -948,19 +970,19 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
         yq(&d.name),
         yq(&format!("PDDL plan lines of domain {}", d.name))
     );
-    for (a, ps) in d.actions.iter().zip(&skill_params) {
+    for ((a, ps), skill) in d.actions.iter().zip(&skill_params).zip(&skills) {
         let slots: String = ps.iter().map(|(_, x)| format!(" {{{x}:object}}")).collect();
         let _ = writeln!(
             format,
             "      {}: {}",
-            yq(&a.name),
+            yq(skill),
             yq(&format!("({}{slots})", a.name))
         );
     }
     let _ = writeln!(
         format,
         "      {stop}: {}\nflow: |\n  say instruction\n  repeat at most max_steps {{\n    plan action\n    stop if action.form == \"{stop}\"\n    act\n  }}\n  end max_steps",
-        yq(&format!("({stop})"))
+        yq("done.")
     );
     Imported {
         env,

@@ -58,6 +58,24 @@ const DELIVERY_PROBLEM: &str = "(define (problem two-parcels) (:domain delivery)
   (:goal (and (at p1 c) (at p2 depot) (not (in p1 t1)))))
 ";
 
+/// Names the expression language has (`held`, `kind`, `and`), an action
+/// named `done` (the skill that ends an episode), an object named `done`,
+/// a name with `-` and upper case.
+const ODD_DOMAIN: &str = "(define (domain Odd)
+  (:requirements :strips :typing)
+  (:types kind held - object)
+  (:predicates (done ?x) (AND-THEN ?x - kind) (held ?x) (p))
+  (:action done :parameters (?held - held ?and - kind)
+    :precondition (and (held ?held) (p))
+    :effect (and (done ?and) (not (p)))))
+";
+
+const ODD_PROBLEM: &str = "(define (problem odd1) (:domain odd)
+  (:objects thing - kind done - held objects - kind)
+  (:init (held done) (p))
+  (:goal (and (done thing))))
+";
+
 fn temp(tag: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("monologue-pddl-in-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -123,6 +141,34 @@ fn pddl_in_plans_are_valid_for_the_original_pddl() {
         }
         let _ = std::fs::remove_dir_all(&dir);
     }
+}
+
+/// Names the language has are renamed and said so; the plan's line keeps
+/// the PDDL names (unified-planning itself refuses this domain: a type and
+/// a predicate share the name `held`).
+#[test]
+fn pddl_in_renames_what_the_language_has() {
+    let dir = temp("odd");
+    std::fs::write(dir.join("domain.pddl"), ODD_DOMAIN).unwrap();
+    std::fs::write(dir.join("problem.pddl"), ODD_PROBLEM).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_monologue"))
+        .args(["from-pddl", "domain.pddl", "problem.pddl", "--out", "specs"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", stderr(&out));
+    let said = String::from_utf8_lossy(&out.stdout);
+    for line in [
+        "type `kind` is `kind_`",
+        "type `held` is `held_`",
+        "predicate `and-then` is `and_then`",
+        "predicate `held` is `held__`",
+    ] {
+        assert!(said.contains(line), "{said}");
+    }
+    let plan = import_and_plan(&dir, ODD_DOMAIN, ODD_PROBLEM);
+    assert_eq!(plan, ["(done done thing)"]);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// What the import cannot read: an error naming file:line:column with the
