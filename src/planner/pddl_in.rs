@@ -117,6 +117,11 @@ impl Reader<'_> {
                         i += 1;
                     }
                     let word = text[start..i].to_ascii_lowercase();
+                    if !is_token(&word) {
+                        return Err(self
+                            .err(span(start, i), format!("`{}` is not a PDDL name", &text[start..i]))
+                            .with_hint("a name is a letter, then letters, digits, `-` and `_` (`?x` a variable, `:key` a keyword)"));
+                    }
                     if let Some(top) = stack.last_mut() {
                         top.0.push(Sx::Name(word, span(start, i)));
                     }
@@ -170,6 +175,22 @@ impl Reader<'_> {
         items: &[Sx],
         vars: bool,
     ) -> std::result::Result<Vec<(String, String, Span)>, Diagnostic> {
+        let out = self.typed_list(items, vars)?;
+        if vars {
+            for (i, (n, _, sp)) in out.iter().enumerate() {
+                if out[..i].iter().any(|(m, _, _)| m == n) {
+                    return Err(self.err(*sp, format!("`?{n}` is declared twice")));
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    fn typed_list(
+        &self,
+        items: &[Sx],
+        vars: bool,
+    ) -> std::result::Result<Vec<(String, String, Span)>, Diagnostic> {
         let mut out = vec![];
         let mut pending: Vec<(String, Span)> = vec![];
         let mut i = 0;
@@ -206,6 +227,21 @@ impl Reader<'_> {
         );
         Ok(out)
     }
+}
+
+/// A PDDL name (`b1`, `?x`, `:strips`), `-`, `=`, or what numeric PDDL
+/// has (read so that it can be refused by name).
+fn is_token(w: &str) -> bool {
+    let body = w
+        .strip_prefix('?')
+        .or_else(|| w.strip_prefix(':'))
+        .unwrap_or(w);
+    let name = body.starts_with(|c: char| c.is_ascii_alphabetic())
+        && body
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
+    let number = !w.is_empty() && w.chars().all(|c| c.is_ascii_digit() || c == '.');
+    name || number || matches!(w, "-" | "=" | "<" | ">" | "<=" | ">=" | "+" | "*" | "/")
 }
 
 /// A term of a formula: a parameter or a constant.
@@ -452,8 +488,11 @@ impl Reader<'_> {
         }
         let constants: HashSet<String> = d.constants.iter().map(|c| c.0.clone()).collect();
         for (items, span) in action_sx {
-            d.actions
-                .push(self.action(items, span, &d, &constants, equality)?);
+            let a = self.action(items, span, &d, &constants, equality)?;
+            if d.actions.iter().any(|b| b.name == a.name) {
+                return Err(self.err(span, format!("action `{}` is declared twice", a.name)));
+            }
+            d.actions.push(a);
         }
         Ok(d)
     }

@@ -1,6 +1,7 @@
 //! No input makes monologue panic: random and mutated text through the three
-//! parsers, the spec loader and compiler, and the transcript importer (which
-//! must also give back any text byte for byte).
+//! parsers, the spec loader and compiler, the transcript importer (which
+//! must also give back any text byte for byte), and the PDDL import (whose
+//! every output must check).
 
 use monologue::internals::compile::Compiler;
 use monologue::internals::lang::{expr, flow, pattern};
@@ -179,6 +180,42 @@ proptest! {
         let parsed = parse_text(f, &text);
         let eps: Vec<_> = parsed.episodes.iter().map(|e| (e.events.as_slice(), &e.source)).collect();
         prop_assert_eq!(render_text(f, &eps).unwrap(), text);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    /// Mutated PDDL imports or is refused with an error; what imports,
+    /// written out, compiles (the CLI's promise).
+    #[test]
+    fn mutated_pddl_imports_to_specs_that_check_or_is_refused(target in 0..4usize, edits in edits()) {
+        use super::pddl_in::{BLOCKS_DOMAIN, BLOCKS_PROBLEM, DELIVERY_DOMAIN, DELIVERY_PROBLEM};
+        let (mut domain, mut problem) = match target / 2 {
+            0 => (BLOCKS_DOMAIN.to_string(), BLOCKS_PROBLEM.to_string()),
+            _ => (DELIVERY_DOMAIN.to_string(), DELIVERY_PROBLEM.to_string()),
+        };
+        if target % 2 == 0 {
+            domain = apply(&domain, &edits);
+        } else {
+            problem = apply(&problem, &edits);
+        }
+        let dir = sandbox().join(format!("pddl-{}-{}", std::process::id(), rand_suffix()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("domain.pddl"), &domain).unwrap();
+        std::fs::write(dir.join("problem.pddl"), &problem).unwrap();
+        match monologue::import_pddl(&dir.join("domain.pddl"), &dir.join("problem.pddl")) {
+            Ok(imported) => {
+                let out = dir.join("specs");
+                monologue::write_imported(&imported, &out).unwrap();
+                let checked = Compiler::new().compile_task(&out.join("task.yaml"));
+                prop_assert!(checked.is_ok(), "{:?}\n{}\n{}", checked.err().map(|e| e.to_string()), domain, problem);
+            }
+            Err(e) => {
+                let _ = e.to_string();
+            }
+        }
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }
 

@@ -6,7 +6,7 @@
 use super::grounded::{monologue_cmd, planning_tools, validate};
 use std::path::{Path, PathBuf};
 
-const BLOCKS_DOMAIN: &str = "(define (domain blocksworld)
+pub(crate) const BLOCKS_DOMAIN: &str = "(define (domain blocksworld)
   (:requirements :strips)
   (:predicates (clear ?x) (ontable ?x) (handempty) (holding ?x) (on ?x ?y))
   (:action pick-up :parameters (?x)
@@ -23,7 +23,8 @@ const BLOCKS_DOMAIN: &str = "(define (domain blocksworld)
     :effect (and (holding ?x) (clear ?y) (not (clear ?x)) (not (handempty)) (not (on ?x ?y)))))
 ";
 
-const BLOCKS_PROBLEM: &str = "; instance 1 of the 8-block set of benches/planning_compare.py
+pub(crate) const BLOCKS_PROBLEM: &str =
+    "; instance 1 of the 8-block set of benches/planning_compare.py
 (define (problem bw8) (:domain blocksworld)
   (:objects b1 b2 b3 b4 b5 b6 b7 b8)
   (:init (handempty) (ontable b5) (on b3 b5) (on b7 b3) (ontable b1) (on b2 b1)
@@ -34,7 +35,7 @@ const BLOCKS_PROBLEM: &str = "; instance 1 of the 8-block set of benches/plannin
 /// Types under a type that has no objects of its own, constants, a
 /// negative precondition and `=`: the broken truck cannot drive, and no
 /// truck drives from a place to itself (there is a road from `a` to `a`).
-const DELIVERY_DOMAIN: &str = "(define (domain delivery)
+pub(crate) const DELIVERY_DOMAIN: &str = "(define (domain delivery)
   (:requirements :strips :typing :negative-preconditions :equality)
   (:types truck package - thing place)
   (:constants depot - place)
@@ -51,7 +52,7 @@ const DELIVERY_DOMAIN: &str = "(define (domain delivery)
     :effect (and (at ?p ?l) (not (in ?p ?t)))))
 ";
 
-const DELIVERY_PROBLEM: &str = "(define (problem two-parcels) (:domain delivery)
+pub(crate) const DELIVERY_PROBLEM: &str = "(define (problem two-parcels) (:domain delivery)
   (:objects t1 t2 - truck p1 p2 - package a b c - place)
   (:init (at t1 depot) (at t2 a) (broken t2) (at p1 a) (at p2 b)
          (road depot a) (road a b) (road b c) (road c depot) (road a a))
@@ -212,6 +213,21 @@ fn pddl_in_refuses_what_it_cannot_read() {
             ),
             "domain.pddl:6:72: error: `holding` takes 1 argument, not 2",
             "",
+        ),
+        (
+            "twice",
+            BLOCKS_DOMAIN.replace(
+                "(:action put-down :parameters (?x)",
+                "(:action put-down :parameters (?x ?x)",
+            ),
+            "domain.pddl:7:37: error: `?x` is declared twice",
+            "",
+        ),
+        (
+            "name",
+            BLOCKS_DOMAIN.replace("(:action stack", "(:action st'ack"),
+            "domain.pddl:10:12: error: `st'ack` is not a PDDL name",
+            "a name is a letter, then letters, digits, `-` and `_`",
         ),
         (
             "deep",
