@@ -89,7 +89,10 @@ impl Compiler {
             self.refuse_symbolic_sections(spec, node, diags);
             return None;
         }
-        let mut model = Model::default();
+        let mut model = Model {
+            ties_across_skills: spec.planning.ties == crate::spec::types::Ties::AcrossSkills,
+            ..Model::default()
+        };
         self.check_fact_names(spec, node, vocab, diags);
         let skill_names: Vec<&str> = spec.skills.keys().map(String::as_str).collect();
         for (skill, args) in &spec.skills {
@@ -351,6 +354,7 @@ impl Compiler {
             ("numbers", !spec.numbers.is_empty()),
             ("actions", !spec.actions.is_empty()),
             ("start", !spec.start.is_empty()),
+            ("planning", key_at(node, &["planning"]).is_some()),
         ];
         for (key, is_used) in used {
             if is_used {

@@ -37,6 +37,9 @@ pub struct Model {
     pub rules: Vec<(usize, Option<Expr>, Vec<Effect>)>,
     /// Channel -> field -> expression.
     pub channels: IndexMap<String, Vec<(String, Expr)>>,
+    /// The relaxed plan ranks equally cheap supporters across skills
+    /// (`planning: {ties: across_skills}`).
+    pub ties_across_skills: bool,
 }
 
 /// One skill of a symbolic env.

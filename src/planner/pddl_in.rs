@@ -848,7 +848,9 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
     );
     let _ = writeln!(
         env,
-        "kind: env\nname: {}\ndescription: {}\nbackend: symbolic",
+        "kind: env\nname: {}\ndescription: {}\nbackend: symbolic\n\
+         # PDDL's actions are skills of their own (`put-down`, `stack`).\n\
+         planning: {{ties: across_skills}}",
         yq(&d.name),
         yq(&format!("PDDL domain {}", d.name))
     );

@@ -124,9 +124,35 @@ pub struct EnvSpec {
     /// A `process` env's feedback channels: channel -> the fields its events carry.
     #[serde(default)]
     pub channels: IndexMap<String, Vec<String>>,
+    /// How the built-in planner searches a symbolic env's model.
+    #[serde(default)]
+    pub planning: PlanningSpec,
     /// The directory of the file this env was loaded from (relative program paths).
     #[serde(skip)]
     pub source_dir: Option<std::path::PathBuf>,
+}
+
+/// How the built-in planner searches a symbolic env's model.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PlanningSpec {
+    /// Which of two equally cheap ways to reach a fact the heuristic's
+    /// relaxed plan takes.
+    #[serde(default)]
+    pub ties: Ties,
+}
+
+/// Ties between equally cheap supporters in the relaxed plan.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Ties {
+    /// Among the groundings of one skill, the one needing fewest
+    /// conditions; between skills, the first reached.
+    #[default]
+    PerSkill,
+    /// The one needing fewest conditions, whatever its skill (for domains
+    /// written action by action, as PDDL's `put-down` and `stack`).
+    AcrossSkills,
 }
 
 /// What a skill of a symbolic env does.

@@ -77,6 +77,13 @@ const ODD_PROBLEM: &str = "(define (problem odd1) (:domain odd)
   (:goal (and (done thing))))
 ";
 
+/// Instance 0 of benches/planning_compare.py's 20-block set.
+const BW20_PROBLEM: &str = "(define (problem bw20) (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 b15 b16 b17 b18 b19 b20)
+  (:init (handempty) (ontable b20) (ontable b14) (on b1 b14) (ontable b11) (on b16 b20) (ontable b17) (on b9 b11) (on b18 b1) (on b3 b17) (on b8 b16) (ontable b10) (on b13 b18) (on b7 b8) (on b2 b9) (on b19 b3) (on b4 b19) (on b6 b7) (on b5 b10) (on b12 b6) (ontable b15) (clear b12) (clear b13) (clear b15) (clear b2) (clear b4) (clear b5))
+  (:goal (and (on b19 b9) (on b15 b6) (on b8 b19) (on b14 b8) (on b4 b14) (on b17 b20) (on b11 b4) (on b18 b7) (on b10 b11) (on b16 b10) (on b2 b16) (on b12 b17) (on b1 b18) (on b13 b12) (on b3 b13))))
+";
+
 fn temp(tag: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("monologue-pddl-in-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -142,6 +149,36 @@ fn pddl_in_plans_are_valid_for_the_original_pddl() {
         }
         let _ = std::fs::remove_dir_all(&dir);
     }
+}
+
+/// Twenty blocks (instance 0 of benches/planning_compare.py's set) through
+/// the import: the imported env ranks equally cheap supporters across
+/// skills (`planning: {ties: across_skills}`), so the relaxed plan puts a
+/// held block down rather than stacking it where it must move again: 680
+/// evaluations; with the default between skills (the first reached:
+/// `stack`) the search did not finish in 85,000 evaluations (10 s).
+#[test]
+fn pddl_in_twenty_blocks_take_hundreds_of_evaluations() {
+    let dir = temp("bw20");
+    std::fs::write(dir.join("domain.pddl"), BLOCKS_DOMAIN).unwrap();
+    std::fs::write(dir.join("problem.pddl"), BW20_PROBLEM).unwrap();
+    let specs = dir.join("specs");
+    let out = monologue_cmd(&[
+        "from-pddl",
+        dir.join("domain.pddl").to_str().unwrap(),
+        dir.join("problem.pddl").to_str().unwrap(),
+        "--out",
+        specs.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let env = std::fs::read_to_string(specs.join("env.yaml")).unwrap();
+    assert!(env.contains("planning: {ties: across_skills}"), "{env}");
+    let out = monologue_cmd(&["plan", specs.join("task.yaml").to_str().unwrap(), "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let evals = v["stats"]["evaluations"].as_u64().unwrap();
+    assert!(evals < 2_000, "{evals} evaluations: {v}");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// Names the language has are renamed and said so; the plan's line keeps

@@ -313,6 +313,7 @@ pub fn build(
     limits: Limits,
 ) -> Result<Task, BuildError> {
     let mut t = Task::new(world);
+    t.ties_across_skills = model.ties_across_skills;
     let offered: Vec<(&String, &crate::env::symbolic::ActionModel)> = model
         .actions
         .iter()

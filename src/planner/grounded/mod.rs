@@ -224,6 +224,9 @@ pub struct Task {
     pub domains: Vec<Vec<u32>>,
     /// The start state.
     pub start: Vec<u32>,
+    /// The relaxed plan ranks equally cheap supporters across skills (the
+    /// env's `planning: {ties: across_skills}`).
+    pub ties_across_skills: bool,
     /// The world the state came from (what opaque expressions are read on).
     world: World,
     /// What no effect of the model changes.
@@ -297,6 +300,7 @@ impl Task {
             goal: vec![],
             domains: vec![],
             start: vec![],
+            ties_across_skills: false,
             world: world.clone(),
             rigid: compile::Rigid::default(),
         };

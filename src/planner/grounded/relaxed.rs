@@ -688,6 +688,8 @@ impl Graph {
                     let skill = *skills
                         .entry(t.actions[a as usize].skill.as_str())
                         .or_insert(next);
+                    // One class for all skills when the env ranks across them.
+                    let skill = if t.ties_across_skills { 0 } else { skill };
                     (skill, b.kids[i].iter().map(|&k| parts(k)).sum())
                 }
                 _ => (NONE, 0),
