@@ -535,7 +535,8 @@ impl Compiler {
                         allowed.join(", ")
                     )
                 };
-                let msg = if planner_fields().iter().any(|f| f == name) {
+                let is_field = planner_fields().iter().any(|f| f == name);
+                let msg = if is_field {
                     format!(
                         "a variant cannot set `{name}` of the planner `{}` (a `{type_name}` planner)",
                         base.name
@@ -544,9 +545,7 @@ impl Compiler {
                     format!("unknown planner field `{name}`")
                 };
                 let hint = match crate::error::did_you_mean(name, allowed.iter().copied()) {
-                    Some(d) if !planner_fields().iter().any(|f| f == name) => {
-                        format!("{d} ({can})")
-                    }
+                    Some(d) if !is_field => format!("{d} ({can})"),
                     _ => can,
                 };
                 diags.push(self.diag(k.span, msg).with_hint(hint));

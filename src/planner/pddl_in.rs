@@ -863,7 +863,6 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
         let _ = writeln!(env, "    {}: {{kind: {}}}", yq(o), kinds[t]);
     }
     let _ = writeln!(env, "facts:");
-    let mut param_names: BTreeMap<String, Vec<String>> = BTreeMap::new();
     for (n, ps) in &d.predicates {
         let mut local = Namer {
             taken: namer.taken.clone(),
@@ -880,7 +879,6 @@ fn write_specs(d: &Domain, p: &Problem) -> Imported {
                 .collect::<Vec<_>>()
                 .join(", ")
         );
-        param_names.insert(n.clone(), names);
     }
     let _ = writeln!(env, "skills:");
     let mut skill_params = vec![];

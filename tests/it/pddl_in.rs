@@ -95,21 +95,22 @@ fn stderr(o: &std::process::Output) -> String {
     String::from_utf8_lossy(&o.stderr).to_string()
 }
 
-/// `from-pddl` into `dir/specs`, then `monologue plan` on the task: the
-/// plan's lines with their numbers taken off.
-fn import_and_plan(dir: &Path, domain: &str, problem: &str) -> Vec<String> {
+/// Writes `domain.pddl` and `problem.pddl` into `dir` and runs
+/// `monologue from-pddl domain.pddl problem.pddl --out specs` there.
+fn import(dir: &Path, domain: &str, problem: &str) -> std::process::Output {
     std::fs::write(dir.join("domain.pddl"), domain).unwrap();
     std::fs::write(dir.join("problem.pddl"), problem).unwrap();
-    let specs = dir.join("specs");
-    let out = monologue_cmd(&[
-        "from-pddl",
-        dir.join("domain.pddl").to_str().unwrap(),
-        dir.join("problem.pddl").to_str().unwrap(),
-        "--out",
-        specs.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let task = specs.join("task.yaml");
+    std::process::Command::new(env!("CARGO_BIN_EXE_monologue"))
+        .args(["from-pddl", "domain.pddl", "problem.pddl", "--out", "specs"])
+        .current_dir(dir)
+        .output()
+        .unwrap()
+}
+
+/// `monologue check`, then `monologue plan`, on `dir/specs/task.yaml`: the
+/// plan's lines with their numbers taken off.
+fn plan_lines(dir: &Path) -> Vec<String> {
+    let task = dir.join("specs").join("task.yaml");
     let out = monologue_cmd(&["check", task.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
     let out = monologue_cmd(&["plan", task.to_str().unwrap()]);
@@ -118,6 +119,13 @@ fn import_and_plan(dir: &Path, domain: &str, problem: &str) -> Vec<String> {
         .lines()
         .filter_map(|l| l.split_once(". (").map(|(_, rest)| format!("({rest}")))
         .collect()
+}
+
+/// [`import`], then [`plan_lines`].
+fn import_and_plan(dir: &Path, domain: &str, problem: &str) -> Vec<String> {
+    let out = import(dir, domain, problem);
+    assert!(out.status.success(), "{}", stderr(&out));
+    plan_lines(dir)
 }
 
 /// The plan monologue finds on the imported task is valid for the original
@@ -160,17 +168,9 @@ fn pddl_in_plans_are_valid_for_the_original_pddl() {
 #[test]
 fn pddl_in_twenty_blocks_take_hundreds_of_evaluations() {
     let dir = temp("bw20");
-    std::fs::write(dir.join("domain.pddl"), BLOCKS_DOMAIN).unwrap();
-    std::fs::write(dir.join("problem.pddl"), BW20_PROBLEM).unwrap();
-    let specs = dir.join("specs");
-    let out = monologue_cmd(&[
-        "from-pddl",
-        dir.join("domain.pddl").to_str().unwrap(),
-        dir.join("problem.pddl").to_str().unwrap(),
-        "--out",
-        specs.to_str().unwrap(),
-    ]);
+    let out = import(&dir, BLOCKS_DOMAIN, BW20_PROBLEM);
     assert!(out.status.success(), "{}", stderr(&out));
+    let specs = dir.join("specs");
     let env = std::fs::read_to_string(specs.join("env.yaml")).unwrap();
     assert!(env.contains("planning: {ties: across_skills}"), "{env}");
     let out = monologue_cmd(&["plan", specs.join("task.yaml").to_str().unwrap(), "--json"]);
@@ -187,13 +187,7 @@ fn pddl_in_twenty_blocks_take_hundreds_of_evaluations() {
 #[test]
 fn pddl_in_renames_what_the_language_has() {
     let dir = temp("odd");
-    std::fs::write(dir.join("domain.pddl"), ODD_DOMAIN).unwrap();
-    std::fs::write(dir.join("problem.pddl"), ODD_PROBLEM).unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_monologue"))
-        .args(["from-pddl", "domain.pddl", "problem.pddl", "--out", "specs"])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+    let out = import(&dir, ODD_DOMAIN, ODD_PROBLEM);
     assert!(out.status.success(), "{}", stderr(&out));
     let said = String::from_utf8_lossy(&out.stdout);
     for line in [
@@ -204,8 +198,7 @@ fn pddl_in_renames_what_the_language_has() {
     ] {
         assert!(said.contains(line), "{said}");
     }
-    let plan = import_and_plan(&dir, ODD_DOMAIN, ODD_PROBLEM);
-    assert_eq!(plan, ["(done done thing)"]);
+    assert_eq!(plan_lines(&dir), ["(done done thing)"]);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -281,14 +274,8 @@ fn pddl_in_refuses_what_it_cannot_read() {
     ];
     for (tag, domain, message, more) in cases {
         let dir = temp(tag);
-        std::fs::write(dir.join("domain.pddl"), &domain).unwrap();
-        std::fs::write(dir.join("problem.pddl"), BLOCKS_PROBLEM).unwrap();
+        let out = import(&dir, &domain, BLOCKS_PROBLEM);
         let specs = dir.join("specs");
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_monologue"))
-            .args(["from-pddl", "domain.pddl", "problem.pddl", "--out", "specs"])
-            .current_dir(&dir)
-            .output()
-            .unwrap();
         let err = stderr(&out);
         assert_eq!(out.status.code(), Some(2), "{tag}: {err}");
         assert!(err.contains(message), "{tag}: {err}");

@@ -866,6 +866,13 @@ impl Task {
         if !self.all_hold(&a.pre, s) {
             return None;
         }
+        self.after(a, s)
+    }
+
+    /// The state after an action's effects, its precondition taken as
+    /// holding (the searches test it through their index); `None` when an
+    /// effect cannot happen.
+    pub fn after(&self, a: &GroundAction, s: &[u32]) -> Option<Vec<u32>> {
         let mut n = s.to_vec();
         for op in &a.ops {
             self.apply(op, &mut n).ok()?;

@@ -331,16 +331,9 @@ impl<'t> Searcher<'t> {
                 this.index.applicable(t, &s, &mut apps);
                 let h = u64::from(h);
                 for &a in &apps {
-                    let mut child = s.clone();
-                    let unmet = if t.actions[a as usize]
-                        .ops
-                        .iter()
-                        .try_for_each(|op| t.apply(op, &mut child))
-                        .is_ok()
-                    {
-                        this.unmet(&child)
-                    } else {
-                        u64::from(u32::MAX)
+                    let unmet = match t.after(&t.actions[a as usize], &s) {
+                        Some(child) => this.unmet(&child),
+                        None => u64::from(u32::MAX),
                     };
                     let preferred = this.preferred.binary_search(&a).is_ok();
                     let keys = [h << 32, h << 32, (unmet << 32) | h, (unmet << 32) | h];
@@ -366,16 +359,9 @@ impl<'t> Searcher<'t> {
             let Some(Reverse((_, _, p, a))) = open[q].pop() else {
                 continue;
             };
-            let mut child = self.reg.get(p).to_vec();
-            let action = &t.actions[a as usize];
-            if action
-                .ops
-                .iter()
-                .try_for_each(|op| t.apply(op, &mut child))
-                .is_err()
-            {
+            let Some(child) = t.after(&t.actions[a as usize], self.reg.get(p)) else {
                 continue;
-            }
+            };
             let (id, new) = self.insert(&child);
             if !new {
                 continue;
@@ -452,15 +438,9 @@ impl<'t> Searcher<'t> {
                 return Err(Stop::States);
             }
             for &a in &apps {
-                let mut child = s.clone();
-                if t.actions[a as usize]
-                    .ops
-                    .iter()
-                    .try_for_each(|op| t.apply(op, &mut child))
-                    .is_err()
-                {
+                let Some(child) = t.after(&t.actions[a as usize], &s) else {
                     continue;
-                }
+                };
                 let (cid, _) = self.insert(&child);
                 self.check(open.len())?;
                 if self.stats.evaluations - started > limit {
@@ -550,15 +530,9 @@ impl<'t> Searcher<'t> {
             let s = reg.get(next as u32).to_vec();
             self.index.applicable(t, &s, &mut apps);
             for &a in &apps {
-                let mut child = s.clone();
-                if t.actions[a as usize]
-                    .ops
-                    .iter()
-                    .try_for_each(|op| t.apply(op, &mut child))
-                    .is_err()
-                {
+                let Some(child) = t.after(&t.actions[a as usize], &s) else {
                     continue;
-                }
+                };
                 generated += 1;
                 edges.push((a, reg.insert(&child).0));
             }
